@@ -1,0 +1,8 @@
+add_executable(isoemp
+  main.cpp
+  number_list.cpp
+  fk_command.cpp
+  ik_command.cpp
+  bench_ik_command.cpp
+)
+target_link_libraries(isoemp PRIVATE libisoemp nlohmann_json::nlohmann_json CLI11::CLI11)

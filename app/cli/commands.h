@@ -1,0 +1,12 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace isoemp::cli {
+
+// Each adds its subcommand to `app`; the callback runs the command and may throw Error.
+void add_fk_command(CLI::App& app);
+void add_ik_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+
+}  // namespace isoemp::cli

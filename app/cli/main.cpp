@@ -1,0 +1,34 @@
+// isoemp: the command-line front-end. Thin: parses options and calls the engine.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "common/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"isoemp: maps a human demonstration onto a robot arm (ISOEMP, Maeda et al. 2016)"};
+  app.require_subcommand(1);
+  isoemp::cli::add_fk_command(app);
+  isoemp::cli::add_ik_command(app);
+  isoemp::cli::add_bench_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "isoemp: " << e.what() << " (see isoemp --help)\n";
+    return 2;
+  } catch (const isoemp::Error& e) {
+    std::cerr << "isoemp: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "isoemp: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "ik/ik_options.h"
+#include "ik/ik_result.h"
+#include "kinematics/robot_model.h"
+
+namespace isoemp {
+
+// One inverse kinematics solver with its own scratch space: not shareable between threads,
+// clone() one per thread. The model must outlive the solver.
+class IkSolver {
+ public:
+  IkSolver(const RobotModel& model, const IkOptions& options) : model_(model), options_(options) {}
+  virtual ~IkSolver() = default;
+
+  // Solves for the end frame reaching `target` (base frame; only its translation in position
+  // mode) starting from `seed`. Writes into `result`, reusing its storage; `seed` may be
+  // result.q itself (solvers read it before they write).
+  virtual void solve(const Eigen::Isometry3d& target, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                     IkResult& result) = 0;
+  virtual std::unique_ptr<IkSolver> clone() const = 0;
+
+  IkResult solve(const Eigen::Isometry3d& target, const Eigen::Ref<const Eigen::VectorXd>& seed) {
+    IkResult result;
+    solve(target, seed, result);
+    return result;
+  }
+  const RobotModel& model() const { return model_; }
+  const IkOptions& options() const { return options_; }
+
+ protected:
+  const RobotModel& model_;
+  IkOptions options_;
+};
+
+// Throws Error for a combination a method cannot do (e.g. KDL NR_JL in position mode).
+// Names as users type them: "lm", "paper", "kdl-nrjl", "kdl-lma". Throws Error naming
+// `where` for an unknown name.
+IkMethod ik_method_from_name(const std::string& name, const std::string& where);
+std::string ik_method_name(IkMethod method);
+
+std::unique_ptr<IkSolver> make_ik_solver(IkMethod method, const RobotModel& model,
+                                         const IkOptions& options);
+
+}  // namespace isoemp

@@ -1,0 +1,106 @@
+#include "ik/levenberg_marquardt_ik.h"
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+
+#include "ik/ik_result_fill.h"
+#include "ik/pose_error.h"
+#include "ik/random_configuration.h"
+#include "kinematics/forward_kinematics.h"
+
+namespace isoemp {
+namespace {
+constexpr double kLambdaStart = 1e-6;
+constexpr double kLambdaMin = 1e-12;
+constexpr double kLambdaMax = 1e8;
+constexpr double kStallRelativeImprovement = 1e-4;
+constexpr int kStallSteps = 3;
+}  // namespace
+
+LevenbergMarquardtIk::LevenbergMarquardtIk(const RobotModel& model, const IkOptions& options)
+    : IkSolver(model, options),
+      ws_(model),
+      ws_try_(model),
+      J_(6, model.dof()),
+      q_(model.dof()),
+      q_try_(model.dof()),
+      dq_(model.dof()),
+      best_q_(model.dof()),
+      rng_(options.seed) {}
+
+std::unique_ptr<IkSolver> LevenbergMarquardtIk::clone() const {
+  return std::make_unique<LevenbergMarquardtIk>(model_, options_);
+}
+
+template <int M>
+double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, int& iterations) {
+  using Vector = Eigen::Matrix<double, M, 1>;
+  using Matrix = Eigen::Matrix<double, M, M>;
+  const double w = options_.orientation_weight;
+  const double tolerance_sq = options_.tolerance * options_.tolerance;
+
+  forward_kinematics(model_, q_, ws_);
+  Vector e = weighted_pose_error<M>(target, ws_.end, w);
+  double E = e.squaredNorm();
+  double lambda = kLambdaStart;
+  int slow_steps = 0;
+  for (int it = 0; it < options_.max_iterations && E >= tolerance_sq; ++it) {
+    ++iterations;
+    geometric_jacobian(model_, ws_, J_);
+    if constexpr (M == 6) J_.bottomRows<3>() *= w;
+    const auto Jm = J_.topRows<M>();
+    Matrix A;
+    A.noalias() = Jm * Jm.transpose();
+    A.diagonal().array() += lambda;
+    const Vector y = A.llt().solve(e);
+    dq_.noalias() = Jm.transpose() * y;
+    q_try_ = q_ + dq_;
+    model_.clamp(q_try_);
+    forward_kinematics(model_, q_try_, ws_try_);
+    const Vector e_try = weighted_pose_error<M>(target, ws_try_.end, w);
+    const double E_try = e_try.squaredNorm();
+    if (E_try < E) {
+      slow_steps = (E - E_try < kStallRelativeImprovement * E) ? slow_steps + 1 : 0;
+      q_.swap(q_try_);
+      std::swap(ws_, ws_try_);
+      e = e_try;
+      E = E_try;
+      lambda = std::max(lambda * 0.1, kLambdaMin);
+      if (slow_steps >= kStallSteps) break;
+    } else {
+      lambda *= 10.0;
+      if (lambda > kLambdaMax) break;
+    }
+  }
+  return E;
+}
+
+void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
+                                 const Eigen::Ref<const Eigen::VectorXd>& seed, IkResult& result) {
+  const bool pose = options_.mode == IkMode::kPose;
+  const double tolerance_sq = options_.tolerance * options_.tolerance;
+  q_ = seed;
+  model_.clamp(q_);
+  int iterations = 0;
+  double best = std::numeric_limits<double>::infinity();
+  int restarts = 0;
+  for (int round = 0; round <= options_.restarts; ++round) {
+    if (round > 0) {
+      random_configuration(model_, rng_, q_);
+      ++restarts;
+    }
+    const double E = pose ? attempt<6>(target, iterations) : attempt<3>(target, iterations);
+    if (E < best) {
+      best = E;
+      best_q_ = q_;
+    }
+    if (best < tolerance_sq) break;
+  }
+  fill_ik_result(model_, options_, target, best_q_, ws_, result);
+  result.iterations = iterations;
+  result.restarts = restarts;
+}
+
+}  // namespace isoemp

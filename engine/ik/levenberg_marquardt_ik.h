@@ -1,0 +1,40 @@
+#pragma once
+
+#include <random>
+
+#include "ik/ik_solver.h"
+#include "kinematics/geometric_jacobian.h"
+#include "kinematics/kinematics_workspace.h"
+
+namespace isoemp {
+
+// Levenberg-Marquardt on the weighted task error with joint limits by projection.
+// Each iteration solves (J J^T + lambda I) y = e, steps dq = J^T y, clamps q + dq to the
+// limits and accepts the step only if the error dropped; lambda shrinks after an accepted
+// step and grows after a rejected one, so the solver is Gauss-Newton near a solution and
+// gradient descent far from it or near singularities. An attempt ends on convergence, on
+// stall (three accepted steps each improving ||e||^2 by < 1e-4 relative, or lambda past
+// 1e8), or at max_iterations, and keeps the best configuration: an unreachable target ends
+// quickly with its smallest residual. Failed attempts are retried from random
+// configurations when options.restarts > 0.
+class LevenbergMarquardtIk : public IkSolver {
+ public:
+  LevenbergMarquardtIk(const RobotModel& model, const IkOptions& options);
+  using IkSolver::solve;
+  void solve(const Eigen::Isometry3d& target, const Eigen::Ref<const Eigen::VectorXd>& seed,
+             IkResult& result) override;
+  std::unique_ptr<IkSolver> clone() const override;
+
+ private:
+  // One attempt from q_; leaves the best configuration in q_, returns ||e||^2.
+  template <int M>
+  double attempt(const Eigen::Isometry3d& target, int& iterations);
+
+  KinematicsWorkspace ws_;
+  KinematicsWorkspace ws_try_;
+  Jacobian J_;
+  Eigen::VectorXd q_, q_try_, dq_, best_q_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace isoemp

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Geometry>
+
+namespace isoemp {
+
+enum class JointType { kRevolute, kContinuous, kPrismatic };
+
+// One movable joint of a serial chain. `origin` places the joint frame in the frame of the
+// previous movable joint's child link (fixed joints in between are folded into it).
+struct Joint {
+  std::string name;
+  std::string child_link;
+  JointType type = JointType::kRevolute;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in the joint frame
+  double lower = 0.0;     // position limits [rad or m]; -inf/+inf for continuous joints
+  double upper = 0.0;
+  double velocity = 0.0;  // velocity limit [rad/s or m/s]; 0 when the URDF gives none
+  double effort = 0.0;
+
+  bool is_revolute() const { return type != JointType::kPrismatic; }
+  bool has_limits() const { return type != JointType::kContinuous; }
+};
+
+}  // namespace isoemp

@@ -1,0 +1,250 @@
+#include "kinematics/robot_model.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "common/error.h"
+
+namespace isoemp {
+namespace {
+
+// urdfdom reports why a parse failed through console_bridge; keep the first error so that
+// our one-line message can carry it instead of letting it spill onto stderr.
+class CapturingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) {
+      first_error = text;
+    }
+  }
+  std::string first_error;
+};
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
+                                  pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return t;
+}
+
+bool is_movable(const urdf::Joint& joint) {
+  return joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS ||
+         joint.type == urdf::Joint::PRISMATIC;
+}
+
+urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
+  CapturingOutputHandler handler;
+  console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  std::string exception_text;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    exception_text = e.what();
+  }
+  console_bridge::useOutputHandler(previous);
+  if (!model) {
+    std::string why = !handler.first_error.empty() ? handler.first_error : exception_text;
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    throw Error(source + ": not a valid URDF" + (why.empty() ? "" : " (" + why + ")"));
+  }
+  return model;
+}
+
+// Number of movable joints from the root to each link.
+void count_movable(const urdf::Link& link, int depth, std::map<std::string, int>& depth_of) {
+  depth_of[link.name] = depth;
+  for (const auto& child : link.child_links) {
+    const bool movable = child->parent_joint && is_movable(*child->parent_joint);
+    count_movable(*child, depth + (movable ? 1 : 0), depth_of);
+  }
+}
+
+std::string default_tip(const urdf::ModelInterface& model, const std::string& source) {
+  std::map<std::string, int> depth_of;
+  count_movable(*model.getRoot(), 0, depth_of);
+  int best = -1;
+  std::vector<std::string> best_leaves;
+  for (const auto& [name, link] : model.links_) {
+    if (!link->child_links.empty()) continue;
+    const int depth = depth_of.count(name) ? depth_of[name] : -1;
+    if (depth > best) {
+      best = depth;
+      best_leaves = {name};
+    } else if (depth == best) {
+      best_leaves.push_back(name);
+    }
+  }
+  if (best <= 0) throw Error(source + ": the robot has no movable joint");
+  if (best_leaves.size() > 1) {
+    std::string names;
+    for (const auto& leaf : best_leaves) names += (names.empty() ? "" : ", ") + leaf;
+    throw Error(source + ": branching tree, the leaves " + names + " all end chains of " +
+                std::to_string(best) + " movable joints; choose one with the tip link");
+  }
+  return best_leaves.front();
+}
+
+}  // namespace
+
+RobotModel RobotModel::from_urdf_file(const std::string& path, const std::string& base_link,
+                                      const std::string& tip_link) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open URDF file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return from_urdf_string(text.str(), path, base_link, tip_link);
+}
+
+RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& source,
+                                        const std::string& base_link,
+                                        const std::string& tip_link) {
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, source);
+  const urdf::ModelInterface& m = *urdf_model;
+
+  RobotModel robot;
+  robot.name_ = m.getName();
+  robot.source_ = source;
+  robot.base_link_ = base_link.empty() ? m.getRoot()->name : base_link;
+  robot.tip_link_ = tip_link.empty() ? default_tip(m, source) : tip_link;
+  for (const std::string* link : {&robot.base_link_, &robot.tip_link_}) {
+    if (!m.getLink(*link)) throw Error(source + ": unknown link '" + *link + "'");
+  }
+
+  // Walk up from the tip to the base; the path is the chain.
+  std::vector<urdf::JointConstSharedPtr> path;
+  for (urdf::LinkConstSharedPtr link = m.getLink(robot.tip_link_); link->name != robot.base_link_;
+       link = link->getParent()) {
+    if (!link->getParent()) {
+      throw Error(source + ": link '" + robot.base_link_ + "' is not an ancestor of tip link '" +
+                  robot.tip_link_ + "'");
+    }
+    path.push_back(link->parent_joint);
+  }
+  std::reverse(path.begin(), path.end());
+
+  Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();  // fixed joints not yet folded
+  for (const auto& uj : path) {
+    const Eigen::Isometry3d origin = to_isometry(uj->parent_to_joint_origin_transform);
+    if (uj->type == urdf::Joint::FIXED) {
+      pending = pending * origin;
+      continue;
+    }
+    if (!is_movable(*uj)) {
+      throw Error(source + ": joint '" + uj->name +
+                  "' on the chain is floating or planar; only revolute, continuous, prismatic "
+                  "and fixed joints are supported");
+    }
+    if (uj->mimic) {
+      throw Error(source + ": joint '" + uj->name +
+                  "' on the chain mimics another joint; mimic joints are not supported");
+    }
+    Joint joint;
+    joint.name = uj->name;
+    joint.child_link = uj->child_link_name;
+    joint.origin = pending * origin;
+    pending = Eigen::Isometry3d::Identity();
+    joint.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
+    if (joint.axis.norm() < 1e-12) throw Error(source + ": joint '" + uj->name + "' has a zero axis");
+    joint.axis.normalize();
+    if (uj->type == urdf::Joint::CONTINUOUS) {
+      joint.type = JointType::kContinuous;
+      joint.lower = -std::numeric_limits<double>::infinity();
+      joint.upper = std::numeric_limits<double>::infinity();
+    } else {
+      joint.type = uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+      if (!uj->limits) throw Error(source + ": joint '" + uj->name + "' has no <limit>");
+      joint.lower = uj->limits->lower;
+      joint.upper = uj->limits->upper;
+      if (!(joint.lower <= joint.upper)) {
+        throw Error(source + ": joint '" + uj->name + "' has lower limit above upper limit");
+      }
+    }
+    if (uj->limits) {
+      joint.velocity = uj->limits->velocity;
+      joint.effort = uj->limits->effort;
+    }
+    robot.joints_.push_back(joint);
+  }
+  if (robot.joints_.empty()) {
+    throw Error(source + ": no movable joint between '" + robot.base_link_ + "' and '" +
+                robot.tip_link_ + "'");
+  }
+  robot.tip_offset_ = pending;
+  robot.end_offset_ = robot.tip_offset_ * robot.tool_;
+
+  // Every link whose pose the chain determines: follow chain joints and fixed joints.
+  std::map<std::string, int> joint_index;
+  for (int i = 0; i < robot.dof(); ++i) joint_index[robot.joints_[i].name] = i;
+  std::function<void(const urdf::Link&, int, const Eigen::Isometry3d&)> attach =
+      [&](const urdf::Link& link, int joint, const Eigen::Isometry3d& offset) {
+        robot.links_.push_back({link.name, joint, offset});
+        for (const auto& uj : link.child_joints) {
+          const urdf::Link& child = *m.getLink(uj->child_link_name);
+          if (uj->type == urdf::Joint::FIXED) {
+            attach(child, joint, offset * to_isometry(uj->parent_to_joint_origin_transform));
+          } else if (joint_index.count(uj->name)) {
+            attach(child, joint_index[uj->name], Eigen::Isometry3d::Identity());
+          }
+        }
+      };
+  attach(*m.getLink(robot.base_link_), -1, Eigen::Isometry3d::Identity());
+  return robot;
+}
+
+void RobotModel::set_tool(const Eigen::Isometry3d& tool) {
+  tool_ = tool;
+  end_offset_ = tip_offset_ * tool_;
+}
+
+Eigen::VectorXd RobotModel::lower_limits() const {
+  Eigen::VectorXd v(dof());
+  for (int i = 0; i < dof(); ++i) v[i] = joints_[i].lower;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::upper_limits() const {
+  Eigen::VectorXd v(dof());
+  for (int i = 0; i < dof(); ++i) v[i] = joints_[i].upper;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::velocity_limits() const {
+  Eigen::VectorXd v(dof());
+  for (int i = 0; i < dof(); ++i) v[i] = joints_[i].velocity;
+  return v;
+}
+
+void RobotModel::check_configuration(const Eigen::VectorXd& q, const std::string& what) const {
+  if (q.size() != dof()) {
+    throw Error(what + ": expected " + std::to_string(dof()) + " joint values for the chain " +
+                base_link_ + " -> " + tip_link_ + ", got " + std::to_string(q.size()));
+  }
+  for (int i = 0; i < q.size(); ++i) {
+    if (!std::isfinite(q[i])) throw Error(what + ": joint value " + std::to_string(i + 1) + " is not finite");
+  }
+}
+
+void RobotModel::clamp(Eigen::Ref<Eigen::VectorXd> q) const {
+  for (int i = 0; i < dof(); ++i) q[i] = std::min(std::max(q[i], joints_[i].lower), joints_[i].upper);
+}
+
+bool RobotModel::within_limits(const Eigen::VectorXd& q, double tolerance) const {
+  for (int i = 0; i < dof(); ++i) {
+    if (q[i] < joints_[i].lower - tolerance || q[i] > joints_[i].upper + tolerance) return false;
+  }
+  return true;
+}
+
+}  // namespace isoemp
