@@ -34,7 +34,8 @@ CaseResult run_random(IkSolver& solver, const std::string& name,
   for (size_t i = 0; i < targets.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
     solver.solve(targets[i], seeds[i], result);
-    us[i] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    us[i] =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     successes += result.error_norm < kSuccessResidual ? 1 : 0;
   }
   CaseResult r{name, "random", 100.0 * successes / targets.size(), 0, 0};
@@ -53,7 +54,8 @@ CaseResult run_warm(IkSolver& solver, const std::string& name,
   for (size_t i = 0; i < targets.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
     solver.solve(targets[i], result.q, result);
-    us[i] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    us[i] =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     successes += result.error_norm < kSuccessResidual ? 1 : 0;
   }
   CaseResult r{name, "warm", 100.0 * successes / targets.size(), 0, 0};
@@ -63,8 +65,9 @@ CaseResult run_warm(IkSolver& solver, const std::string& name,
   return r;
 }
 
-// A smooth joint-space path inside the limits (different frequency per joint), mapped
-// through FK: consecutive targets are about a millimetre apart.
+// A smooth joint-space path inside the limits, kept off the zero configuration (where
+// elbows and wrists of these arms stretch out into singularities) with a different frequency
+// per joint, mapped through FK: consecutive targets are about a millimetre apart.
 std::vector<Eigen::VectorXd> smooth_joint_path(const RobotModel& model, int count) {
   std::vector<Eigen::VectorXd> path(count, Eigen::VectorXd(model.dof()));
   for (int t = 0; t < count; ++t) {
@@ -74,8 +77,10 @@ std::vector<Eigen::VectorXd> smooth_joint_path(const RobotModel& model, int coun
       const double lo = j.has_limits() ? j.lower : -M_PI;
       const double hi = j.has_limits() ? j.upper : M_PI;
       const double mid = 0.5 * (lo + hi);
-      const double amplitude = std::min(0.35 * (hi - lo), j.is_revolute() ? 1.0 : 0.5 * (hi - lo));
-      path[t][i] = mid + amplitude * std::sin(2.0 * M_PI * (1.0 + 0.5 * i) * s + 0.7 * i);
+      const double half = 0.5 * (hi - lo);
+      const double centre = mid + (i % 2 == 0 ? 0.4 : -0.4) * half;
+      const double amplitude = std::min(0.3 * half, 0.8);
+      path[t][i] = centre + amplitude * std::sin(2.0 * M_PI * (1.0 + 0.5 * i) * s + 0.7 * i);
     }
   }
   return path;
@@ -111,9 +116,10 @@ void bench_ik(const std::string& urdf, const std::string& mode, int count, std::
   std::printf("isoemp bench ik: %s (%d DoF), %s mode, %d targets per case, seed %llu\n",
               urdf.c_str(), model.dof(), mode.c_str(), count,
               static_cast<unsigned long long>(seed));
-  std::printf("success = weighted residual < %.0e; ours: tolerance 1e-6, max 100 iterations, "
-              "up to 50 random restarts\n",
-              kSuccessResidual);
+  std::printf(
+      "success = weighted residual < %.0e; ours: tolerance 1e-6, max 100 iterations, "
+      "up to 50 random restarts\n",
+      kSuccessResidual);
 
   std::vector<CaseResult> rows;
   auto ours_solver = make_ik_solver(IkMethod::kLevenbergMarquardt, model, ours);
@@ -125,7 +131,8 @@ void bench_ik(const std::string& urdf, const std::string& mode, int count, std::
   if (nr_jl_solver) rows.push_back(run_warm(*nr_jl_solver, "kdl NR_JL", path_targets, path[0]));
   rows.push_back(run_warm(*lma_solver, "kdl LMA", path_targets, path[0]));
   rows.push_back(run_random(*ours_solver, "isoemp lm", random_targets, random_seeds));
-  if (nr_jl_solver) rows.push_back(run_random(*nr_jl_solver, "kdl NR_JL", random_targets, random_seeds));
+  if (nr_jl_solver)
+    rows.push_back(run_random(*nr_jl_solver, "kdl NR_JL", random_targets, random_seeds));
   rows.push_back(run_random(*lma_solver, "kdl LMA", random_targets, random_seeds));
 
   std::printf("%-10s %-7s %10s %12s %12s\n", "solver", "case", "success %", "mean us", "median us");
@@ -168,7 +175,9 @@ void add_bench_command(CLI::App& app) {
   ik->add_option("--mode", opt->mode, "pose (6D) or position (3D; KDL LMA is the only peer)")
       ->capture_default_str()
       ->check(CLI::IsMember({"pose", "position"}));
-  ik->add_option("--count", opt->count, "targets per case")->capture_default_str()->check(CLI::Range(2, 10000000));
+  ik->add_option("--count", opt->count, "targets per case")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 10000000));
   ik->add_option("--seed", opt->seed, "random seed")->capture_default_str();
   ik->callback([opt] { bench_ik(opt->urdf, opt->mode, opt->count, opt->seed); });
 }

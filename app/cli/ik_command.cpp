@@ -10,7 +10,8 @@
 namespace isoemp::cli {
 
 void add_ik_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("ik", "Inverse kinematics: joint values that reach a position or pose");
+  auto* cmd =
+      app.add_subcommand("ik", "Inverse kinematics: joint values that reach a position or pose");
   struct Options {
     std::string urdf, position, rpy, seed, base, tip, method = "lm";
     IkOptions ik;

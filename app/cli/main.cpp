@@ -14,6 +14,15 @@ int main(int argc, char** argv) {
   isoemp::cli::add_fk_command(app);
   isoemp::cli::add_ik_command(app);
   isoemp::cli::add_bench_command(app);
+  // CLI11 would only say "a subcommand is required" for a mistyped command.
+  bool known = argc < 2 || argv[1][0] == '-';
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    known = known || sub->get_name() == argv[1];
+  }
+  if (!known) {
+    std::cerr << "isoemp: unknown command '" << argv[1] << "' (see isoemp --help)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

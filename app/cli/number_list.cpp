@@ -17,7 +17,8 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   while (std::getline(stream, item, ',')) {
     const auto first = item.find_first_not_of(" \t");
     const auto last = item.find_last_not_of(" \t");
-    const std::string trimmed = first == std::string::npos ? "" : item.substr(first, last - first + 1);
+    const std::string trimmed =
+        first == std::string::npos ? "" : item.substr(first, last - first + 1);
     char* end = nullptr;
     errno = 0;
     const double value = std::strtod(trimmed.c_str(), &end);
@@ -26,7 +27,8 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
     }
     values.push_back(value);
   }
-  if (!text.empty() && text.back() == ',') throw Error(option + ": trailing comma in '" + text + "'");
+  if (!text.empty() && text.back() == ',')
+    throw Error(option + ": trailing comma in '" + text + "'");
   if (values.empty()) throw Error(option + ": expected a comma-separated list of numbers");
   if (expected > 0 && static_cast<int>(values.size()) != expected) {
     throw Error(option + ": expected " + std::to_string(expected) + " numbers, got " +

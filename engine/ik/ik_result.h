@@ -5,8 +5,8 @@
 namespace isoemp {
 
 struct IkResult {
-  Eigen::VectorXd q;      // the best configuration found (within the joint limits)
-  Eigen::VectorXd error;  // target - reached: position (3) [, rotation vector (3)], unweighted
+  Eigen::VectorXd q;        // the best configuration found (within the joint limits)
+  Eigen::VectorXd error;    // target - reached: position (3) [, rotation vector (3)], unweighted
   double error_norm = 0.0;  // the weighted norm that the solver minimized (see IkOptions)
   int iterations = 0;       // over all attempts
   int restarts = 0;         // random restarts used

@@ -22,7 +22,8 @@ IkMethod ik_method_from_name(const std::string& name, const std::string& where) 
   for (const auto& [method, text] : kMethodNames) {
     if (name == text) return method;
   }
-  throw Error(where + ": unknown IK method '" + name + "' (expected lm, paper, kdl-nrjl or kdl-lma)");
+  throw Error(where + ": unknown IK method '" + name +
+              "' (expected lm, paper, kdl-nrjl or kdl-lma)");
 }
 
 std::string ik_method_name(IkMethod method) {

@@ -12,11 +12,30 @@
 
 namespace isoemp {
 namespace {
-constexpr double kLambdaStart = 1e-6;
+// Damping starts at a tenth of ||e||^2 (Sugihara's scaling: near Gauss-Newton close to a
+// solution, cautious far from it) and adapts by accepted and rejected steps.
+constexpr double kLambdaFromError = 0.1;
 constexpr double kLambdaMin = 1e-12;
 constexpr double kLambdaMax = 1e8;
-constexpr double kStallRelativeImprovement = 1e-4;
-constexpr int kStallSteps = 3;
+// Stall: consecutive accepted steps that each improve ||e||^2 by less than this fraction.
+// While restarts remain a slow attempt is cut early (a fresh random start is cheaper than
+// creeping out of a poor basin); the last attempt only stops when progress has died.
+constexpr double kStallImprovementWithRestarts = 0.1;
+constexpr int kStallStepsWithRestarts = 2;
+constexpr double kStallImprovementLast = 1e-4;
+constexpr int kStallStepsLast = 3;
+
+// dq = J^T (J J^T + lambda I)^-1 e: the damped least-squares step in its m x m form.
+template <int M, class JacobianRows>
+void damped_step(const JacobianRows& J, const Eigen::Matrix<double, M, 1>& e, double lambda,
+                 Eigen::VectorXd& dq) {
+  Eigen::Matrix<double, M, M> A;
+  A.noalias() = J * J.transpose();
+  A.diagonal().array() += lambda;
+  const Eigen::Matrix<double, M, 1> y = A.llt().solve(e);
+  dq.noalias() = J.transpose() * y;
+}
+
 }  // namespace
 
 LevenbergMarquardtIk::LevenbergMarquardtIk(const RobotModel& model, const IkOptions& options)
@@ -35,40 +54,48 @@ std::unique_ptr<IkSolver> LevenbergMarquardtIk::clone() const {
 }
 
 template <int M>
-double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, int& iterations) {
+double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last, int& iterations) {
   using Vector = Eigen::Matrix<double, M, 1>;
-  using Matrix = Eigen::Matrix<double, M, M>;
   const double w = options_.orientation_weight;
   const double tolerance_sq = options_.tolerance * options_.tolerance;
 
   forward_kinematics(model_, q_, ws_);
   Vector e = weighted_pose_error<M>(target, ws_.end, w);
   double E = e.squaredNorm();
-  double lambda = kLambdaStart;
+  double lambda = std::max(kLambdaFromError * E, kLambdaMin);
+  const double stall_improvement = last ? kStallImprovementLast : kStallImprovementWithRestarts;
+  const int stall_steps = last ? kStallStepsLast : kStallStepsWithRestarts;
   int slow_steps = 0;
   for (int it = 0; it < options_.max_iterations && E >= tolerance_sq; ++it) {
     ++iterations;
     geometric_jacobian(model_, ws_, J_);
     if constexpr (M == 6) J_.bottomRows<3>() *= w;
-    const auto Jm = J_.topRows<M>();
-    Matrix A;
-    A.noalias() = Jm * Jm.transpose();
-    A.diagonal().array() += lambda;
-    const Vector y = A.llt().solve(e);
-    dq_.noalias() = Jm.transpose() * y;
+    auto Jm = J_.topRows<M>();
+    damped_step<M>(Jm, e, lambda, dq_);
+    // Joints resting on a limit that the step pushes further out would only be clamped back
+    // and stall the search; lock them (zero their columns) and let the others do the work.
+    bool locked = false;
+    for (int j = 0; j < model_.dof(); ++j) {
+      const Joint& joint = model_.joints()[j];
+      if ((q_[j] <= joint.lower && dq_[j] < 0.0) || (q_[j] >= joint.upper && dq_[j] > 0.0)) {
+        Jm.col(j).setZero();
+        locked = true;
+      }
+    }
+    if (locked) damped_step<M>(Jm, e, lambda, dq_);
     q_try_ = q_ + dq_;
     model_.clamp(q_try_);
     forward_kinematics(model_, q_try_, ws_try_);
     const Vector e_try = weighted_pose_error<M>(target, ws_try_.end, w);
     const double E_try = e_try.squaredNorm();
     if (E_try < E) {
-      slow_steps = (E - E_try < kStallRelativeImprovement * E) ? slow_steps + 1 : 0;
+      slow_steps = (E - E_try < stall_improvement * E) ? slow_steps + 1 : 0;
       q_.swap(q_try_);
       std::swap(ws_, ws_try_);
       e = e_try;
       E = E_try;
       lambda = std::max(lambda * 0.1, kLambdaMin);
-      if (slow_steps >= kStallSteps) break;
+      if (slow_steps >= stall_steps) break;
     } else {
       lambda *= 10.0;
       if (lambda > kLambdaMax) break;
@@ -91,7 +118,9 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
       random_configuration(model_, rng_, q_);
       ++restarts;
     }
-    const double E = pose ? attempt<6>(target, iterations) : attempt<3>(target, iterations);
+    const bool last = round == options_.restarts;
+    const double E =
+        pose ? attempt<6>(target, last, iterations) : attempt<3>(target, last, iterations);
     if (E < best) {
       best = E;
       best_q_ = q_;

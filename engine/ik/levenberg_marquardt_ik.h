@@ -9,14 +9,15 @@
 namespace isoemp {
 
 // Levenberg-Marquardt on the weighted task error with joint limits by projection.
-// Each iteration solves (J J^T + lambda I) y = e, steps dq = J^T y, clamps q + dq to the
+// Each iteration solves (J J^T + lambda I) y = e, steps dq = J^T y (joints resting on a
+// limit that the step pushes outward are locked out of it), clamps q + dq to the
 // limits and accepts the step only if the error dropped; lambda shrinks after an accepted
 // step and grows after a rejected one, so the solver is Gauss-Newton near a solution and
 // gradient descent far from it or near singularities. An attempt ends on convergence, on
-// stall (three accepted steps each improving ||e||^2 by < 1e-4 relative, or lambda past
-// 1e8), or at max_iterations, and keeps the best configuration: an unreachable target ends
-// quickly with its smallest residual. Failed attempts are retried from random
-// configurations when options.restarts > 0.
+// stall (accepted steps that barely improve ||e||^2, or lambda past 1e8), or at
+// max_iterations, and keeps the best configuration: an unreachable target ends quickly with
+// its smallest residual. Failed attempts are retried from random configurations when
+// options.restarts > 0; attempts that still have a restart after them give up sooner.
 class LevenbergMarquardtIk : public IkSolver {
  public:
   LevenbergMarquardtIk(const RobotModel& model, const IkOptions& options);
@@ -28,7 +29,7 @@ class LevenbergMarquardtIk : public IkSolver {
  private:
   // One attempt from q_; leaves the best configuration in q_, returns ||e||^2.
   template <int M>
-  double attempt(const Eigen::Isometry3d& target, int& iterations);
+  double attempt(const Eigen::Isometry3d& target, bool last, int& iterations);
 
   KinematicsWorkspace ws_;
   KinematicsWorkspace ws_try_;

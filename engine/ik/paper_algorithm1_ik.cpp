@@ -11,7 +11,11 @@
 namespace isoemp {
 
 PaperAlgorithm1Ik::PaperAlgorithm1Ik(const RobotModel& model, const IkOptions& options)
-    : IkSolver(model, options), ws_(model), J_(6, model.dof()), q_(model.dof()), best_q_(model.dof()) {}
+    : IkSolver(model, options),
+      ws_(model),
+      J_(6, model.dof()),
+      q_(model.dof()),
+      best_q_(model.dof()) {}
 
 std::unique_ptr<IkSolver> PaperAlgorithm1Ik::clone() const {
   return std::make_unique<PaperAlgorithm1Ik>(model_, options_);

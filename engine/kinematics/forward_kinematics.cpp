@@ -18,29 +18,55 @@ Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& a, double angle) {
   return r;
 }
 
+// R * rotation(axis, angle), exploiting a principal axis: only two columns of R change.
+void rotate_about_joint_axis(const Joint& joint, double angle, const Eigen::Matrix3d& R,
+                             Eigen::Matrix3d& out) {
+  const int k = joint.principal_axis;
+  if (k < 0) {
+    out.noalias() = R * axis_rotation(joint.axis, angle);
+    return;
+  }
+  const double s = std::sin(angle * joint.axis[k]);  // axis[k] is +1 or -1
+  const double c = std::cos(angle * joint.axis[k]);
+  const int a = (k + 1) % 3;
+  const int b = (k + 2) % 3;
+  out.col(k) = R.col(k);
+  out.col(a) = c * R.col(a) + s * R.col(b);
+  out.col(b) = c * R.col(b) - s * R.col(a);
+}
+
 }  // namespace
 
 void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
                         KinematicsWorkspace& ws) {
   assert(q.size() == model.dof());
   assert(static_cast<int>(ws.joint_frames.size()) == model.dof());
+  // Rotation and translation composed by hand: Eigen's Isometry3d product multiplies 4x4.
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
   const auto& joints = model.joints();
-  Eigen::Isometry3d parent = Eigen::Isometry3d::Identity();
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = joints[i];
-    const Eigen::Isometry3d at_joint = parent * joint.origin;
-    Eigen::Isometry3d& frame = ws.joint_frames[i];
-    ws.axes[i].noalias() = at_joint.linear() * joint.axis;
-    if (joint.is_revolute()) {
-      frame.linear().noalias() = at_joint.linear() * axis_rotation(joint.axis, q[i]);
-      frame.translation() = at_joint.translation();
+    p += R * joint.origin.translation();
+    Eigen::Matrix3d R_joint;
+    if (joint.origin_is_translation) {
+      R_joint = R;
     } else {
-      frame.linear() = at_joint.linear();
-      frame.translation() = at_joint.translation() + ws.axes[i] * q[i];
+      R_joint.noalias() = R * joint.origin.linear();
     }
-    parent = frame;
+    ws.axes[i].noalias() = R_joint * joint.axis;
+    if (joint.is_revolute()) {
+      rotate_about_joint_axis(joint, q[i], R_joint, R);
+    } else {
+      R = R_joint;
+      p += ws.axes[i] * q[i];
+    }
+    ws.joint_frames[i].linear() = R;
+    ws.joint_frames[i].translation() = p;
   }
-  ws.end = parent * model.end_offset();
+  const Eigen::Isometry3d& end = model.end_offset();
+  ws.end.linear().noalias() = R * end.linear();
+  ws.end.translation() = p + R * end.translation();
 }
 
 Eigen::Isometry3d link_pose(const KinematicsWorkspace& ws, const ChainLink& link) {

@@ -16,10 +16,14 @@ struct Joint {
   JointType type = JointType::kRevolute;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in the joint frame
-  double lower = 0.0;     // position limits [rad or m]; -inf/+inf for continuous joints
+  double lower = 0.0;  // position limits [rad or m]; -inf/+inf for continuous joints
   double upper = 0.0;
   double velocity = 0.0;  // velocity limit [rad/s or m/s]; 0 when the URDF gives none
   double effort = 0.0;
+  // Derived at load, for fast forward kinematics: the origin has no rotation; the axis is
+  // +-x, +-y or +-z (principal_axis 0, 1, 2; -1 otherwise).
+  bool origin_is_translation = false;
+  int principal_axis = -1;
 
   bool is_revolute() const { return type != JointType::kPrismatic; }
   bool has_limits() const { return type != JointType::kContinuous; }

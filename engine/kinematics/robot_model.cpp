@@ -29,10 +29,10 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
 
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                                  pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return t;
 }
@@ -108,8 +108,7 @@ RobotModel RobotModel::from_urdf_file(const std::string& path, const std::string
 }
 
 RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& source,
-                                        const std::string& base_link,
-                                        const std::string& tip_link) {
+                                        const std::string& base_link, const std::string& tip_link) {
   const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, source);
   const urdf::ModelInterface& m = *urdf_model;
 
@@ -156,14 +155,20 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
     joint.origin = pending * origin;
     pending = Eigen::Isometry3d::Identity();
     joint.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
-    if (joint.axis.norm() < 1e-12) throw Error(source + ": joint '" + uj->name + "' has a zero axis");
+    if (joint.axis.norm() < 1e-12)
+      throw Error(source + ": joint '" + uj->name + "' has a zero axis");
     joint.axis.normalize();
+    joint.origin_is_translation = joint.origin.linear().isIdentity(0.0);
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(std::abs(joint.axis[k]) - 1.0) == 0.0) joint.principal_axis = k;
+    }
     if (uj->type == urdf::Joint::CONTINUOUS) {
       joint.type = JointType::kContinuous;
       joint.lower = -std::numeric_limits<double>::infinity();
       joint.upper = std::numeric_limits<double>::infinity();
     } else {
-      joint.type = uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+      joint.type =
+          uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
       if (!uj->limits) throw Error(source + ": joint '" + uj->name + "' has no <limit>");
       joint.lower = uj->limits->lower;
       joint.upper = uj->limits->upper;
@@ -232,12 +237,14 @@ void RobotModel::check_configuration(const Eigen::VectorXd& q, const std::string
                 base_link_ + " -> " + tip_link_ + ", got " + std::to_string(q.size()));
   }
   for (int i = 0; i < q.size(); ++i) {
-    if (!std::isfinite(q[i])) throw Error(what + ": joint value " + std::to_string(i + 1) + " is not finite");
+    if (!std::isfinite(q[i]))
+      throw Error(what + ": joint value " + std::to_string(i + 1) + " is not finite");
   }
 }
 
 void RobotModel::clamp(Eigen::Ref<Eigen::VectorXd> q) const {
-  for (int i = 0; i < dof(); ++i) q[i] = std::min(std::max(q[i], joints_[i].lower), joints_[i].upper);
+  for (int i = 0; i < dof(); ++i)
+    q[i] = std::min(std::max(q[i], joints_[i].lower), joints_[i].upper);
 }
 
 bool RobotModel::within_limits(const Eigen::VectorXd& q, double tolerance) const {

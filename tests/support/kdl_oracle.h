@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace isoemp::test {
+
+// Path of a shipped asset, e.g. asset("robots/lwr4.urdf").
+std::string asset(const std::string& relative);
+
+// Forward kinematics by orocos-kdl from the URDF through kdl_parser: an implementation
+// independent of ours, for tests only.
+class KdlOracle {
+ public:
+  KdlOracle(const std::string& urdf_path, const std::string& base, const std::string& tip);
+  ~KdlOracle();
+  int dof() const;
+  Eigen::Isometry3d tip_pose(const Eigen::VectorXd& q) const;
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+}  // namespace isoemp::test
