@@ -19,6 +19,9 @@ find_package(orocos_kdl REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# Debian's BulletConfig.cmake is broken; pkg-config's double-precision build works.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 # kdl_parser's CMake config wants ROS's ament, its .pc wants rosconsole: find it by hand.
 find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
 find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)

@@ -4,5 +4,6 @@ add_executable(isoemp
   fk_command.cpp
   ik_command.cpp
   bench_ik_command.cpp
+  run_command.cpp
 )
 target_link_libraries(isoemp PRIVATE libisoemp nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -8,5 +8,6 @@ namespace isoemp::cli {
 void add_fk_command(CLI::App& app);
 void add_ik_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_run_command(CLI::App& app);
 
 }  // namespace isoemp::cli

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -25,6 +26,9 @@ class IkSolver {
   virtual void solve(const Eigen::Isometry3d& target, const Eigen::Ref<const Eigen::VectorXd>& seed,
                      IkResult& result) = 0;
   virtual std::unique_ptr<IkSolver> clone() const = 0;
+  // Restarts the stream of random restart configurations (solvers without restarts ignore
+  // it), so that a caller can make results independent of the solver's history.
+  virtual void reseed(std::uint64_t /*seed*/) {}
 
   IkResult solve(const Eigen::Isometry3d& target, const Eigen::Ref<const Eigen::VectorXd>& seed) {
     IkResult result;

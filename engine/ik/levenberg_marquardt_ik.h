@@ -25,6 +25,7 @@ class LevenbergMarquardtIk : public IkSolver {
   void solve(const Eigen::Isometry3d& target, const Eigen::Ref<const Eigen::VectorXd>& seed,
              IkResult& result) override;
   std::unique_ptr<IkSolver> clone() const override;
+  void reseed(std::uint64_t seed) override { rng_.seed(seed); }
 
  private:
   // One attempt from q_; leaves the best configuration in q_, returns ||e||^2.

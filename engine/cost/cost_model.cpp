@@ -1,0 +1,78 @@
+#include "cost/cost_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ik/pose_error.h"
+#include "kinematics/forward_kinematics.h"
+
+namespace isoemp {
+
+CostModel::CostModel(const CostWeights& weights, std::shared_ptr<const CollisionWorld> world,
+                     double collision_margin, std::vector<ViaPoint> via_points, double dt,
+                     std::shared_ptr<const RobotModel> model)
+    : weights_(weights),
+      world_(std::move(world)),
+      collision_margin_(collision_margin),
+      via_points_(std::move(via_points)),
+      dt_(dt),
+      model_(std::move(model)) {}
+
+int CostModel::step_at(double time, int T) const {
+  const int t = static_cast<int>(std::lround(time / dt_));
+  return std::clamp(t, 0, T - 1);
+}
+
+double CostModel::horizontal_speed(const Eigen::MatrixXd& X, int t) const {
+  const int T = static_cast<int>(X.rows());
+  const int a = std::max(t - 1, 0);
+  const int b = std::min(t + 1, T - 1);
+  if (b == a) return 0.0;
+  const Eigen::Vector2d v = (X.row(b).head<2>() - X.row(a).head<2>()).transpose() / ((b - a) * dt_);
+  return v.norm();
+}
+
+CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
+  const int T = static_cast<int>(x.X_W.rows());
+  CostBreakdown c;
+  c.ik = weights_.w * x.e.sum();
+  c.dissimilarity = weights_.v1 * (x.X_H - x.X_D).rowwise().norm().sum();
+
+  if (weights_.v2 != 0.0 && !world_->obstacles().empty()) {
+    double penalty = 0.0;
+    for (int t = 0; t < T; ++t) {
+      const Eigen::Vector3d p = x.X_W.row(t).transpose();
+      const double d = world_->point_distance(p, collision_margin_).distance;
+      if (d < collision_margin_) penalty += collision_margin_ - d;
+    }
+    c.collision = weights_.v2 * penalty;
+  }
+
+  if (weights_.v3 != 0.0 && !via_points_.empty()) {
+    double miss = 0.0;
+    for (const ViaPoint& via : via_points_) {
+      const int t = step_at(via.time, T);
+      miss += (x.X_W.row(t).transpose() - via.position).norm();
+      if (via.orientation) {
+        const Eigen::Isometry3d reached = end_pose(*model_, x.q.row(t).transpose());
+        miss += rotation_error(*via.orientation, reached.linear()).norm();
+      }
+      if (via.speed) miss += std::abs(horizontal_speed(x.X_W, t) - *via.speed);
+    }
+    c.via_point = weights_.v3 * miss;
+  }
+
+  if (weights_.joint_acceleration != 0.0 && T >= 3) {
+    double integral = 0.0;
+    for (int t = 1; t + 1 < T; ++t) {
+      const double a =
+          ((x.q.row(t + 1) - 2.0 * x.q.row(t) + x.q.row(t - 1)) / (dt_ * dt_)).squaredNorm();
+      integral += a * dt_;
+    }
+    c.joint_acceleration = weights_.joint_acceleration * integral;
+  }
+  c.total = c.ik + c.dissimilarity + c.collision + c.via_point + c.joint_acceleration;
+  return c;
+}
+
+}  // namespace isoemp

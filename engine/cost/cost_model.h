@@ -1,0 +1,65 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "collision/collision_world.h"
+#include "cost/cost_breakdown.h"
+#include "cost/via_point.h"
+#include "kinematics/robot_model.h"
+
+namespace isoemp {
+
+struct CostWeights {
+  double w = 100.0;    // IK residual
+  double v1 = 1.0;     // dissimilarity to the demonstration
+  double v2 = 1000.0;  // collision
+  double v3 = 100.0;   // via-points
+  double joint_acceleration = 0.0;
+};
+
+// What a roll-out produced, as the cost sees it.
+struct TrajectoryView {
+  const Eigen::MatrixXd& X_H;  // T x 3, the demonstration in D
+  const Eigen::MatrixXd& X_D;  // T x 3, the adapted shape in D
+  const Eigen::MatrixXd& X_W;  // T x 3, the adapted trajectory in W
+  const Eigen::MatrixXd& q;    // T x dof, the IK joint path
+  const Eigen::VectorXd& e;    // T, IK residual norms
+};
+
+// The ISOEMP cost (paper eqs. 5-7):
+//   C_IK = w sum_t ||e_t||, dissimilarity v1 sum_t ||X_H,t - X_D,t|| (in D),
+//   collision v2 sum_t max(0, margin - d(X_W,t)) against the obstacles (penetration plus a
+//   clearance margin of the end-effector path), via-points v3 sum_v (||X_W(t_v) - p_v||
+//   + ||rotation error of FK(q(t_v))|| when an orientation is given + |speed(t_v) - s_v|
+//   when a speed is given), joint_acceleration sum_t ||q''_t||^2 dt (an integral).
+class CostModel {
+ public:
+  CostModel(const CostWeights& weights, std::shared_ptr<const CollisionWorld> world,
+            double collision_margin, std::vector<ViaPoint> via_points, double dt,
+            std::shared_ptr<const RobotModel> model);
+
+  CostBreakdown evaluate(const TrajectoryView& trajectory) const;
+
+  const CostWeights& weights() const { return weights_; }
+  void set_weights(const CostWeights& weights) { weights_ = weights; }
+  double collision_margin() const { return collision_margin_; }
+  const std::vector<ViaPoint>& via_points() const { return via_points_; }
+  const CollisionWorld& world() const { return *world_; }
+  // Horizontal speed of X (T x 3) at step t, by central differences.
+  double horizontal_speed(const Eigen::MatrixXd& X, int t) const;
+  // The sample index closest to a time.
+  int step_at(double time, int T) const;
+
+ private:
+  CostWeights weights_;
+  std::shared_ptr<const CollisionWorld> world_;
+  double collision_margin_;
+  std::vector<ViaPoint> via_points_;
+  double dt_;
+  std::shared_ptr<const RobotModel> model_;
+};
+
+}  // namespace isoemp

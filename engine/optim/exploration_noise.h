@@ -1,0 +1,46 @@
+#pragma once
+
+#include <array>
+#include <random>
+
+#include <Eigen/Core>
+
+#include "policy/location_transform.h"
+
+namespace isoemp {
+
+struct ExplorationSettings {
+  LocationParameters sigma_L = LocationParameters::Zero();  // std-dev per theta_L component
+  std::array<bool, 6> locked{};                             // locked components never move
+  double sigma_S = 0.0;  // std-dev of the most variable shape weight [m]; 0 freezes the shape
+  bool clipped = true;   // paper Fig. 3: the ends keep their variance
+};
+
+// STOMP-style smooth exploration (paper eq. 8). Shape noise eps_S (N x D) has, in every
+// Cartesian dimension independently, the covariance sigma_S^2 * Sigma with
+//   Sigma = (A^T A)^-1 / max(A^T A)^-1,
+// A the M x M second-difference matrix [1 -2 1] with zero boundary values. Unclipped, M = N:
+// the variance vanishes towards both ends, pinning start and goal. Clipped (the default),
+// the matrix is built on M = N + 2P points with P = N padding points on each side and the
+// central N x N block kept: the ends still move (about 40 % of the peak standard deviation
+// for any N), so the whole trajectory may float. Location noise is diagonal, sigma_L^2.
+class ExplorationNoise {
+ public:
+  ExplorationNoise(int N, const ExplorationSettings& settings);
+
+  // Unit-maximum smooth covariance (N x N) as above.
+  static Eigen::MatrixXd smooth_covariance(int N, bool clipped);
+
+  const ExplorationSettings& settings() const { return settings_; }
+  const Eigen::MatrixXd& shape_covariance() const { return shape_covariance_; }  // sigma_S^2 Sigma
+
+  // Draws eps_L (zero for locked components) and eps_S (N x eps_S.cols()).
+  void sample(std::mt19937_64& rng, LocationParameters& eps_L, Eigen::MatrixXd& eps_S) const;
+
+ private:
+  ExplorationSettings settings_;
+  Eigen::MatrixXd shape_covariance_;
+  Eigen::MatrixXd shape_factor_;  // lower Cholesky factor of shape_covariance_
+};
+
+}  // namespace isoemp

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "cost/cost_model.h"
+#include "ik/ik_options.h"
+#include "kinematics/robot_model.h"
+#include "optim/exploration_noise.h"
+#include "policy/gaussian_basis.h"
+#include "policy/policy_parameters.h"
+
+namespace isoemp {
+
+enum class UpdaterMethod { kReps, kPi2 };
+
+struct OptimizerSettings {
+  UpdaterMethod method = UpdaterMethod::kReps;
+  double epsilon = 0.5;  // REPS KL bound
+  double h = 10.0;       // PI^2 eliteness
+  int rollouts = 30;     // noisy roll-outs per update
+  int updates = 100;     // K
+  std::uint64_t seed = 1;
+  double min_total_cost = 0.0;  // success: a clean roll-out below this ends the search
+};
+
+// Every input of one ISOEMP search, immutable while it runs.
+struct Problem {
+  Problem(std::shared_ptr<const RobotModel> robot, Eigen::MatrixXd demonstration, double step,
+          GaussianBasis shape_basis, CostModel cost_model)
+      : model(std::move(robot)),
+        X_H(std::move(demonstration)),
+        dt(step),
+        basis(std::move(shape_basis)),
+        cost(std::move(cost_model)) {}
+
+  std::shared_ptr<const RobotModel> model;
+  Eigen::MatrixXd X_H;  // T x 3, the demonstration in D
+  double dt;            // sample step [s]
+  GaussianBasis basis;
+  CostModel cost;
+  PolicyParameters theta0;  // the initial guess: theta_L0 and theta_S0 = fit(X_H)
+  ExplorationSettings exploration;
+  IkMethod ik_method = IkMethod::kLevenbergMarquardt;
+  IkOptions ik;                  // tracking: warm starts, no restarts
+  int first_step_restarts = 20;  // the first step starts from q0 and may restart
+  Eigen::VectorXd q0;            // the robot's configuration before the motion
+  Eigen::Matrix3d orientation_D = Eigen::Matrix3d::Identity();  // pose mode: end frame in D
+  OptimizerSettings optimizer;
+};
+
+}  // namespace isoemp

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "cost/cost_breakdown.h"
+#include "policy/policy_parameters.h"
+
+namespace isoemp {
+
+// The clean roll-out of one update, immutable once published: observers (CLI progress,
+// editor view, report writer) may keep it as long as they like.
+struct Snapshot {
+  int update = 0;  // 0: the initial guess; k: after k updates
+  PolicyParameters theta;
+  Eigen::Isometry3d T_WD = Eigen::Isometry3d::Identity();
+  Eigen::MatrixXd X_D;  // T x 3
+  Eigen::MatrixXd X_W;  // T x 3
+  Eigen::MatrixXd q;    // T x dof
+  Eigen::VectorXd e;    // T
+  CostBreakdown cost;
+  bool converged = false;  // cost.total < min_total_cost
+  double seconds = 0.0;    // wall time since the search started
+};
+
+class OptimizationObserver {
+ public:
+  virtual ~OptimizationObserver() = default;
+  virtual void on_snapshot(const std::shared_ptr<const Snapshot>& snapshot) = 0;
+};
+
+}  // namespace isoemp

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <array>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace isoemp {
+
+// theta_L = (x, y, z, roll, pitch, yaw) <-> T_WD, which maps frame D (the demonstration's)
+// into W (the robot's): T_WD = Trans(x, y, z) * Rz(yaw) * Ry(pitch) * Rx(roll), the URDF rpy
+// convention. Roll-pitch-yaw makes "yaw locked" (the paper's real-robot experiment) a single
+// component; the search never comes near pitch = +-90 deg from a sensible start.
+using LocationParameters = Eigen::Matrix<double, 6, 1>;
+
+Eigen::Isometry3d location_to_transform(const LocationParameters& theta_L);
+LocationParameters transform_to_location(const Eigen::Isometry3d& T_WD);
+
+// "x", "y", "z", "roll", "pitch", "yaw" -> 0..5; -1 for anything else.
+int location_component(const std::string& name);
+const std::array<const char*, 6>& location_component_names();
+
+}  // namespace isoemp

@@ -1,0 +1,113 @@
+#include "report/result_writer.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "kinematics/forward_kinematics.h"
+#include "report/atomic_file.h"
+
+namespace isoemp {
+namespace {
+
+using json = nlohmann::json;
+
+json breakdown_json(const CostBreakdown& c) {
+  return {{"total", c.total},
+          {"ik", c.ik},
+          {"dissimilarity", c.dissimilarity},
+          {"collision", c.collision},
+          {"via_point", c.via_point},
+          {"joint_acceleration", c.joint_acceleration}};
+}
+
+// Shortest text that reads back to the same double.
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+}  // namespace
+
+std::string summary_json(const RunRecord& run) {
+  const Snapshot& first = *run.history.front();
+  const Snapshot& last = *run.history.back();
+  json j;
+  j["scene"] = run.scene.name;
+  j["initial"] = breakdown_json(first.cost);
+  j["final"] = breakdown_json(last.cost);
+  j["updates"] = last.update;
+  j["seconds"] = run.seconds;
+  j["converged"] = last.converged;
+  j["T_WD"] = json::array();
+  for (int r = 0; r < 4; ++r) {
+    j["T_WD"].push_back({last.T_WD.matrix()(r, 0), last.T_WD.matrix()(r, 1),
+                         last.T_WD.matrix()(r, 2), last.T_WD.matrix()(r, 3)});
+  }
+  j["theta_L"] = std::vector<double>(last.theta.theta_L.data(), last.theta.theta_L.data() + 6);
+  j["mean_ik_error_m"] = last.e.mean();
+  j["max_ik_error_m"] = last.e.maxCoeff();
+  j["mean_deviation_m"] = (run.problem.X_H - last.X_D).rowwise().norm().mean();
+  j["seed"] = run.problem.optimizer.seed;
+  j["samples"] = last.X_W.rows();
+  j["dt"] = run.problem.dt;
+  return j.dump(2) + "\n";
+}
+
+void write_results(const std::string& dir, const RunRecord& run) {
+  const Snapshot& last = *run.history.back();
+  const Problem& p = run.problem;
+  const int T = static_cast<int>(last.X_W.rows());
+  const int n = p.model->dof();
+
+  std::ostringstream joints;
+  joints << "t";
+  for (const Joint& j : p.model->joints()) joints << "," << j.name;
+  joints << "\n";
+  for (int t = 0; t < T; ++t) {
+    joints << number(t * p.dt);
+    for (int i = 0; i < n; ++i) joints << "," << number(last.q(t, i));
+    joints << "\n";
+  }
+
+  std::ostringstream trajectory;
+  trajectory << "t,demo_x,demo_y,demo_z,x,y,z,fk_x,fk_y,fk_z,e\n";
+  KinematicsWorkspace ws(*p.model);
+  for (int t = 0; t < T; ++t) {
+    const Eigen::Vector3d demo_W = last.T_WD * Eigen::Vector3d(p.X_H.row(t).transpose());
+    forward_kinematics(*p.model, last.q.row(t).transpose(), ws);
+    trajectory << number(t * p.dt);
+    for (const Eigen::Vector3d& v : {demo_W, Eigen::Vector3d(last.X_W.row(t).transpose()),
+                                     Eigen::Vector3d(ws.end.translation())}) {
+      trajectory << "," << number(v.x()) << "," << number(v.y()) << "," << number(v.z());
+    }
+    trajectory << "," << number(last.e[t]) << "\n";
+  }
+
+  std::ostringstream costs;
+  costs << "update,total,ik,dissimilarity,collision,via_point,joint_acceleration,seconds\n";
+  for (const auto& s : run.history) {
+    const CostBreakdown& c = s->cost;
+    costs << s->update << "," << number(c.total) << "," << number(c.ik) << ","
+          << number(c.dissimilarity) << "," << number(c.collision) << "," << number(c.via_point)
+          << "," << number(c.joint_acceleration) << "," << number(s->seconds) << "\n";
+  }
+
+  const std::string base = dir.empty() || dir.back() == '/' ? dir : dir + "/";
+  write_file_atomically(base + "joints.csv", joints.str());
+  write_file_atomically(base + "trajectory.csv", trajectory.str());
+  write_file_atomically(base + "costs.csv", costs.str());
+  // The inputs used, with file paths made absolute so that the copy works from here.
+  Scene used = run.scene;
+  used.robot.urdf = std::filesystem::absolute(run.scene.resolve(run.scene.robot.urdf)).string();
+  used.demonstration.file =
+      std::filesystem::absolute(run.scene.resolve(run.scene.demonstration.file)).string();
+  used.path.clear();
+  write_file_atomically(base + "scene.json", scene_to_json(used));
+  write_file_atomically(base + "summary.json", summary_json(run));  // last: marks a complete set
+}
+
+}  // namespace isoemp

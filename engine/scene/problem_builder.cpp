@@ -1,0 +1,72 @@
+#include "scene/problem_builder.h"
+
+#include "common/error.h"
+#include "demonstration/csv_demonstration_reader.h"
+#include "policy/location_transform.h"
+
+namespace isoemp {
+
+std::shared_ptr<Problem> build_problem(const Scene& scene) {
+  const std::string where = scene.path.empty() ? "scene" : scene.path;
+  auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(
+      scene.resolve(scene.robot.urdf), scene.robot.base_link, scene.robot.tip_link));
+  LocationParameters tool = LocationParameters::Zero();
+  tool << scene.robot.tool_xyz, scene.robot.tool_rpy;
+  model->set_tool(location_to_transform(tool));
+
+  const Demonstration demo = read_csv_demonstration(scene.resolve(scene.demonstration.file));
+  const Eigen::MatrixXd X_H = demo.position * scene.demonstration.scale.asDiagonal();
+  const int T = demo.samples();
+  if (scene.shape.basis > T) {
+    throw Error(where + ": shape.basis: expected at most " + std::to_string(T) +
+                " basis functions (the demonstration's samples), got " +
+                std::to_string(scene.shape.basis));
+  }
+  GaussianBasis basis(T, scene.shape.basis, scene.shape.width);
+
+  auto world = std::make_shared<CollisionWorld>();
+  for (const Obstacle& o : scene.obstacles) world->add(o);
+  for (size_t i = 0; i < scene.via_points.size(); ++i) {
+    if (scene.via_points[i].time > demo.duration() + 1e-9) {
+      throw Error(where + ": via_points[" + std::to_string(i) +
+                  "].time: expected a time within the " + std::to_string(demo.duration()) +
+                  " s demonstration");
+    }
+  }
+  CostModel cost(scene.weights, world, scene.collision.margin, scene.via_points, demo.dt(), model);
+
+  auto problem =
+      std::make_shared<Problem>(model, X_H, demo.dt(), std::move(basis), std::move(cost));
+  problem->theta0.theta_L << scene.location.xyz, scene.location.rpy;
+  problem->theta0.theta_S = problem->basis.fit(X_H);
+  problem->exploration.sigma_L = scene.location.sigma;
+  problem->exploration.locked = scene.location.locked;
+  problem->exploration.sigma_S = scene.shape.sigma;
+  problem->exploration.clipped = scene.shape.clipped;
+  problem->ik_method = scene.ik.method;
+  problem->ik.mode = scene.ik.mode;
+  problem->ik.max_iterations = scene.ik.max_iterations;
+  problem->ik.tolerance = scene.ik.tolerance;
+  problem->ik.orientation_weight = scene.ik.orientation_weight;
+  problem->ik.restarts = 0;
+  problem->ik.seed = scene.optimizer.seed;
+  problem->first_step_restarts = scene.ik.restarts;
+  if (scene.ik.q0) {
+    model->check_configuration(*scene.ik.q0, where + ": ik.q0");
+    problem->q0 = *scene.ik.q0;
+  } else {
+    problem->q0 = Eigen::VectorXd::Zero(model->dof());
+  }
+  model->clamp(problem->q0);
+  LocationParameters orientation = LocationParameters::Zero();
+  orientation.tail<3>() = scene.ik.orientation_rpy;
+  problem->orientation_D = location_to_transform(orientation).linear();
+  problem->optimizer = scene.optimizer;
+  // KDL NR_JL refuses position mode: say so with the scene's field.
+  if (scene.ik.method == IkMethod::kKdlNrJl && scene.ik.mode != IkMode::kPose) {
+    throw Error(where + ": ik.method: \"kdl-nrjl\" needs ik.mode \"pose\"");
+  }
+  return problem;
+}
+
+}  // namespace isoemp

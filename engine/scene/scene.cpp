@@ -1,0 +1,438 @@
+#include "scene/scene.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+#include "ik/ik_solver.h"
+#include "policy/location_transform.h"
+
+namespace isoemp {
+namespace {
+
+using json = nlohmann::json;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string brief(const json& value) {
+  std::string text = value.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return text;
+}
+
+// A JSON value with its path in the file, for messages like "scene.json: weights.w: ...".
+class Node {
+ public:
+  Node(const json& value, std::string path, const std::string& file)
+      : value_(value), path_(std::move(path)), file_(file) {}
+
+  [[noreturn]] void fail(const std::string& expected) const {
+    throw Error(file_ + ": " + (path_.empty() ? "(top level)" : path_) + ": expected " + expected +
+                ", got " + brief(value_));
+  }
+  const std::string& path() const { return path_; }
+  const json& value() const { return value_; }
+
+  // An object whose keys must all be in `allowed`.
+  void expect_object(std::initializer_list<const char*> allowed) const {
+    if (!value_.is_object()) fail("an object");
+    for (const auto& [key, v] : value_.items()) {
+      bool known = false;
+      std::string list;
+      for (const char* a : allowed) {
+        known = known || key == a;
+        list += (list.empty() ? "" : ", ") + std::string(a);
+      }
+      if (!known) {
+        throw Error(file_ + ": " + child_path(key) + ": unknown key (expected one of " + list +
+                    ")");
+      }
+    }
+  }
+  bool has(const char* key) const { return value_.contains(key); }
+  Node at(const char* key) const {
+    if (!value_.contains(key)) {
+      throw Error(file_ + ": " + child_path(key) + ": missing (required)");
+    }
+    return Node(value_.at(key), child_path(key), file_);
+  }
+  Node at(size_t index) const {
+    return Node(value_.at(index), path_ + "[" + std::to_string(index) + "]", file_);
+  }
+  size_t array_size() const {
+    if (!value_.is_array()) fail("an array");
+    return value_.size();
+  }
+
+  double number(double lo = -kInf, double hi = kInf) const {
+    if (!value_.is_number()) fail(range_text("a number", lo, hi));
+    const double v = value_.get<double>();
+    if (!std::isfinite(v) || v < lo || v > hi) fail(range_text("a number", lo, hi));
+    return v;
+  }
+  int integer(int lo, int hi) const {
+    if (!value_.is_number_integer()) fail(range_text("an integer", lo, hi));
+    const long long v = value_.get<long long>();
+    if (v < lo || v > hi) fail(range_text("an integer", lo, hi));
+    return static_cast<int>(v);
+  }
+  bool boolean() const {
+    if (!value_.is_boolean()) fail("true or false");
+    return value_.get<bool>();
+  }
+  std::string string() const {
+    if (!value_.is_string()) fail("a string");
+    return value_.get<std::string>();
+  }
+  Eigen::VectorXd vector(int n, double lo = -kInf, double hi = kInf) const {
+    const std::string what = "an array of " + std::to_string(n) + " numbers";
+    if (!value_.is_array() || static_cast<int>(value_.size()) != n) fail(what);
+    Eigen::VectorXd v(n);
+    for (int i = 0; i < n; ++i) v[i] = at(i).number(lo, hi);
+    return v;
+  }
+  Eigen::Vector3d vector3(double lo = -kInf, double hi = kInf) const { return vector(3, lo, hi); }
+
+  // Optional members with their defaults.
+  double number(const char* key, double fallback, double lo = -kInf, double hi = kInf) const {
+    return has(key) ? at(key).number(lo, hi) : fallback;
+  }
+  int integer(const char* key, int fallback, int lo, int hi) const {
+    return has(key) ? at(key).integer(lo, hi) : fallback;
+  }
+  bool boolean(const char* key, bool fallback) const {
+    return has(key) ? at(key).boolean() : fallback;
+  }
+  std::string string(const char* key, const std::string& fallback) const {
+    return has(key) ? at(key).string() : fallback;
+  }
+  Eigen::Vector3d vector3(const char* key, const Eigen::Vector3d& fallback, double lo = -kInf,
+                          double hi = kInf) const {
+    return has(key) ? at(key).vector3(lo, hi) : fallback;
+  }
+
+ private:
+  std::string child_path(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
+  template <class T>
+  static std::string range_text(const std::string& what, T lo, T hi) {
+    std::ostringstream s;
+    s << what;
+    if (lo > -kInf && hi < kInf) {
+      s << " in [" << lo << ", " << hi << "]";
+    } else if (lo > -kInf) {
+      s << " >= " << lo;
+    } else if (hi < kInf) {
+      s << " <= " << hi;
+    }
+    return s.str();
+  }
+
+  const json& value_;
+  std::string path_;
+  const std::string& file_;
+};
+
+Eigen::Matrix3d rpy_matrix(const Eigen::Vector3d& rpy) {
+  LocationParameters p = LocationParameters::Zero();
+  p.tail<3>() = rpy;
+  return location_to_transform(p).linear();
+}
+
+Eigen::Vector3d matrix_rpy(const Eigen::Matrix3d& R) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  return transform_to_location(T).tail<3>();
+}
+
+Obstacle read_obstacle(const Node& n, int index) {
+  Obstacle o;
+  const std::string type = n.at("type").string();
+  o.name = n.string("name", type + " " + std::to_string(index + 1));
+  if (type == "sphere") {
+    n.expect_object({"type", "name", "center", "radius"});
+    o.type = Obstacle::Type::kSphere;
+    o.pose.translation() = n.at("center").vector3();
+    o.radius = n.at("radius").number(1e-9);
+  } else if (type == "box") {
+    n.expect_object({"type", "name", "center", "size", "rpy"});
+    o.type = Obstacle::Type::kBox;
+    o.pose.linear() = rpy_matrix(n.vector3("rpy", Eigen::Vector3d::Zero()));
+    o.pose.translation() = n.at("center").vector3();
+    o.size = n.at("size").vector3(1e-9);
+  } else if (type == "capsule") {
+    n.expect_object({"type", "name", "from", "to", "radius"});
+    o.type = Obstacle::Type::kCapsule;
+    const Eigen::Vector3d a = n.at("from").vector3();
+    const Eigen::Vector3d b = n.at("to").vector3();
+    o.radius = n.at("radius").number(1e-9);
+    o.length = (b - a).norm();
+    o.pose.translation() = 0.5 * (a + b);
+    if (o.length > 0) {
+      o.pose.linear() =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (b - a) / o.length)
+              .toRotationMatrix();
+    }
+  } else {
+    n.at("type").fail("\"sphere\", \"box\" or \"capsule\"");
+  }
+  return o;
+}
+
+json obstacle_json(const Obstacle& o) {
+  auto vec = [](const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); };
+  json j;
+  j["name"] = o.name;
+  switch (o.type) {
+    case Obstacle::Type::kSphere:
+      j["type"] = "sphere";
+      j["center"] = vec(o.pose.translation());
+      j["radius"] = o.radius;
+      break;
+    case Obstacle::Type::kBox:
+      j["type"] = "box";
+      j["center"] = vec(o.pose.translation());
+      j["size"] = vec(o.size);
+      j["rpy"] = vec(matrix_rpy(o.pose.linear()));
+      break;
+    case Obstacle::Type::kCapsule: {
+      j["type"] = "capsule";
+      const Eigen::Vector3d half = 0.5 * o.length * o.pose.linear().col(2);
+      j["from"] = vec(o.pose.translation() - half);
+      j["to"] = vec(o.pose.translation() + half);
+      j["radius"] = o.radius;
+      break;
+    }
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string Scene::resolve(const std::string& relative) const {
+  if (relative.empty() || relative[0] == '/' || path.empty()) return relative;
+  return (std::filesystem::path(path).parent_path() / relative).lexically_normal().string();
+}
+
+Scene load_scene(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(file + ": cannot open scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string content = text.str();
+  json root;
+  try {
+    root = json::parse(content);
+  } catch (const json::parse_error& e) {
+    // Name the line and column of the byte nlohmann points at.
+    const size_t at = std::min(static_cast<size_t>(e.byte > 0 ? e.byte - 1 : 0), content.size());
+    const size_t line = 1 + std::count(content.begin(), content.begin() + at, '\n');
+    const size_t line_start = content.rfind('\n', at == 0 ? 0 : at - 1);
+    const size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    std::string why = e.what();
+    const auto colon = why.rfind(": ");
+    if (colon != std::string::npos) why = why.substr(colon + 2);
+    throw Error(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                ": not valid JSON (" + why + ")");
+  }
+
+  Scene s;
+  s.path = file;
+  const Node top(root, "", file);
+  top.expect_object({"name", "robot", "demonstration", "location", "shape", "ik", "weights",
+                     "collision", "obstacles", "via_points", "optimizer"});
+  s.name = top.string("name", std::filesystem::path(file).stem().string());
+
+  {
+    const Node n = top.at("robot");
+    n.expect_object({"urdf", "base_link", "tip_link", "tool"});
+    s.robot.urdf = n.at("urdf").string();
+    s.robot.base_link = n.string("base_link", "");
+    s.robot.tip_link = n.string("tip_link", "");
+    if (n.has("tool")) {
+      const Node t = n.at("tool");
+      t.expect_object({"xyz", "rpy"});
+      s.robot.tool_xyz = t.vector3("xyz", Eigen::Vector3d::Zero());
+      s.robot.tool_rpy = t.vector3("rpy", Eigen::Vector3d::Zero());
+    }
+  }
+  {
+    const Node n = top.at("demonstration");
+    n.expect_object({"file", "scale"});
+    s.demonstration.file = n.at("file").string();
+    s.demonstration.scale = n.vector3("scale", Eigen::Vector3d::Ones());
+  }
+  if (top.has("location")) {
+    const Node n = top.at("location");
+    n.expect_object({"xyz", "rpy", "sigma", "locked"});
+    s.location.xyz = n.vector3("xyz", Eigen::Vector3d::Zero());
+    s.location.rpy = n.vector3("rpy", Eigen::Vector3d::Zero());
+    if (n.has("sigma")) s.location.sigma = n.at("sigma").vector(6, 0.0);
+    if (n.has("locked")) {
+      const Node locked = n.at("locked");
+      for (size_t i = 0; i < locked.array_size(); ++i) {
+        const int c = location_component(locked.at(i).string());
+        if (c < 0) locked.at(i).fail("one of \"x\", \"y\", \"z\", \"roll\", \"pitch\", \"yaw\"");
+        s.location.locked[c] = true;
+      }
+    }
+  }
+  if (top.has("shape")) {
+    const Node n = top.at("shape");
+    n.expect_object({"basis", "width", "sigma", "clipped"});
+    s.shape.basis = n.integer("basis", s.shape.basis, 1, 10000);
+    s.shape.width = n.number("width", s.shape.width, 1e-6);
+    s.shape.sigma = n.number("sigma", s.shape.sigma, 0.0);
+    s.shape.clipped = n.boolean("clipped", s.shape.clipped);
+  }
+  if (top.has("ik")) {
+    const Node n = top.at("ik");
+    n.expect_object({"mode", "method", "max_iterations", "tolerance", "orientation_weight",
+                     "restarts", "q0", "orientation_rpy"});
+    const std::string mode = n.string("mode", "position");
+    if (mode == "position") {
+      s.ik.mode = IkMode::kPosition;
+    } else if (mode == "pose") {
+      s.ik.mode = IkMode::kPose;
+    } else {
+      n.at("mode").fail("\"position\" or \"pose\"");
+    }
+    if (n.has("method"))
+      s.ik.method = ik_method_from_name(n.at("method").string(), file + ": ik.method");
+    s.ik.max_iterations = n.integer("max_iterations", s.ik.max_iterations, 1, 100000);
+    s.ik.tolerance = n.number("tolerance", s.ik.tolerance, 1e-15);
+    s.ik.orientation_weight = n.number("orientation_weight", s.ik.orientation_weight, 1e-9);
+    s.ik.restarts = n.integer("restarts", s.ik.restarts, 0, 100000);
+    if (n.has("q0")) {
+      const Node q0 = n.at("q0");
+      s.ik.q0 = q0.vector(static_cast<int>(q0.array_size()));
+    }
+    s.ik.orientation_rpy = n.vector3("orientation_rpy", Eigen::Vector3d::Zero());
+  }
+  if (top.has("weights")) {
+    const Node n = top.at("weights");
+    n.expect_object({"w", "v1", "v2", "v3", "joint_acceleration"});
+    s.weights.w = n.number("w", s.weights.w, 0.0);
+    s.weights.v1 = n.number("v1", s.weights.v1, 0.0);
+    s.weights.v2 = n.number("v2", s.weights.v2, 0.0);
+    s.weights.v3 = n.number("v3", s.weights.v3, 0.0);
+    s.weights.joint_acceleration =
+        n.number("joint_acceleration", s.weights.joint_acceleration, 0.0);
+  }
+  if (top.has("collision")) {
+    const Node n = top.at("collision");
+    n.expect_object({"mode", "margin"});
+    if (n.has("mode") && n.at("mode").string() != "path") {
+      n.at("mode").fail("\"path\" (the end-effector path against the obstacles)");
+    }
+    s.collision.margin = n.number("margin", s.collision.margin, 0.0);
+  }
+  if (top.has("obstacles")) {
+    const Node list = top.at("obstacles");
+    for (size_t i = 0; i < list.array_size(); ++i) {
+      const Node o = list.at(i);
+      if (!o.value().is_object()) o.fail("an object");
+      s.obstacles.push_back(read_obstacle(o, static_cast<int>(i)));
+    }
+  }
+  if (top.has("via_points")) {
+    const Node list = top.at("via_points");
+    for (size_t i = 0; i < list.array_size(); ++i) {
+      const Node n = list.at(i);
+      n.expect_object({"time", "position", "rpy", "speed"});
+      ViaPoint v;
+      v.time = n.at("time").number(0.0);
+      v.position = n.at("position").vector3();
+      if (n.has("rpy")) v.orientation = rpy_matrix(n.at("rpy").vector3());
+      if (n.has("speed")) v.speed = n.at("speed").number(0.0);
+      s.via_points.push_back(v);
+    }
+  }
+  if (top.has("optimizer")) {
+    const Node n = top.at("optimizer");
+    n.expect_object({"method", "epsilon", "h", "rollouts", "updates", "seed", "min_total_cost"});
+    const std::string method = n.string("method", "reps");
+    if (method == "reps") {
+      s.optimizer.method = UpdaterMethod::kReps;
+    } else if (method == "pi2") {
+      s.optimizer.method = UpdaterMethod::kPi2;
+    } else {
+      n.at("method").fail("\"reps\" or \"pi2\"");
+    }
+    s.optimizer.epsilon = n.number("epsilon", s.optimizer.epsilon, 1e-9);
+    s.optimizer.h = n.number("h", s.optimizer.h, 1e-9);
+    s.optimizer.rollouts = n.integer("rollouts", s.optimizer.rollouts, 2, 100000);
+    s.optimizer.updates = n.integer("updates", s.optimizer.updates, 0, 1000000);
+    if (n.has("seed")) {
+      const Node seed = n.at("seed");
+      if (!seed.value().is_number_unsigned()) seed.fail("an integer >= 0");
+      s.optimizer.seed = seed.value().get<std::uint64_t>();
+    }
+    s.optimizer.min_total_cost = n.number("min_total_cost", s.optimizer.min_total_cost);
+  }
+  return s;
+}
+
+std::string scene_to_json(const Scene& s) {
+  auto vec = [](const Eigen::VectorXd& v) {
+    return std::vector<double>(v.data(), v.data() + v.size());
+  };
+  json j;
+  j["name"] = s.name;
+  j["robot"] = {{"urdf", s.robot.urdf},
+                {"base_link", s.robot.base_link},
+                {"tip_link", s.robot.tip_link},
+                {"tool", {{"xyz", vec(s.robot.tool_xyz)}, {"rpy", vec(s.robot.tool_rpy)}}}};
+  j["demonstration"] = {{"file", s.demonstration.file}, {"scale", vec(s.demonstration.scale)}};
+  json locked = json::array();
+  for (int c = 0; c < 6; ++c) {
+    if (s.location.locked[c]) locked.push_back(location_component_names()[c]);
+  }
+  j["location"] = {{"xyz", vec(s.location.xyz)},
+                   {"rpy", vec(s.location.rpy)},
+                   {"sigma", vec(s.location.sigma)},
+                   {"locked", locked}};
+  j["shape"] = {{"basis", s.shape.basis},
+                {"width", s.shape.width},
+                {"sigma", s.shape.sigma},
+                {"clipped", s.shape.clipped}};
+  j["ik"] = {{"mode", s.ik.mode == IkMode::kPose ? "pose" : "position"},
+             {"method", ik_method_name(s.ik.method)},
+             {"max_iterations", s.ik.max_iterations},
+             {"tolerance", s.ik.tolerance},
+             {"orientation_weight", s.ik.orientation_weight},
+             {"restarts", s.ik.restarts},
+             {"orientation_rpy", vec(s.ik.orientation_rpy)}};
+  if (s.ik.q0) j["ik"]["q0"] = vec(*s.ik.q0);
+  j["weights"] = {{"w", s.weights.w},
+                  {"v1", s.weights.v1},
+                  {"v2", s.weights.v2},
+                  {"v3", s.weights.v3},
+                  {"joint_acceleration", s.weights.joint_acceleration}};
+  j["collision"] = {{"mode", "path"}, {"margin", s.collision.margin}};
+  j["obstacles"] = json::array();
+  for (const Obstacle& o : s.obstacles) j["obstacles"].push_back(obstacle_json(o));
+  j["via_points"] = json::array();
+  for (const ViaPoint& v : s.via_points) {
+    json via = {{"time", v.time}, {"position", vec(v.position)}};
+    if (v.orientation) via["rpy"] = vec(matrix_rpy(*v.orientation));
+    if (v.speed) via["speed"] = *v.speed;
+    j["via_points"].push_back(via);
+  }
+  j["optimizer"] = {{"method", s.optimizer.method == UpdaterMethod::kPi2 ? "pi2" : "reps"},
+                    {"epsilon", s.optimizer.epsilon},
+                    {"h", s.optimizer.h},
+                    {"rollouts", s.optimizer.rollouts},
+                    {"updates", s.optimizer.updates},
+                    {"seed", s.optimizer.seed},
+                    {"min_total_cost", s.optimizer.min_total_cost}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace isoemp

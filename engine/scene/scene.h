@@ -1,0 +1,82 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "collision/obstacle.h"
+#include "cost/cost_model.h"
+#include "cost/via_point.h"
+#include "ik/ik_options.h"
+#include "optim/problem.h"
+
+namespace isoemp {
+
+// Every input of a run, as a scene file states it (see README "Scene files"). Paths are
+// stored as written in the file; resolve() makes them usable from the current directory.
+struct Scene {
+  std::string path;  // the file it was read from ("" for a scene built in memory)
+  std::string name;  // "name", or the file's stem
+
+  struct Robot {
+    std::string urdf;
+    std::string base_link, tip_link;
+    Eigen::Vector3d tool_xyz = Eigen::Vector3d::Zero();
+    Eigen::Vector3d tool_rpy = Eigen::Vector3d::Zero();
+  } robot;
+
+  struct Demonstration {
+    std::string file;
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  } demonstration;
+
+  struct Location {
+    Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+    Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+    LocationParameters sigma = LocationParameters::Constant(0.02);
+    std::array<bool, 6> locked{};
+  } location;
+
+  struct Shape {
+    int basis = 20;
+    double width = 1.0;
+    double sigma = 0.02;
+    bool clipped = true;
+  } shape;
+
+  struct Ik {
+    IkMode mode = IkMode::kPosition;
+    IkMethod method = IkMethod::kLevenbergMarquardt;
+    int max_iterations = 50;
+    double tolerance = 1e-4;
+    double orientation_weight = 1.0;
+    int restarts = 20;  // for the first step only
+    std::optional<Eigen::VectorXd> q0;
+    Eigen::Vector3d orientation_rpy = Eigen::Vector3d::Zero();  // pose mode: end frame in D
+  } ik;
+
+  CostWeights weights;
+
+  struct Collision {
+    double margin = 0.02;
+  } collision;
+
+  std::vector<Obstacle> obstacles;
+  std::vector<ViaPoint> via_points;
+  OptimizerSettings optimizer;
+
+  // A path from the scene file made usable from the current directory.
+  std::string resolve(const std::string& relative) const;
+};
+
+// Reads and checks a scene file. Throws Error "FILE: json.path: what was expected".
+Scene load_scene(const std::string& path);
+// The scene as JSON text (every key, defaults included); paths as in the scene.
+std::string scene_to_json(const Scene& scene);
+
+}  // namespace isoemp
