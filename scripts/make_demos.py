@@ -10,11 +10,12 @@ letter_a.csv   A hand-written-style lowercase "a" in the x-y plane of frame D, 2
 golf_swing.csv The path of a club tip, 3 s at 120 Hz (360 samples), about 2 m across: a
                swing on a plane tilted 60 degrees from the ground that contains the target
                line (x), with the ball at the origin of D. The swing angle phi (0 at the ball)
-               goes back to -2.5 rad by t = 1.45 s (slow backswing), pauses at the top, comes
-               down to the ball at t = 2.15 s and follows through to +2.6 rad by 2.72 s. The
-               time law is built from smooth-step phases, so the speed peaks at impact
-               (about 7 m/s). The radius shortens from 1.05 m at the ball to 0.85 m at the top
-               (wrist hinge) and the tip leaves the plane by up to 4 cm.
+               goes back to -2.3 rad by t = 1.35 s (slow backswing), comes down to the ball
+               at t = 2.20 s and follows through to +2.4 rad at the end. The time law is
+               quintic Hermite pieces between keyframes (continuous speed and acceleration),
+               with the speed peaking at impact (about 5.5 m/s), so the path stays smooth
+               enough for 20 basis functions to fit it within a millimetre. The radius shortens from 1.05 m at the ball to 0.88 m at the top
+               and the finish (wrist hinge) and the tip leaves the plane by up to 4 cm.
 Columns t,x,y,z in seconds and metres.  Run: python3 scripts/make_demos.py
 """
 import math
@@ -23,7 +24,7 @@ import os
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "assets", "demos")
 
 
-def smoothstep(s):
+def smoothstep(s):  # noqa: used by the letter
     """Minimum-jerk profile on [0, 1]."""
     s = min(max(s, 0.0), 1.0)
     return s * s * s * (10 - 15 * s + 6 * s * s)
@@ -91,38 +92,42 @@ def golf_swing():
     u = (1.0, 0.0, 0.0)                           # target line
     v = (0.0, -math.cos(beta), math.sin(beta))    # up the plane, away from the golfer's feet
     nrm = (0.0, math.sin(beta), math.cos(beta))   # plane normal
-    phases = [  # (t0, t1, phi0, phi1)
-        (0.00, 0.25, 0.0, 0.0),      # address
-        (0.25, 1.45, 0.0, -2.5),     # backswing
-        (1.45, 1.60, -2.5, -2.5),    # top
-        (1.60, 2.15, -2.5, 0.0),     # downswing: accelerating to impact
-        (2.15, 2.72, 0.0, 2.6),      # follow-through: decelerating
-        (2.72, 3.00, 2.6, 2.6),      # finish
+    # Keyframes (t, phi, phi', phi''): quintic Hermite pieces between them keep position,
+    # speed and acceleration continuous (a C2 path the basis functions can follow).
+    keys = [
+        (0.00, 0.0, 0.0, 0.0),    # address
+        (0.15, 0.0, 0.0, 0.0),    # takeaway starts
+        (1.35, -2.3, 0.0, 6.0),   # top of the backswing: at rest, turning down
+        (2.20, 0.0, 5.2, 0.0),    # impact: full speed, no acceleration (the speed peak)
+        (3.00, 2.4, 0.0, 0.0),    # finish
     ]
 
+    def quintic(t, k0, k1):
+        t0, p0, v0, a0 = k0
+        t1, p1, v1, a1 = k1
+        h = t1 - t0
+        s = (t - t0) / h
+        h00 = 1 - 10 * s**3 + 15 * s**4 - 6 * s**5
+        h10 = s - 6 * s**3 + 8 * s**4 - 3 * s**5
+        h20 = 0.5 * (s**2 - 3 * s**3 + 3 * s**4 - s**5)
+        h01 = 10 * s**3 - 15 * s**4 + 6 * s**5
+        h11 = -4 * s**3 + 7 * s**4 - 3 * s**5
+        h21 = 0.5 * (s**3 - 2 * s**4 + s**5)
+        return (h00 * p0 + h10 * h * v0 + h20 * h * h * a0 +
+                h01 * p1 + h11 * h * v1 + h21 * h * h * a1)
+
     def phi(t):
-        for t0, t1, a, b in phases:
-            if t <= t1 or t1 == phases[-1][1]:
-                s = (t - t0) / (t1 - t0)
-                if b == a:
-                    return a
-                if t0 == 1.60:   # downswing: ease in only, full speed at the ball
-                    s = min(max(s, 0.0), 1.0)
-                    w = s * s * (3 - 2 * s)
-                    return a + (b - a) * (0.15 * w + 0.85 * s * s)
-                if t0 == 2.15:   # follow-through: leave the ball at full speed, ease out
-                    s = min(max(s, 0.0), 1.0)
-                    w = 1 - (1 - s) * (1 - s)
-                    return a + (b - a) * (0.15 * s * s * (3 - 2 * s) + 0.85 * w)
-                return a + (b - a) * smoothstep(s)
-        return phases[-1][3]
+        for k0, k1 in zip(keys, keys[1:]):
+            if t <= k1[0]:
+                return quintic(t, k0, k1)
+        return keys[-1][1]
 
     rows = []
     R0 = 1.05
     for k in range(T):
         t = k / rate
         p = phi(t)
-        radius = R0 - 0.2 * math.sin(min(max(-p, 0.0), 2.5) / 2.5 * math.pi / 2) ** 2
+        radius = R0 - 0.1 * (1.0 - math.cos(p))
         off = 0.04 * math.sin(p)
         # Circle through the ball (origin) with its centre up the plane.
         cu = radius * math.sin(p)

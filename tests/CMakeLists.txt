@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Shared helpers for tests: shipped asset paths and the KDL oracle.
-add_library(isoemp_test_support STATIC support/kdl_oracle.cpp)
+add_library(isoemp_test_support STATIC support/kdl_oracle.cpp support/test_paths.cpp)
 target_include_directories(isoemp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isoemp_test_support PUBLIC libisoemp kdl_parser_peer GTest::gtest)
 target_compile_definitions(isoemp_test_support PUBLIC ISOEMP_ASSETS_DIR="${ISOEMP_ASSETS_DIR}")
@@ -22,10 +22,24 @@ isoemp_test(ik_test
   engine/ik/paper_algorithm1_ik_test.cpp
   engine/ik/kdl_ik_test.cpp
   engine/ik/trajectory_ik_test.cpp)
+isoemp_test(policy_test
+  engine/policy/gaussian_basis_test.cpp
+  engine/policy/location_transform_test.cpp)
+isoemp_test(collision_test engine/collision/collision_world_test.cpp)
+isoemp_test(cost_test engine/cost/cost_model_test.cpp)
+isoemp_test(demonstration_test engine/demonstration/csv_demonstration_reader_test.cpp)
+isoemp_test(optim_test
+  engine/optim/exploration_noise_test.cpp
+  engine/optim/policy_updater_test.cpp
+  engine/optim/isoemp_optimizer_test.cpp)
+isoemp_test(scene_test engine/scene/scene_test.cpp)
+isoemp_test(report_test engine/report/atomic_file_test.cpp)
 # Counts heap allocations by interposing malloc: its own executable.
 isoemp_test(allocation_test engine/kinematics/allocation_test.cpp)
 
-isoemp_test(cli_test app/cli/cli_test.cpp)
-target_compile_definitions(cli_test PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
-target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(cli_test isoemp)
+foreach(name cli_test run_test)
+  isoemp_test(${name} app/cli/${name}.cpp)
+  target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
+  target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(${name} isoemp)
+endforeach()

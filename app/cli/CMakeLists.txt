@@ -3,7 +3,9 @@ add_executable(isoemp
   number_list.cpp
   fk_command.cpp
   ik_command.cpp
+  bench_command.cpp
   bench_ik_command.cpp
+  bench_run_command.cpp
   run_command.cpp
 )
 target_link_libraries(isoemp PRIVATE libisoemp nlohmann_json::nlohmann_json CLI11::CLI11)

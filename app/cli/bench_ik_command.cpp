@@ -157,10 +157,8 @@ void bench_ik(const std::string& urdf, const std::string& mode, int count, std::
 
 }  // namespace
 
-void add_bench_command(CLI::App& app) {
-  auto* bench = app.add_subcommand("bench", "Benchmarks against a peer, printed side by side");
-  bench->require_subcommand(1);
-  auto* ik = bench->add_subcommand(
+void add_bench_ik_command(CLI::App& bench) {
+  auto* ik = bench.add_subcommand(
       "ik",
       "Our IK beside KDL's NR_JL and LMA: random poses from random seeds, and warm-started "
       "tracking of a smooth path. Last line: ratio warm=<KDL NR_JL us / ours us> "

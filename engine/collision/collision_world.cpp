@@ -27,8 +27,12 @@ btTransform to_bullet(const Eigen::Isometry3d& t) {
 }  // namespace
 
 struct CollisionWorld::Impl {
+  // Spheres and capsules are queried through their core (a point, a segment) and the
+  // radius subtracted: exact even deep inside, where EPA on the rounded shape would only
+  // approximate the surface by a polytope.
   struct Entry {
     std::unique_ptr<btConvexShape> shape;
+    double radius = 0.0;  // inflation of the core
     btTransform transform;
     Eigen::Vector3d aabb_min, aabb_max;
   };
@@ -44,11 +48,13 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 int CollisionWorld::add(const Obstacle& o) {
   std::unique_ptr<btConvexShape> shape;
+  double radius = 0.0;
   const std::string what = "obstacle '" + o.name + "'";
   switch (o.type) {
     case Obstacle::Type::kSphere:
       if (!(o.radius > 0)) throw Error(what + ": radius must be > 0");
-      shape = std::make_unique<btSphereShape>(o.radius);
+      shape = std::make_unique<btSphereShape>(0.0);
+      radius = o.radius;
       break;
     case Obstacle::Type::kBox: {
       if (!(o.size.minCoeff() > 0)) throw Error(what + ": size must be > 0 in x, y and z");
@@ -62,15 +68,17 @@ int CollisionWorld::add(const Obstacle& o) {
       if (!(o.radius > 0) || !(o.length >= 0)) {
         throw Error(what + ": capsule radius must be > 0 and length >= 0");
       }
-      shape = std::make_unique<btCapsuleShapeZ>(o.radius, o.length);
+      shape = std::make_unique<btCapsuleShapeZ>(0.0, o.length);
+      radius = o.radius;
       break;
   }
   Impl::Entry entry;
   entry.transform = to_bullet(o.pose);
   btVector3 lo, hi;
   shape->getAabb(entry.transform, lo, hi);
-  entry.aabb_min = Eigen::Vector3d(lo.x(), lo.y(), lo.z());
-  entry.aabb_max = Eigen::Vector3d(hi.x(), hi.y(), hi.z());
+  entry.radius = radius;
+  entry.aabb_min = Eigen::Vector3d(lo.x(), lo.y(), lo.z()).array() - radius;
+  entry.aabb_max = Eigen::Vector3d(hi.x(), hi.y(), hi.z()).array() + radius;
   entry.shape = std::move(shape);
   impl_->entries.push_back(std::move(entry));
   impl_->obstacles.push_back(o);
@@ -99,11 +107,18 @@ CollisionWorld::Distance CollisionWorld::point_distance(const Eigen::Vector3d& p
     btPointCollector result;
     gjk.getClosestPoints(input, result, nullptr);
     if (!result.m_hasResult) continue;
-    if (result.m_distance < best.distance) {
-      best.distance = result.m_distance;
+    const double distance = result.m_distance - e.radius;
+    if (distance < best.distance) {
+      best.distance = distance;
       best.obstacle = static_cast<int>(i);
-      const btVector3& c = result.m_pointInWorld;  // on B (the obstacle)
-      best.closest = Eigen::Vector3d(c.x(), c.y(), c.z());
+      const btVector3& c = result.m_pointInWorld;  // on B (the core or the box)
+      Eigen::Vector3d closest(c.x(), c.y(), c.z());
+      if (e.radius > 0.0) {
+        const Eigen::Vector3d away = p - closest;
+        const double n = away.norm();
+        closest += e.radius * (n > 1e-12 ? Eigen::Vector3d(away / n) : Eigen::Vector3d::UnitZ());
+      }
+      best.closest = closest;
     }
   }
   return best;

@@ -14,5 +14,8 @@ namespace isoemp {
 void fill_ik_result(const RobotModel& model, const IkOptions& options,
                     const Eigen::Isometry3d& target, const Eigen::VectorXd& q,
                     KinematicsWorkspace& ws, IkResult& result);
+// The same when the caller already knows the end frame `reached` at q.
+void fill_ik_result(const IkOptions& options, const Eigen::Isometry3d& target,
+                    const Eigen::VectorXd& q, const Eigen::Isometry3d& reached, IkResult& result);
 
 }  // namespace isoemp

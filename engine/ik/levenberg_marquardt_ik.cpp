@@ -22,18 +22,22 @@ constexpr double kLambdaMax = 1e8;
 // creeping out of a poor basin); the last attempt only stops when progress has died.
 constexpr double kStallImprovementWithRestarts = 0.1;
 constexpr int kStallStepsWithRestarts = 2;
-constexpr double kStallImprovementLast = 1e-4;
-constexpr int kStallStepsLast = 3;
+constexpr double kStallImprovementLast = 1e-3;
+constexpr int kStallStepsLast = 2;
 
-// dq = J^T (J J^T + lambda I)^-1 e: the damped least-squares step in its m x m form.
+// dq = J^T (J J^T + lambda I)^-1 e: the damped least-squares step in its m x m form, written
+// column by column so that every product has a fixed size (Eigen's dynamic-width products
+// cost more than the arithmetic here).
 template <int M, class JacobianRows>
 void damped_step(const JacobianRows& J, const Eigen::Matrix<double, M, 1>& e, double lambda,
                  Eigen::VectorXd& dq) {
-  Eigen::Matrix<double, M, M> A;
-  A.noalias() = J * J.transpose();
-  A.diagonal().array() += lambda;
+  Eigen::Matrix<double, M, M> A = Eigen::Matrix<double, M, M>::Identity() * lambda;
+  for (int j = 0; j < J.cols(); ++j) {
+    const Eigen::Matrix<double, M, 1> c = J.col(j);
+    A.noalias() += c * c.transpose();
+  }
   const Eigen::Matrix<double, M, 1> y = A.llt().solve(e);
-  dq.noalias() = J.transpose() * y;
+  for (int j = 0; j < J.cols(); ++j) dq[j] = J.col(j).dot(y);
 }
 
 }  // namespace
@@ -59,7 +63,8 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last,
   const double w = options_.orientation_weight;
   const double tolerance_sq = options_.tolerance * options_.tolerance;
 
-  forward_kinematics(model_, q_, ws_);
+  // Warm starts usually begin at the previous answer, whose kinematics ws_ still holds.
+  if (!ws_valid_ || q_ != ws_q_) forward_kinematics(model_, q_, ws_);
   Vector e = weighted_pose_error<M>(target, ws_.end, w);
   double E = e.squaredNorm();
   double lambda = std::max(kLambdaFromError * E, kLambdaMin);
@@ -124,10 +129,13 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
     if (E < best) {
       best = E;
       best_q_ = q_;
+      best_end_ = ws_.end;  // attempt() leaves ws_ at q_
     }
     if (best < tolerance_sq) break;
   }
-  fill_ik_result(model_, options_, target, best_q_, ws_, result);
+  ws_q_ = q_;  // ws_ holds the kinematics of the last attempt's q_
+  ws_valid_ = true;
+  fill_ik_result(options_, target, best_q_, best_end_, result);
   result.iterations = iterations;
   result.restarts = restarts;
 }

@@ -36,6 +36,9 @@ class LevenbergMarquardtIk : public IkSolver {
   KinematicsWorkspace ws_try_;
   Jacobian J_;
   Eigen::VectorXd q_, q_try_, dq_, best_q_;
+  Eigen::Isometry3d best_end_ = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd ws_q_;  // the configuration ws_ was computed for
+  bool ws_valid_ = false;
   std::mt19937_64 rng_;
 };
 

@@ -54,7 +54,11 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
     } else {
       R_joint.noalias() = R * joint.origin.linear();
     }
-    ws.axes[i].noalias() = R_joint * joint.axis;
+    if (joint.principal_axis >= 0) {
+      ws.axes[i] = joint.axis[joint.principal_axis] * R_joint.col(joint.principal_axis);
+    } else {
+      ws.axes[i].noalias() = R_joint * joint.axis;
+    }
     if (joint.is_revolute()) {
       rotate_about_joint_axis(joint, q[i], R_joint, R);
     } else {

@@ -57,33 +57,27 @@ bool IsoempOptimizer::step() {
 
   // Noisy roll-outs in parallel: each writes only its own slot.
   const int K = p.optimizer.rollouts;
-  std::vector<PolicyParameters> samples(K);
+  std::vector<PolicyParameters> noise(K);
   Eigen::VectorXd costs(K);
   pool_->parallel_for(K, [&](int i, int worker) {
     std::mt19937_64 rng(derive_seed(base, update_, i));
-    LocationParameters eps_L;
-    Eigen::MatrixXd eps_S(theta_.theta_S.rows(), theta_.theta_S.cols());
-    noise_->sample(rng, eps_L, eps_S);
-    samples[i].theta_L = theta_.theta_L + eps_L;
-    samples[i].theta_S = theta_.theta_S + eps_S;
+    PolicyParameters& eps = noise[i];
+    eps.theta_S.resize(theta_.theta_S.rows(), theta_.theta_S.cols());
+    noise_->sample(rng, eps.theta_L, eps.theta_S);
+    const PolicyParameters sample{theta_.theta_L + eps.theta_L, theta_.theta_S + eps.theta_S};
     Rollout r;
-    run_rollout(p, samples[i], rng(), *workspaces_[worker], r);
+    run_rollout(p, sample, rng(), *workspaces_[worker], r);
     costs[i] = r.cost.total;
   });
 
-  // The weighted mean in a fixed order, so that the sum is the same for any thread count.
+  // The weighted mean of the samples, as theta plus the weighted mean of their noise (exact
+  // where the noise is zero: locked components, a frozen shape), summed in a fixed order so
+  // that it is the same for any thread count.
   const Eigen::VectorXd w = updater_->weights(costs);
-  PolicyParameters next;
-  next.theta_L.setZero();
-  next.theta_S = Eigen::MatrixXd::Zero(theta_.theta_S.rows(), theta_.theta_S.cols());
   for (int i = 0; i < K; ++i) {
-    next.theta_L += w[i] * samples[i].theta_L;
-    next.theta_S += w[i] * samples[i].theta_S;
+    theta_.theta_L += w[i] * noise[i].theta_L;
+    theta_.theta_S += w[i] * noise[i].theta_S;
   }
-  for (int c = 0; c < 6; ++c) {
-    if (p.exploration.locked[c]) next.theta_L[c] = theta_.theta_L[c];
-  }
-  theta_ = std::move(next);
   ++update_;
   return true;
 }

@@ -9,22 +9,18 @@
 
 namespace isoemp::test {
 
-std::string asset(const std::string& relative) {
-  return std::string(ISOEMP_ASSETS_DIR) + "/" + relative;
-}
-
 struct KdlOracle::Impl {
   KDL::Chain chain;
 };
 
 KdlOracle::KdlOracle(const std::string& urdf_path, const std::string& base, const std::string& tip)
-    : impl_(new Impl) {
+    : impl_(std::make_unique<Impl>()) {
   KDL::Tree tree;
   if (!kdl_parser::treeFromFile(urdf_path, tree)) throw std::runtime_error("kdl_parser failed");
   if (!tree.getChain(base, tip, impl_->chain)) throw std::runtime_error("no KDL chain");
 }
 
-KdlOracle::~KdlOracle() { delete impl_; }
+KdlOracle::~KdlOracle() = default;
 
 int KdlOracle::dof() const { return static_cast<int>(impl_->chain.getNrOfJoints()); }
 

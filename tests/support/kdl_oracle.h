@@ -1,14 +1,12 @@
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 namespace isoemp::test {
-
-// Path of a shipped asset, e.g. asset("robots/lwr4.urdf").
-std::string asset(const std::string& relative);
 
 // Forward kinematics by orocos-kdl from the URDF through kdl_parser: an implementation
 // independent of ours, for tests only.
@@ -21,7 +19,7 @@ class KdlOracle {
 
  private:
   struct Impl;
-  Impl* impl_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace isoemp::test

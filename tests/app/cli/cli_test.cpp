@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "support/kdl_oracle.h"
+#include "support/test_paths.h"
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "kinematics/forward_kinematics.h"
-#include "support/kdl_oracle.h"
+#include "support/test_paths.h"
 
 namespace isoemp {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "ik/levenberg_marquardt_ik.h"
 #include "kinematics/forward_kinematics.h"
-#include "support/kdl_oracle.h"
+#include "support/test_paths.h"
 
 namespace isoemp {
 namespace {

@@ -9,7 +9,7 @@
 #include "ik/levenberg_marquardt_ik.h"
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/geometric_jacobian.h"
-#include "support/kdl_oracle.h"
+#include "support/test_paths.h"
 
 extern "C" void* __libc_malloc(size_t);
 namespace {

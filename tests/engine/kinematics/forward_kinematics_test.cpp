@@ -7,6 +7,7 @@
 #include "ik/random_configuration.h"
 #include "kinematics/robot_model.h"
 #include "support/kdl_oracle.h"
+#include "support/test_paths.h"
 
 namespace isoemp {
 namespace {

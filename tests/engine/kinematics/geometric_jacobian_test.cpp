@@ -7,7 +7,7 @@
 #include "ik/pose_error.h"
 #include "ik/random_configuration.h"
 #include "kinematics/forward_kinematics.h"
-#include "support/kdl_oracle.h"
+#include "support/test_paths.h"
 
 namespace isoemp {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "common/error.h"
 #include "kinematics/forward_kinematics.h"
-#include "support/kdl_oracle.h"
+#include "support/test_paths.h"
 
 namespace isoemp {
 namespace {

@@ -1,0 +1,83 @@
+// isoemp bench run: the scene's optimization with our IK, with KDL's in its place, and with
+// the paper's Algorithm 1, in one process.
+#include <chrono>
+#include <cstdio>
+
+#include "commands.h"
+#include "ik/ik_solver.h"
+#include "optim/isoemp_optimizer.h"
+#include "scene/problem_builder.h"
+#include "scene/scene.h"
+
+namespace isoemp::cli {
+namespace {
+
+struct Timed {
+  std::string label;
+  double seconds = 0.0;
+  double final_cost = 0.0;
+  double mean_ik_error = 0.0;
+  int threads = 0;
+  int samples = 0;
+};
+
+Timed time_run(const std::string& label, std::shared_ptr<Problem> problem, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  IsoempOptimizer optimizer(problem, threads);
+  const std::shared_ptr<const Snapshot> last = optimizer.run();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {label,
+          seconds,
+          last->cost.total,
+          last->e.mean(),
+          optimizer.threads(),
+          static_cast<int>(problem->X_H.rows())};
+}
+
+}  // namespace
+
+void add_bench_run_command(CLI::App& bench) {
+  auto* cmd = bench.add_subcommand(
+      "run",
+      "The scene's optimization three ways: our IK, KDL's in its place (NR_JL in pose mode, "
+      "LMA in position mode), the paper's Algorithm 1. Last line: ratio kdl=<KDL s / ours s> "
+      "paper=<Algorithm-1 s / ours s> threads=<J>");
+  struct Options {
+    std::string scene;
+    std::optional<int> updates, rollouts;
+    int threads = 0;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("scene", opt->scene, "scene JSON file")->required();
+  cmd->add_option("--updates", opt->updates, "override optimizer.updates")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--rollouts", opt->rollouts, "override optimizer.rollouts")
+      ->check(CLI::Range(2, 100000));
+  cmd->add_option("--threads", opt->threads, "worker threads (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([opt] {
+    Scene scene = load_scene(opt->scene);
+    if (opt->updates) scene.optimizer.updates = *opt->updates;
+    if (opt->rollouts) scene.optimizer.rollouts = *opt->rollouts;
+    const IkMethod kdl = scene.ik.mode == IkMode::kPose ? IkMethod::kKdlNrJl : IkMethod::kKdlLma;
+    std::vector<Timed> rows;
+    for (IkMethod method : {IkMethod::kLevenbergMarquardt, kdl, IkMethod::kPaperAlgorithm1}) {
+      scene.ik.method = method;
+      rows.push_back(time_run(ik_method_name(method), build_problem(scene), opt->threads));
+    }
+    const int threads = rows[0].threads;
+    std::printf("isoemp bench run: %s, %d updates x %d roll-outs, T = %d, %d threads\n",
+                scene.name.c_str(), scene.optimizer.updates, scene.optimizer.rollouts,
+                rows[0].samples, threads);
+    std::printf("%-10s %10s %14s %18s\n", "ik", "seconds", "final cost", "mean IK error m");
+    for (const Timed& r : rows) {
+      std::printf("%-10s %10.3f %14.6g %18.6g\n", r.label.c_str(), r.seconds, r.final_cost,
+                  r.mean_ik_error);
+    }
+    std::printf("ratio kdl=%.2f paper=%.2f threads=%d\n", rows[1].seconds / rows[0].seconds,
+                rows[2].seconds / rows[0].seconds, threads);
+  });
+}
+
+}  // namespace isoemp::cli

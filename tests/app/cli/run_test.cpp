@@ -1,0 +1,122 @@
+// isoemp run and isoemp bench run end to end.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/test_paths.h"
+
+namespace {
+
+int run(const std::string& args, std::string* err = nullptr, std::string* out = nullptr) {
+  const std::string dir = ::testing::TempDir();
+  const std::string tag = std::to_string(getpid());
+  const std::string command = std::string(ISOEMP_CLI) + " " + args + " >" + dir + tag +
+                              "_out.txt 2>" + dir + tag + "_err.txt";
+  const int status = std::system(command.c_str());
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  if (err) *err = slurp(dir + tag + "_err.txt");
+  if (out) *out = slurp(dir + tag + "_out.txt");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string kLetter = isoemp::test::asset("scenes/letter_a_planar3r.json");
+
+TEST(RunCommand, WritesEveryResultFile) {
+  const std::string out = isoemp::test::temp_path("run_files");
+  std::filesystem::remove_all(out);
+  std::string err;
+  ASSERT_EQ(run("run " + kLetter + " --updates 3 --rollouts 6 --out " + out, &err), 0) << err;
+  for (const char* f :
+       {"summary.json", "joints.csv", "trajectory.csv", "costs.csv", "scene.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  }
+  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  for (const char* key : {"initial", "final", "updates", "seconds", "converged", "T_WD",
+                          "mean_ik_error_m", "max_ik_error_m", "mean_deviation_m", "seed"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  for (const char* key : {"total", "ik", "dissimilarity", "collision", "via_point"}) {
+    EXPECT_TRUE(summary["final"].contains(key)) << key;
+  }
+  EXPECT_EQ(summary["updates"].get<int>(), 3);
+  EXPECT_EQ(summary["T_WD"].size(), 4u);
+  // joints.csv: header + 240 samples; costs.csv: header + updates 0..3.
+  const std::string joints = slurp(out + "/joints.csv");
+  EXPECT_EQ(std::count(joints.begin(), joints.end(), '\n'), 241);
+  EXPECT_EQ(joints.substr(0, joints.find('\n')), "t,joint_1,joint_2,joint_3");
+  const std::string costs = slurp(out + "/costs.csv");
+  EXPECT_EQ(std::count(costs.begin(), costs.end(), '\n'), 5);
+  // The copied scene runs again from the results folder.
+  ASSERT_EQ(run("run " + out + "/scene.json --updates 0 --out " + out + "/again --quiet", &err), 0)
+      << err;
+  // Plain progress lines when stderr is not a terminal.
+  ASSERT_EQ(run("run " + kLetter + " --updates 2 --rollouts 4 --out " + out, &err), 0);
+  EXPECT_NE(err.find("update 2/2 cost"), std::string::npos) << err;
+}
+
+TEST(RunCommand, SameSeedSameSummaryForOneAndTwoThreads) {
+  const std::string a = isoemp::test::temp_path("run_t1");
+  const std::string b = isoemp::test::temp_path("run_t2");
+  ASSERT_EQ(
+      run("run " + kLetter + " --updates 5 --rollouts 8 --seed 7 --threads 1 --quiet --out " + a),
+      0);
+  ASSERT_EQ(
+      run("run " + kLetter + " --updates 5 --rollouts 8 --seed 7 --threads 2 --quiet --out " + b),
+      0);
+  auto sa = nlohmann::json::parse(slurp(a + "/summary.json"));
+  auto sb = nlohmann::json::parse(slurp(b + "/summary.json"));
+  EXPECT_GT(sa["seconds"].get<double>(), 0.0);
+  sa.erase("seconds");  // wall time is the one field that may differ
+  sb.erase("seconds");
+  EXPECT_EQ(sa.dump(), sb.dump());
+  EXPECT_EQ(sa["seed"].get<int>(), 7);
+  EXPECT_EQ(slurp(a + "/joints.csv"), slurp(b + "/joints.csv"));
+}
+
+TEST(RunCommand, BadSceneIsOneLineAndStatus2) {
+  const std::string path = isoemp::test::temp_path("bad_run_scene.json");
+  std::ofstream(path)
+      << R"({"robot": {"urdf": "x.urdf"}, "demonstration": {"file": "d.csv"}, "weights": {"v9": 1}})";
+  std::string err;
+  EXPECT_EQ(run("run " + path, &err), 2);
+  EXPECT_NE(err.find("weights.v9: unknown key"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(run("run /no/scene.json", &err), 2);
+  EXPECT_NE(err.find("/no/scene.json: cannot open scene file"), std::string::npos) << err;
+}
+
+TEST(BenchRun, PrintsThreeWaysAndTheRatioLine) {
+  std::string out, err;
+  ASSERT_EQ(run("bench run " + kLetter + " --updates 2 --rollouts 4", &err, &out), 0) << err;
+  for (const char* row : {"lm", "kdl-lma", "paper"})
+    EXPECT_NE(out.find(row), std::string::npos) << out;
+  double kdl = 0, paper = 0;
+  int threads = 0;
+  const std::string last = out.substr(out.rfind("ratio "));
+  ASSERT_EQ(std::sscanf(last.c_str(), "ratio kdl=%lf paper=%lf threads=%d", &kdl, &paper, &threads),
+            3)
+      << last;
+  EXPECT_GT(kdl, 0);
+  EXPECT_GT(paper, 0);
+  EXPECT_GE(threads, 1);
+}
+
+}  // namespace

@@ -1,0 +1,56 @@
+#include "cost/cost_model.h"
+
+#include <gtest/gtest.h>
+
+#include "support/test_paths.h"
+
+namespace isoemp {
+namespace {
+
+TEST(CostModel, EachTermFollowsItsEquation) {
+  auto model =
+      std::make_shared<RobotModel>(RobotModel::from_urdf_file(test::asset("robots/planar3r.urdf")));
+  auto world = std::make_shared<CollisionWorld>();
+  Obstacle sphere;
+  sphere.radius = 0.1;
+  sphere.pose.translation() << 0.5, 0.0, 0.0;
+  world->add(sphere);
+  ViaPoint via;
+  via.time = 0.1;  // step 1 at dt = 0.1
+  via.position << 0.5, 0.2, 0.0;
+  via.speed = 1.0;
+  CostWeights weights;
+  weights.w = 2;
+  weights.v1 = 3;
+  weights.v2 = 5;
+  weights.v3 = 7;
+  weights.joint_acceleration = 0.5;
+  const CostModel cost(weights, world, 0.05, {via}, 0.1, model);
+
+  const int T = 3;
+  Eigen::MatrixXd X_H = Eigen::MatrixXd::Zero(T, 3);
+  Eigen::MatrixXd X_D = Eigen::MatrixXd::Zero(T, 3);
+  X_D(1, 0) = 0.3;  // one sample 0.3 m off the demonstration
+  Eigen::MatrixXd X_W(T, 3);
+  X_W << 0.5, 0.12, 0.0,  // 0.02 from the sphere: 0.03 inside the margin
+      0.5, 0.25, 0.0,     // clear; 0.05 from the via-point
+      0.5, 0.0, 0.0;      // at the centre: 0.1 deep, 0.15 inside the margin
+  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(T, 3);
+  q(1, 0) = 0.01;  // acceleration at step 1: (0 - 0.02 + 0) / dt^2 = -2 rad/s^2
+  Eigen::VectorXd e(T);
+  e << 0.1, 0.2, 0.3;
+
+  const CostBreakdown c = cost.evaluate({X_H, X_D, X_W, q, e});
+  EXPECT_NEAR(c.ik, 2 * 0.6, 1e-12);
+  EXPECT_NEAR(c.dissimilarity, 3 * 0.3, 1e-12);
+  EXPECT_NEAR(c.collision, 5 * (0.03 + 0.15), 1e-6);
+  // Speed at step 1: horizontal (X_2 - X_0) / (2 dt) = (0, -0.12) / 0.2 -> 0.6 m/s.
+  EXPECT_NEAR(cost.horizontal_speed(X_W, 1), 0.6, 1e-12);
+  EXPECT_NEAR(c.via_point, 7 * (0.05 + std::abs(0.6 - 1.0)), 1e-12);
+  EXPECT_NEAR(c.joint_acceleration, 0.5 * (2.0 * 2.0) * 0.1, 1e-9);
+  EXPECT_NEAR(c.total, c.ik + c.dissimilarity + c.collision + c.via_point + c.joint_acceleration,
+              1e-12);
+}
+
+}  // namespace
+}  // namespace isoemp

@@ -1,0 +1,123 @@
+#include "scene/scene.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "scene/problem_builder.h"
+#include "support/test_paths.h"
+
+namespace isoemp {
+namespace {
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = test::temp_path(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Scene, ShippedScenesLoadAndBuild) {
+  for (const char* name : {"letter_a_planar3r", "golf_lwr4", "golf_irb140", "golf_scara"}) {
+    const Scene scene = load_scene(test::asset(std::string("scenes/") + name + ".json"));
+    EXPECT_EQ(scene.name, name);
+    const auto problem = build_problem(scene);
+    EXPECT_GT(problem->X_H.rows(), 100) << name;
+    EXPECT_EQ(problem->theta0.theta_S.rows(), scene.shape.basis);
+  }
+}
+
+TEST(Scene, JsonRoundTripKeepsEveryInput) {
+  const Scene a = load_scene(test::asset("scenes/golf_lwr4.json"));
+  const std::string text = scene_to_json(a);
+  const std::string path = test::temp_path("roundtrip.json");  // paths are not opened
+  std::ofstream(path) << text;
+  const Scene b = load_scene(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(scene_to_json(b), text);
+  EXPECT_EQ(b.obstacles.size(), a.obstacles.size());
+  EXPECT_EQ(b.via_points.size(), a.via_points.size());
+}
+
+struct BadScene {
+  std::string json;
+  std::string message;
+};
+
+void PrintTo(const BadScene& c, std::ostream* os) { *os << c.message; }
+
+class SceneErrors : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(SceneErrors, NameTheJsonPathAndWhatWasExpected) {
+  const std::string path = write("bad_scene.json", GetParam().json);
+  try {
+    load_scene(path);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(GetParam().message), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_EQ(what.rfind(path, 0), 0u) << what;  // starts with the file
+  }
+}
+
+const std::string kBase = R"("robot": {"urdf": "r.urdf"}, "demonstration": {"file": "d.csv"})";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SceneErrors,
+    ::testing::Values(
+        BadScene{"{", "not valid JSON"},
+        BadScene{"{\n  \"robot\": {\"urdf\": \"x\"},\n  \"demonstration\": {\"file\": 3}\n}",
+                 "demonstration.file: expected a string, got 3"},
+        BadScene{"{" + kBase + ", \"wieghts\": {}}", "wieghts: unknown key"},
+        BadScene{"{" + kBase + ", \"weights\": {\"w\": -1}}",
+                 "weights.w: expected a number >= 0, got -1"},
+        BadScene{"{" + kBase + ", \"weights\": {\"w\": \"high\"}}", "weights.w: expected a number"},
+        BadScene{"{" + kBase + ", \"location\": {\"sigma\": [1, 2]}}",
+                 "location.sigma: expected an array of 6 numbers"},
+        BadScene{"{" + kBase + ", \"location\": {\"locked\": [\"spin\"]}}",
+                 "location.locked[0]: expected one of"},
+        BadScene{"{" + kBase + ", \"shape\": {\"basis\": 2.5}}",
+                 "shape.basis: expected an integer"},
+        BadScene{"{" + kBase + ", \"ik\": {\"mode\": \"joint\"}}",
+                 "ik.mode: expected \"position\" or \"pose\""},
+        BadScene{"{" + kBase + ", \"obstacles\": [{\"type\": \"cone\"}]}",
+                 "obstacles[0].type: expected"},
+        BadScene{"{" + kBase + ", \"obstacles\": [{\"type\": \"sphere\", \"center\": [0, 0, 0]}]}",
+                 "obstacles[0].radius: missing"},
+        BadScene{"{" + kBase + ", \"via_points\": [{\"time\": 1}]}",
+                 "via_points[0].position: missing"},
+        BadScene{"{" + kBase + ", \"optimizer\": {\"rollouts\": 1}}",
+                 "optimizer.rollouts: expected an integer in [2, 100000]"},
+        BadScene{"{" + kBase + ", \"optimizer\": {\"method\": \"cma\"}}",
+                 "optimizer.method: expected \"reps\" or \"pi2\""},
+        BadScene{"{\"demonstration\": {\"file\": \"d.csv\"}}", "robot: missing"}));
+
+TEST(Scene, ProblemBuilderChecksFilesAndCrossFieldRules) {
+  const std::string robots = test::asset("robots/planar3r.urdf");
+  const std::string demo = test::asset("demos/letter_a.csv");
+  auto scene_with = [&](const std::string& extra) {
+    return write("cross.json", "{\"robot\": {\"urdf\": \"" + robots +
+                                   "\"}, \"demonstration\": {\"file\": \"" + demo + "\"}" + extra +
+                                   "}");
+  };
+  EXPECT_NO_THROW(build_problem(load_scene(scene_with(""))));
+  EXPECT_THROW(build_problem(load_scene(scene_with(", \"ik\": {\"q0\": [0, 0]}"))), Error);
+  EXPECT_THROW(build_problem(load_scene(scene_with(", \"shape\": {\"basis\": 1000}"))), Error);
+  EXPECT_THROW(build_problem(load_scene(
+                   scene_with(", \"via_points\": [{\"time\": 9, \"position\": [0,0,0]}]"))),
+               Error);
+  const std::string missing =
+      write("missing.json",
+            "{\"robot\": {\"urdf\": \"nope.urdf\"}, \"demonstration\": {\"file\": \"d.csv\"}}");
+  try {
+    build_problem(load_scene(missing));
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nope.urdf: cannot open URDF file"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace isoemp
