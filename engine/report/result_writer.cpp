@@ -1,5 +1,6 @@
 #include "report/result_writer.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -39,6 +40,13 @@ std::string summary_json(const RunRecord& run) {
   j["scene"] = run.scene.name;
   j["initial"] = breakdown_json(first.cost);
   j["final"] = breakdown_json(last.cost);
+  // The clean roll-outs are noisy in cost; say which update was best, so that a user can
+  // judge whether more updates or less exploration would pay.
+  const auto best =
+      std::min_element(run.history.begin(), run.history.end(),
+                       [](const auto& a, const auto& b) { return a->cost.total < b->cost.total; });
+  j["best"] = breakdown_json((*best)->cost);
+  j["best_update"] = (*best)->update;
   j["updates"] = last.update;
   j["seconds"] = run.seconds;
   j["converged"] = last.converged;
