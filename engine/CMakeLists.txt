@@ -22,6 +22,7 @@ add_library(libisoemp
   scene/problem_builder.cpp
   report/atomic_file.cpp
   report/result_writer.cpp
+  report/result_reader.cpp
 )
 target_include_directories(libisoemp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp
@@ -30,3 +31,47 @@ target_link_libraries(libisoemp
           nlohmann_json::nlohmann_json)
 target_include_directories(libisoemp PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 set_target_properties(libisoemp PROPERTIES OUTPUT_NAME isoemp)
+
+# --- libisoemp_render: the OpenGL 3.3 core renderer (editor and headless) ---------------
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(assimp REQUIRED)
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+
+# glad2 loader generated at build time (python3-glad).
+set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
+  COMMAND ${GLAD_EXECUTABLE} --quiet --reproducible --api gl:core=3.3 --out-path ${GLAD_DIR} c
+  COMMENT "Generating the glad OpenGL 3.3 core loader")
+add_library(isoemp_glad STATIC ${GLAD_DIR}/src/gl.c)
+target_include_directories(isoemp_glad PUBLIC ${GLAD_DIR}/include)
+set_target_properties(isoemp_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+file(GLOB ISOEMP_SHADERS ${CMAKE_SOURCE_DIR}/shaders/*)
+set(SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
+add_custom_command(
+  OUTPUT ${SHADER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${CMAKE_SOURCE_DIR}/shaders -DOUTPUT=${SHADER_CPP}
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${ISOEMP_SHADERS} ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding shaders")
+
+add_library(libisoemp_render
+  ${SHADER_CPP}
+  render/triangle_mesh.cpp
+  render/mesh_file.cpp
+  render/png_image.cpp
+  render/orbit_camera.cpp
+  render/osmesa_context.cpp
+  render/glfw_window_context.cpp
+  render/renderer.cpp
+  render/render_frame.cpp
+)
+target_include_directories(libisoemp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(libisoemp_render
+  PUBLIC libisoemp
+  PRIVATE isoemp_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB assimp::assimp
+          ${CMAKE_DL_LIBS})
+set_target_properties(libisoemp_render PROPERTIES OUTPUT_NAME isoemp_render)

@@ -34,6 +34,13 @@ isoemp_test(optim_test
   engine/optim/isoemp_optimizer_test.cpp)
 isoemp_test(scene_test engine/scene/scene_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp)
+isoemp_test(render_test
+  engine/render/triangle_mesh_test.cpp
+  engine/render/render_frame_test.cpp
+  engine/render/renderer_golden_test.cpp
+  support/golden_image.cpp)
+target_link_libraries(render_test PRIVATE libisoemp_render)
+target_compile_definitions(render_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 # Counts heap allocations by interposing malloc: its own executable.
 isoemp_test(allocation_test engine/kinematics/allocation_test.cpp)
 

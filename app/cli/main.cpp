@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   CLI::App app{"isoemp: maps a human demonstration onto a robot arm (ISOEMP, Maeda et al. 2016)"};
   app.require_subcommand(1);
   isoemp::cli::add_run_command(app);
+  isoemp::cli::add_render_command(app);
   isoemp::cli::add_fk_command(app);
   isoemp::cli::add_ik_command(app);
   isoemp::cli::add_bench_command(app);

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "headless_pictures.h"
 #include "optim/isoemp_optimizer.h"
 #include "report/result_writer.h"
 #include "scene/problem_builder.h"
@@ -55,6 +56,9 @@ void add_run_command(CLI::App& app) {
     std::optional<int> updates, rollouts;
     int threads = 0;
     bool quiet = false;
+    bool png = false;
+    int frames = 0;
+    std::string size;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("scene", opt->scene, "scene JSON file")->required();
@@ -68,6 +72,12 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--threads", opt->threads, "worker threads (default: one per core)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", opt->quiet, "no progress output");
+  cmd->add_flag("--png", opt->png, "also draw the result into final.png (headless, OSMesa)");
+  cmd->add_option("--frames", opt->frames,
+                  "also draw N frames of the robot executing the result (frame_0000.png ...)")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--size", opt->size,
+                  "picture size WIDTHxHEIGHT for --png and --frames (default 1280x960)");
   cmd->callback([opt] {
     Scene scene = load_scene(opt->scene);
     if (opt->seed) scene.optimizer.seed = *opt->seed;
@@ -75,6 +85,8 @@ void add_run_command(CLI::App& app) {
     if (opt->rollouts) scene.optimizer.rollouts = *opt->rollouts;
     const std::shared_ptr<Problem> problem = build_problem(scene);
     const std::string out = opt->out.empty() ? "results/" + scene.name : opt->out;
+    PictureOptions pictures;  // checked before the run, not after it
+    if (!opt->size.empty()) parse_size(opt->size, pictures);
 
     const auto start = std::chrono::steady_clock::now();
     IsoempOptimizer optimizer(problem, opt->threads);
@@ -84,6 +96,12 @@ void add_run_command(CLI::App& app) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     write_results(out, {scene, *problem, optimizer.history(), seconds});
+    if (opt->png || opt->frames > 0) {
+      if (opt->png)
+        write_picture(*problem, *optimizer.history().back(), pictures, out + "/final.png");
+      if (opt->frames > 0)
+        write_frames(*problem, *optimizer.history().back(), pictures, opt->frames, out);
+    }
     const Snapshot& first = *optimizer.history().front();
     const Snapshot& last = *optimizer.history().back();
     if (!opt->quiet) {

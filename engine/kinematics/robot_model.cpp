@@ -1,6 +1,8 @@
 #include "kinematics/robot_model.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -94,6 +96,89 @@ std::string default_tip(const urdf::ModelInterface& model, const std::string& so
                 std::to_string(best) + " movable joints; choose one with the tip link");
   }
   return best_leaves.front();
+}
+
+// A mesh reference made into a file path: package://name/rest is looked up on
+// ROS_PACKAGE_PATH (each entry either the package itself or a folder holding it), a
+// relative path is taken from the URDF's folder.
+std::string resolve_mesh(const std::string& uri, const std::string& source) {
+  namespace fs = std::filesystem;
+  const std::string base = fs::path(source).parent_path().string();
+  if (uri.rfind("file://", 0) == 0) return uri.substr(7);
+  if (uri.rfind("package://", 0) == 0) {
+    const std::string rest = uri.substr(10);
+    const auto slash = rest.find('/');
+    const std::string package = rest.substr(0, slash);
+    const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
+    const char* env = std::getenv("ROS_PACKAGE_PATH");
+    std::stringstream dirs(env ? env : "");
+    std::string dir;
+    while (std::getline(dirs, dir, ':')) {
+      if (dir.empty()) continue;
+      for (const fs::path& candidate : {fs::path(dir) / package, fs::path(dir)}) {
+        if (candidate.filename() == package && fs::exists(candidate / inside)) {
+          return (candidate / inside).string();
+        }
+      }
+    }
+    // The URDF's own tree: <package>/urdf/robot.urdf next to <package>/meshes.
+    for (fs::path up = fs::path(source).parent_path(); !up.empty() && up != up.parent_path();
+         up = up.parent_path()) {
+      if (up.filename() == package && fs::exists(up / inside)) return (up / inside).string();
+    }
+    throw Error(source + ": mesh '" + uri + "': package '" + package +
+                "' not found on ROS_PACKAGE_PATH");
+  }
+  if (!uri.empty() && uri[0] == '/') return uri;
+  return (fs::path(base) / uri).lexically_normal().string();
+}
+
+LinkShape to_shape(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& source) {
+  LinkShape shape;
+  shape.origin = to_isometry(origin);
+  switch (g.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(g);
+      shape.type = LinkShape::Type::kBox;
+      shape.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cyl = static_cast<const urdf::Cylinder&>(g);
+      shape.type = LinkShape::Type::kCylinder;
+      shape.radius = cyl.radius;
+      shape.length = cyl.length;
+      break;
+    }
+    case urdf::Geometry::SPHERE:
+      shape.type = LinkShape::Type::kSphere;
+      shape.radius = static_cast<const urdf::Sphere&>(g).radius;
+      break;
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(g);
+      shape.type = LinkShape::Type::kMesh;
+      shape.mesh = resolve_mesh(mesh.filename, source);
+      shape.scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+      break;
+    }
+  }
+  return shape;
+}
+
+void read_shapes(const urdf::Link& link, const std::string& source, ChainLink& out) {
+  for (const auto& visual : link.visual_array) {
+    if (!visual || !visual->geometry) continue;
+    LinkShape shape = to_shape(*visual->geometry, visual->origin, source);
+    if (visual->material) {
+      const urdf::Color& c = visual->material->color;
+      shape.rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
+    }
+    out.visuals.push_back(shape);
+  }
+  for (const auto& collision : link.collision_array) {
+    if (!collision || !collision->geometry) continue;
+    out.collisions.push_back(to_shape(*collision->geometry, collision->origin, source));
+  }
 }
 
 }  // namespace
@@ -194,7 +279,9 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
   for (int i = 0; i < robot.dof(); ++i) joint_index[robot.joints_[i].name] = i;
   std::function<void(const urdf::Link&, int, const Eigen::Isometry3d&)> attach =
       [&](const urdf::Link& link, int joint, const Eigen::Isometry3d& offset) {
-        robot.links_.push_back({link.name, joint, offset});
+        ChainLink chain_link{link.name, joint, offset, {}, {}};
+        read_shapes(link, source, chain_link);
+        robot.links_.push_back(std::move(chain_link));
         for (const auto& uj : link.child_joints) {
           const urdf::Link& child = *m.getLink(uj->child_link_name);
           if (uj->type == urdf::Joint::FIXED) {

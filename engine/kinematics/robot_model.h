@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "kinematics/joint.h"
+#include "kinematics/link_shape.h"
 
 namespace isoemp {
 
@@ -16,6 +17,8 @@ struct ChainLink {
   std::string name;
   int joint = -1;
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+  std::vector<LinkShape> visuals;  // as the URDF gives them (mesh paths resolved)
+  std::vector<LinkShape> collisions;
 };
 
 // The serial chain of a URDF robot from a base link to a tip link, with an optional tool

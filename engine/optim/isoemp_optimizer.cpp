@@ -38,16 +38,9 @@ bool IsoempOptimizer::step() {
   // The clean roll-out; its restarts use index 0 of a stream no noisy roll-out shares.
   Rollout clean;
   run_rollout(p, theta_, derive_seed(base, update_, ~0ull), *workspaces_[0], clean);
-  auto snapshot = std::make_shared<Snapshot>();
+  auto snapshot = std::make_shared<Snapshot>(to_snapshot(std::move(clean)));
   snapshot->update = update_;
-  snapshot->theta = theta_;
-  snapshot->T_WD = clean.T_WD;
-  snapshot->X_D = std::move(clean.X_D);
-  snapshot->X_W = std::move(clean.X_W);
-  snapshot->q = std::move(clean.ik.q);
-  snapshot->e = std::move(clean.ik.e);
-  snapshot->cost = clean.cost;
-  snapshot->converged = clean.cost.total < p.optimizer.min_total_cost;
+  snapshot->converged = snapshot->cost.total < p.optimizer.min_total_cost;
   snapshot->seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   done_ = snapshot->converged || update_ >= p.optimizer.updates;

@@ -18,6 +18,18 @@ std::uint64_t derive_seed(std::uint64_t base, std::uint64_t update, std::uint64_
   return splitmix64(splitmix64(splitmix64(base) ^ update) ^ index);
 }
 
+Snapshot to_snapshot(Rollout&& r) {
+  Snapshot s;
+  s.theta = std::move(r.theta);
+  s.T_WD = r.T_WD;
+  s.X_D = std::move(r.X_D);
+  s.X_W = std::move(r.X_W);
+  s.q = std::move(r.ik.q);
+  s.e = std::move(r.ik.e);
+  s.cost = r.cost;
+  return s;
+}
+
 RolloutWorkspace::RolloutWorkspace(const Problem& problem) {
   tracker = make_ik_solver(problem.ik_method, *problem.model, problem.ik);
   IkOptions first = problem.ik;

@@ -11,6 +11,7 @@
 #include "ik/ik_solver.h"
 #include "ik/trajectory_ik.h"
 #include "optim/problem.h"
+#include "optim/snapshot.h"
 
 namespace isoemp {
 
@@ -38,6 +39,9 @@ class RolloutWorkspace {
 // function of (problem, theta, seed): `seed` drives the first step's random restarts.
 void run_rollout(const Problem& problem, const PolicyParameters& theta, std::uint64_t seed,
                  RolloutWorkspace& workspace, Rollout& out);
+
+// The roll-out's results as a Snapshot (update, converged and seconds left for the caller).
+Snapshot to_snapshot(Rollout&& rollout);
 
 // A well-mixed seed for (base, update, roll-out index) (SplitMix64).
 std::uint64_t derive_seed(std::uint64_t base, std::uint64_t update, std::uint64_t index);

@@ -16,8 +16,9 @@ namespace {
 int run(const std::string& args, std::string* err = nullptr, std::string* out = nullptr) {
   const std::string dir = ::testing::TempDir();
   const std::string tag = std::to_string(getpid());
-  const std::string command = std::string(ISOEMP_CLI) + " " + args + " >" + dir + tag +
-                              "_out.txt 2>" + dir + tag + "_err.txt";
+  // No display: rendering must go through OSMesa alone.
+  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(ISOEMP_CLI) + " " +
+                              args + " >" + dir + tag + "_out.txt 2>" + dir + tag + "_err.txt";
   const int status = std::system(command.c_str());
   auto slurp = [](const std::string& path) {
     std::ifstream in(path);
@@ -117,6 +118,59 @@ TEST(BenchRun, PrintsThreeWaysAndTheRatioLine) {
   EXPECT_GT(kdl, 0);
   EXPECT_GT(paper, 0);
   EXPECT_GE(threads, 1);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(RenderCommand, DrawsWithoutAnyDisplay) {
+  const std::string png = isoemp::test::temp_path("render_cli.png");
+  std::string err;
+  ASSERT_EQ(run("render " + kLetter + " --png " + png + " --size 320x240", &err), 0) << err;
+  EXPECT_TRUE(std::filesystem::exists(png));
+  std::ifstream in(png, std::ios::binary);
+  char magic[8];
+  in.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+TEST(RenderCommand, DrawsAResultAtATimeWithACamera) {
+  const std::string out = isoemp::test::temp_path("render_result");
+  ASSERT_EQ(run("run " + kLetter + " --updates 2 --rollouts 4 --quiet --out " + out), 0);
+  std::string err;
+  EXPECT_EQ(run("render " + kLetter + " --result " + out +
+                    " --time 1.0 --camera 30,40,2.5,0.6,0.2,0 --size 200x150 --ghosts 3 --png " +
+                    out + "/view.png",
+                &err),
+            0)
+      << err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/view.png"));
+}
+
+TEST(RenderCommand, BadOptionsAreOneLineAndStatus2) {
+  std::string err;
+  EXPECT_EQ(run("render " + kLetter + " --png x.png --size 12by4", &err), 2);
+  EXPECT_NE(err.find("--size: expected WIDTHxHEIGHT"), std::string::npos) << err;
+  EXPECT_EQ(run("render " + kLetter + " --png x.png --camera 1,2", &err), 2);
+  EXPECT_NE(err.find("--camera: expected azimuth,elevation,distance"), std::string::npos) << err;
+  EXPECT_EQ(run("render " + kLetter + " --png x.png --result /no/results", &err), 2);
+  EXPECT_NE(err.find("/no/results/summary.json: cannot open"), std::string::npos) << err;
+}
+
+TEST(RunCommand, WritesFinalPngAndFrames) {
+  const std::string out = isoemp::test::temp_path("run_pictures");
+  std::string err;
+  ASSERT_EQ(
+      run("run " + kLetter +
+              " --updates 2 --rollouts 4 --quiet --png --frames 3 --size 160x120 --out " + out,
+          &err),
+      0)
+      << err;
+  for (const char* f : {"final.png", "frame_0000.png", "frame_0001.png", "frame_0002.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out + "/frame_0003.png"));
 }
 
 }  // namespace

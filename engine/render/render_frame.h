@@ -1,0 +1,68 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "collision/obstacle.h"
+#include "kinematics/robot_model.h"
+
+namespace isoemp {
+
+struct Problem;
+struct Snapshot;
+
+// Everything one picture shows, in frame W; plain data, built without any GL.
+struct RenderFrame {
+  struct RobotPose {
+    Eigen::VectorXd q;
+    float alpha = 1.0f;                   // < 1: a ghost
+    std::vector<bool> highlighted_links;  // drawn red (e.g. in collision), by ChainLink index
+  };
+  struct Polyline {
+    std::vector<Eigen::Vector3d> points;
+    std::vector<Eigen::Vector4f> colors;  // one per point, or a single colour for all
+    float width_px = 2.0f;
+  };
+  struct Marker {
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Vector4f color = Eigen::Vector4f(0.95f, 0.55f, 0.1f, 1.0f);
+    double radius = 0.015;
+    std::optional<Eigen::Vector3d> arrow;  // drawn from the marker, in metres
+  };
+  struct Axes {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    double length = 0.2;
+  };
+
+  std::shared_ptr<const RobotModel> robot;
+  std::vector<RobotPose> poses;  // the robot's pose first, ghosts after
+  std::vector<Polyline> lines;
+  std::vector<Obstacle> obstacles;  // translucent
+  std::vector<Marker> markers;
+  std::vector<Axes> axes;
+  bool grid = true;
+
+  // Everything drawn (robot at its poses included), for a camera that frames it all.
+  Eigen::AlignedBox3d bounds() const;
+};
+
+// Colour of an IK residual along the path: green at 0, through yellow, red from `red_at` on.
+Eigen::Vector4f residual_color(double e, double red_at = 0.05);
+
+struct FrameOptions {
+  double time = -1.0;  // pose the robot at this time [s]; < 0: the last sample
+  int ghosts = 0;      // semi-transparent robot poses spread over the motion
+  double residual_red_at = 0.05;
+};
+
+// The picture of a search state: the demonstration as placed in W (thin, muted), the adapted
+// trajectory X_W (bold), the robot's FK path coloured by e_t, obstacles, via-points (arrows
+// for speeds), frames W and D, the robot at the chosen time and ghost poses.
+RenderFrame make_render_frame(const Problem& problem, const Snapshot& snapshot,
+                              const FrameOptions& options);
+
+}  // namespace isoemp

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace isoemp {
+
+// An indexed triangle mesh with per-vertex normals, in the frame it was built in.
+struct TriangleMesh {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise outside
+
+  void append(const TriangleMesh& other,
+              const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity());
+  Eigen::AlignedBox3f bounds() const;
+};
+
+// Primitives centred at the origin; cylinders, capsules and cones along z.
+TriangleMesh make_box(const Eigen::Vector3d& size);
+TriangleMesh make_cylinder(double radius, double length, int segments = 32);
+TriangleMesh make_sphere(double radius, int segments = 24, int rings = 16);
+TriangleMesh make_capsule(double radius, double length, int segments = 24, int rings = 8);
+TriangleMesh make_cone(double radius, double height, int segments = 24);  // base at z = 0
+
+}  // namespace isoemp

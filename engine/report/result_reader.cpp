@@ -1,0 +1,92 @@
+#include "report/result_reader.h"
+
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+
+namespace isoemp {
+namespace {
+
+// Numeric CSV rows after the header; each row must have `columns` values.
+std::vector<std::vector<double>> read_table(const std::string& path, size_t columns) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open (not a results folder of isoemp run?)");
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    std::vector<double> row;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) {
+      try {
+        size_t used = 0;
+        row.push_back(std::stod(cell, &used));
+        if (used != cell.size()) throw std::invalid_argument(cell);
+      } catch (const std::exception&) {
+        throw Error(path + ":" + std::to_string(number) + ": '" + cell + "' is not a number");
+      }
+    }
+    if (row.size() != columns) {
+      throw Error(path + ":" + std::to_string(number) + ": expected " + std::to_string(columns) +
+                  " values, got " + std::to_string(row.size()));
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace
+
+Snapshot read_results(const std::string& dir, const Problem& problem) {
+  const std::string base = dir.empty() || dir.back() == '/' ? dir : dir + "/";
+  const int T = static_cast<int>(problem.X_H.rows());
+  const int n = problem.model->dof();
+  Snapshot s;
+  {
+    const std::string path = base + "summary.json";
+    std::ifstream in(path);
+    if (!in) throw Error(path + ": cannot open (not a results folder of isoemp run?)");
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(in);
+      for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) s.T_WD.matrix()(r, c) = j.at("T_WD").at(r).at(c).get<double>();
+      }
+      for (int i = 0; i < 6; ++i) s.theta.theta_L[i] = j.at("theta_L").at(i).get<double>();
+      s.update = j.at("updates").get<int>();
+      s.cost.total = j.at("final").at("total").get<double>();
+      s.converged = j.at("converged").get<bool>();
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(path + ": not a summary written by isoemp run (" + e.what() + ")");
+    }
+  }
+  const auto joints = read_table(base + "joints.csv", n + 1);
+  const auto trajectory = read_table(base + "trajectory.csv", 11);
+  for (const auto& [name, rows] :
+       {std::pair{"joints.csv", joints.size()}, std::pair{"trajectory.csv", trajectory.size()}}) {
+    if (static_cast<int>(rows) != T) {
+      throw Error(base + name + ": expected " + std::to_string(T) +
+                  " samples for this scene, got " + std::to_string(rows));
+    }
+  }
+  s.q.resize(T, n);
+  s.X_W.resize(T, 3);
+  s.e.resize(T);
+  for (int t = 0; t < T; ++t) {
+    for (int i = 0; i < n; ++i) s.q(t, i) = joints[t][i + 1];
+    for (int k = 0; k < 3; ++k) s.X_W(t, k) = trajectory[t][4 + k];
+    s.e[t] = trajectory[t][10];
+  }
+  s.X_D = (s.X_W.rowwise() - s.T_WD.translation().transpose()) * s.T_WD.linear();
+  return s;
+}
+
+}  // namespace isoemp

@@ -1,0 +1,15 @@
+#pragma once
+
+#include <string>
+
+#include "optim/problem.h"
+#include "optim/snapshot.h"
+
+namespace isoemp {
+
+// Reads a results folder written by write_results back as the final Snapshot (T_WD, theta_L,
+// X_W, X_D, q, e, final cost) for the problem it came from. Throws Error naming the file and
+// line when a file is missing, truncated or does not fit the problem (sample or joint count).
+Snapshot read_results(const std::string& dir, const Problem& problem);
+
+}  // namespace isoemp
