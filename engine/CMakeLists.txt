@@ -1,3 +1,5 @@
+find_package(assimp REQUIRED)
+
 add_library(libisoemp
   kinematics/robot_model.cpp
   kinematics/forward_kinematics.cpp
@@ -12,9 +14,18 @@ add_library(libisoemp
   policy/location_transform.cpp
   optim/exploration_noise.cpp
   optim/policy_updater.cpp
+  geometry/triangle_mesh.cpp
+  geometry/mesh_file.cpp
   collision/collision_world.cpp
   cost/cost_model.cpp
   demonstration/csv_demonstration_reader.cpp
+  demonstration/text_table.cpp
+  demonstration/marker_selection.cpp
+  demonstration/trc_reader.cpp
+  demonstration/c3d_reader.cpp
+  demonstration/bvh_reader.cpp
+  demonstration/demonstration_preparation.cpp
+  demonstration/demonstration_loader.cpp
   optim/rollout.cpp
   optim/worker_pool.cpp
   optim/isoemp_optimizer.cpp
@@ -27,7 +38,7 @@ add_library(libisoemp
 target_include_directories(libisoemp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES} PkgConfig::BULLET
+  PRIVATE urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES} PkgConfig::BULLET assimp::assimp
           nlohmann_json::nlohmann_json)
 target_include_directories(libisoemp PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 set_target_properties(libisoemp PROPERTIES OUTPUT_NAME isoemp)
@@ -36,7 +47,6 @@ set_target_properties(libisoemp PROPERTIES OUTPUT_NAME isoemp)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-find_package(assimp REQUIRED)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 
 # glad2 loader generated at build time (python3-glad).
@@ -60,8 +70,6 @@ add_custom_command(
 
 add_library(libisoemp_render
   ${SHADER_CPP}
-  render/triangle_mesh.cpp
-  render/mesh_file.cpp
   render/png_image.cpp
   render/orbit_camera.cpp
   render/osmesa_context.cpp
@@ -72,6 +80,6 @@ add_library(libisoemp_render
 target_include_directories(libisoemp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_render
   PUBLIC libisoemp
-  PRIVATE isoemp_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB assimp::assimp
+  PRIVATE isoemp_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB
           ${CMAKE_DL_LIBS})
 set_target_properties(libisoemp_render PROPERTIES OUTPUT_NAME isoemp_render)

@@ -25,9 +25,17 @@ isoemp_test(ik_test
 isoemp_test(policy_test
   engine/policy/gaussian_basis_test.cpp
   engine/policy/location_transform_test.cpp)
-isoemp_test(collision_test engine/collision/collision_world_test.cpp)
+isoemp_test(collision_test engine/collision/collision_world_test.cpp engine/collision/arm_collision_test.cpp)
+isoemp_test(geometry_test engine/geometry/triangle_mesh_test.cpp)
 isoemp_test(cost_test engine/cost/cost_model_test.cpp)
-isoemp_test(demonstration_test engine/demonstration/csv_demonstration_reader_test.cpp)
+isoemp_test(demonstration_test
+  engine/demonstration/csv_demonstration_reader_test.cpp
+  engine/demonstration/c3d_reader_test.cpp
+  engine/demonstration/c3d_writer.cpp
+  engine/demonstration/bvh_reader_test.cpp
+  engine/demonstration/trc_reader_test.cpp
+  engine/demonstration/demonstration_preparation_test.cpp
+  engine/demonstration/demonstration_loader_test.cpp)
 isoemp_test(optim_test
   engine/optim/exploration_noise_test.cpp
   engine/optim/policy_updater_test.cpp
@@ -35,7 +43,6 @@ isoemp_test(optim_test
 isoemp_test(scene_test engine/scene/scene_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp)
 isoemp_test(render_test
-  engine/render/triangle_mesh_test.cpp
   engine/render/render_frame_test.cpp
   engine/render/renderer_golden_test.cpp
   support/golden_image.cpp)
@@ -44,9 +51,10 @@ target_compile_definitions(render_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURREN
 # Counts heap allocations by interposing malloc: its own executable.
 isoemp_test(allocation_test engine/kinematics/allocation_test.cpp)
 
-foreach(name cli_test run_test)
+foreach(name cli_test run_test import_test)
   isoemp_test(${name} app/cli/${name}.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(${name} isoemp)
 endforeach()
+target_sources(import_test PRIVATE engine/demonstration/c3d_writer.cpp)

@@ -8,6 +8,7 @@ add_executable(isoemp
   bench_run_command.cpp
   run_command.cpp
   render_command.cpp
+  import_command.cpp
   headless_pictures.cpp
 )
 target_link_libraries(isoemp PRIVATE libisoemp libisoemp_render nlohmann_json::nlohmann_json CLI11::CLI11)

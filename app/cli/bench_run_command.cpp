@@ -2,8 +2,10 @@
 // the paper's Algorithm 1, in one process.
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "commands.h"
+#include "cost/cost_model.h"
 #include "ik/ik_solver.h"
 #include "optim/isoemp_optimizer.h"
 #include "scene/problem_builder.h"
@@ -41,7 +43,8 @@ void add_bench_run_command(CLI::App& bench) {
   auto* cmd = bench.add_subcommand(
       "run",
       "The scene's optimization three ways: our IK, KDL's in its place (NR_JL in pose mode, "
-      "LMA in position mode), the paper's Algorithm 1. Last line: ratio kdl=<KDL s / ours s> "
+      "LMA in position mode), the paper's Algorithm 1; with obstacles also path against arm "
+      "collision mode. Last line: ratio kdl=<KDL s / ours s> "
       "paper=<Algorithm-1 s / ours s> threads=<J>");
   struct Options {
     std::string scene;
@@ -66,6 +69,43 @@ void add_bench_run_command(CLI::App& bench) {
       scene.ik.method = method;
       rows.push_back(time_run(ik_method_name(method), build_problem(scene), opt->threads));
     }
+    // Whole-arm against end-effector-path collision: both cost models evaluated on the same
+    // roll-outs (the final one of our run, repeated), so that the figure measures the check
+    // itself and not the different paths two searches would take.
+    std::optional<double> arm_share;
+    std::string arm_line;
+    if (!scene.obstacles.empty()) {
+      scene.ik.method = IkMethod::kLevenbergMarquardt;
+      scene.collision.mode = Scene::Collision::Mode::kPath;
+      const auto path_problem = build_problem(scene);
+      scene.collision.mode = Scene::Collision::Mode::kArm;
+      const auto arm_problem = build_problem(scene);
+      IsoempOptimizer optimizer(path_problem, opt->threads);
+      const auto start = std::chrono::steady_clock::now();
+      const std::shared_ptr<const Snapshot> last = optimizer.run();
+      const double path_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const TrajectoryView view{path_problem->X_H, last->X_D, last->X_W, last->q, last->e};
+      auto seconds_per_evaluation = [&](const Problem& p) {
+        const int repeats = 200;
+        const auto t0 = std::chrono::steady_clock::now();
+        volatile double sink = 0.0;  // keeps the evaluations from being optimized away
+        for (int i = 0; i < repeats; ++i) sink = sink + p.cost.evaluate(view).collision;
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+               repeats;
+      };
+      const double added =
+          seconds_per_evaluation(*arm_problem) - seconds_per_evaluation(*path_problem);
+      const double rollouts = (scene.optimizer.rollouts + 1.0) * scene.optimizer.updates + 1.0;
+      arm_share = added * rollouts / optimizer.threads() / path_seconds;
+      char line[200];
+      std::snprintf(
+          line, sizeof line,
+          "collision: arm mode adds %.1f us per roll-out over path mode, %+.0f %% of the %.3f s "
+          "path-mode run\n",
+          1e6 * added, 100.0 * *arm_share, path_seconds);
+      arm_line = line;
+    }
     const int threads = rows[0].threads;
     std::printf("isoemp bench run: %s, %d updates x %d roll-outs, T = %d, %d threads\n",
                 scene.name.c_str(), scene.optimizer.updates, scene.optimizer.rollouts,
@@ -75,6 +115,7 @@ void add_bench_run_command(CLI::App& bench) {
       std::printf("%-10s %10.3f %14.6g %18.6g\n", r.label.c_str(), r.seconds, r.final_cost,
                   r.mean_ik_error);
     }
+    std::printf("%s", arm_line.c_str());
     std::printf("ratio kdl=%.2f paper=%.2f threads=%d\n", rows[1].seconds / rows[0].seconds,
                 rows[2].seconds / rows[0].seconds, threads);
   });

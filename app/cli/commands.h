@@ -10,6 +10,7 @@ void add_ik_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_import_command(CLI::App& app);
 // Subcommands of `bench`.
 void add_bench_ik_command(CLI::App& bench);
 void add_bench_run_command(CLI::App& bench);

@@ -7,11 +7,15 @@
 #include <Eigen/Core>
 
 #include "collision/obstacle.h"
+#include "kinematics/kinematics_workspace.h"
+#include "kinematics/robot_model.h"
 
 namespace isoemp {
 
-// Obstacles as Bullet collision shapes (kept inside the .cpp) and exact signed-distance
-// queries against them. Queries are const and thread-safe.
+// Obstacles and (optionally) the robot's link collision shapes as Bullet convex shapes (kept
+// inside the .cpp), with exact signed-distance queries: GJK for separated shapes, EPA for
+// penetrating ones, spheres and capsules through their cores (a point, a segment) plus the
+// radius, and planes through support points. Queries are const and thread-safe.
 class CollisionWorld {
  public:
   struct Distance {
@@ -19,21 +23,41 @@ class CollisionWorld {
     int obstacle = -1;                                          // -1: none within cutoff
     Eigen::Vector3d closest = Eigen::Vector3d::Zero();          // on the obstacle surface
   };
+  // The clearance of one robot link at one configuration.
+  struct LinkClearance {
+    double distance = std::numeric_limits<double>::infinity();
+    int obstacle = -1;    // the nearest obstacle, or -1
+    int other_link = -1;  // or the nearest non-adjacent link (self-collision)
+  };
 
   CollisionWorld();
   ~CollisionWorld();
   CollisionWorld(CollisionWorld&&) noexcept;
   CollisionWorld& operator=(CollisionWorld&&) noexcept;
 
-  // Throws Error for a non-positive dimension.
+  // Throws Error for a non-positive dimension or an unreadable mesh.
   int add(const Obstacle& obstacle);
   const std::vector<Obstacle>& obstacles() const;
 
+  // The robot's links as their URDF collision shapes (boxes, cylinders, spheres, meshes as
+  // convex hulls); with `capsules`, each cylinder becomes the capsule around it (cheaper and
+  // smoother). `self_collision` also checks links that share no joint.
+  void set_robot(std::shared_ptr<const RobotModel> robot, bool capsules = false,
+                 bool self_collision = false);
+  bool has_robot() const;
+  int link_count() const;
+
   // Signed distance from point p to the nearest obstacle surface. Obstacles whose bounding
-  // box lies farther than `cutoff` are skipped without the exact query (a cheap cull for
-  // costs that only care about distances below a margin).
+  // box lies farther than `cutoff` are skipped without the exact query.
   Distance point_distance(const Eigen::Vector3d& p,
                           double cutoff = std::numeric_limits<double>::infinity()) const;
+
+  // For each link of the robot (ChainLink order) at the kinematics in ws, its clearance to
+  // the obstacles (and other links with self-collision); pairs whose bounding boxes are
+  // farther apart than `cutoff` are skipped, and links fixed to the base (which no motion
+  // can move) are not checked.
+  void link_clearances(const KinematicsWorkspace& ws, double cutoff,
+                       std::vector<LinkClearance>& out) const;
 
  private:
   struct Impl;

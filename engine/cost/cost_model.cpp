@@ -9,11 +9,11 @@
 namespace isoemp {
 
 CostModel::CostModel(const CostWeights& weights, std::shared_ptr<const CollisionWorld> world,
-                     double collision_margin, std::vector<ViaPoint> via_points, double dt,
-                     std::shared_ptr<const RobotModel> model)
+                     const CollisionSettings& collision, std::vector<ViaPoint> via_points,
+                     double dt, std::shared_ptr<const RobotModel> model)
     : weights_(weights),
       world_(std::move(world)),
-      collision_margin_(collision_margin),
+      collision_(collision),
       via_points_(std::move(via_points)),
       dt_(dt),
       model_(std::move(model)) {}
@@ -39,11 +39,24 @@ CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
   c.dissimilarity = weights_.v1 * (x.X_H - x.X_D).rowwise().norm().sum();
 
   if (weights_.v2 != 0.0 && !world_->obstacles().empty()) {
+    const double margin = collision_.margin;
     double penalty = 0.0;
-    for (int t = 0; t < T; ++t) {
-      const Eigen::Vector3d p = x.X_W.row(t).transpose();
-      const double d = world_->point_distance(p, collision_margin_).distance;
-      if (d < collision_margin_) penalty += collision_margin_ - d;
+    if (collision_.mode == CollisionSettings::Mode::kArm) {
+      KinematicsWorkspace ws(*model_);
+      std::vector<CollisionWorld::LinkClearance> clearances;
+      for (int t = 0; t < T; ++t) {
+        forward_kinematics(*model_, x.q.row(t).transpose(), ws);
+        world_->link_clearances(ws, margin, clearances);
+        for (const auto& link : clearances) {
+          if (link.distance < margin) penalty += margin - link.distance;
+        }
+      }
+    } else {
+      for (int t = 0; t < T; ++t) {
+        const Eigen::Vector3d p = x.X_W.row(t).transpose();
+        const double d = world_->point_distance(p, margin).distance;
+        if (d < margin) penalty += margin - d;
+      }
     }
     c.collision = weights_.v2 * penalty;
   }

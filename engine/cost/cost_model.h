@@ -20,6 +20,14 @@ struct CostWeights {
   double joint_acceleration = 0.0;
 };
 
+// What the collision term checks: the end-effector path (X_W, the paper's choice) or every
+// link of the arm at q_t against the obstacles.
+struct CollisionSettings {
+  enum class Mode { kPath, kArm };
+  Mode mode = Mode::kPath;
+  double margin = 0.02;  // clearance below which the penalty starts [m]
+};
+
 // What a roll-out produced, as the cost sees it.
 struct TrajectoryView {
   const Eigen::MatrixXd& X_H;  // T x 3, the demonstration in D
@@ -32,20 +40,21 @@ struct TrajectoryView {
 // The ISOEMP cost (paper eqs. 5-7):
 //   C_IK = w sum_t ||e_t||, dissimilarity v1 sum_t ||X_H,t - X_D,t|| (in D),
 //   collision v2 sum_t max(0, margin - d(X_W,t)) against the obstacles (penetration plus a
-//   clearance margin of the end-effector path), via-points v3 sum_v (||X_W(t_v) - p_v||
+//   clearance margin of the end-effector path), or in arm mode v2 sum_t sum_links
+//   max(0, margin - clearance of the link at q_t), via-points v3 sum_v (||X_W(t_v) - p_v||
 //   + ||rotation error of FK(q(t_v))|| when an orientation is given + |speed(t_v) - s_v|
 //   when a speed is given), joint_acceleration sum_t ||q''_t||^2 dt (an integral).
 class CostModel {
  public:
   CostModel(const CostWeights& weights, std::shared_ptr<const CollisionWorld> world,
-            double collision_margin, std::vector<ViaPoint> via_points, double dt,
+            const CollisionSettings& collision, std::vector<ViaPoint> via_points, double dt,
             std::shared_ptr<const RobotModel> model);
 
   CostBreakdown evaluate(const TrajectoryView& trajectory) const;
 
   const CostWeights& weights() const { return weights_; }
   void set_weights(const CostWeights& weights) { weights_ = weights; }
-  double collision_margin() const { return collision_margin_; }
+  const CollisionSettings& collision() const { return collision_; }
   const std::vector<ViaPoint>& via_points() const { return via_points_; }
   const CollisionWorld& world() const { return *world_; }
   // Horizontal speed of X (T x 3) at step t, by central differences.
@@ -56,7 +65,7 @@ class CostModel {
  private:
   CostWeights weights_;
   std::shared_ptr<const CollisionWorld> world_;
-  double collision_margin_;
+  CollisionSettings collision_;
   std::vector<ViaPoint> via_points_;
   double dt_;
   std::shared_ptr<const RobotModel> model_;

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "demonstration/capture_info.h"
+#include "demonstration/capture_track.h"
 #include "demonstration/demonstration.h"
 
 namespace isoemp {
@@ -11,5 +14,12 @@ namespace isoemp {
 // uniformly (within 1 % of the mean step) and are shifted to start at 0. Throws Error naming
 // the file and line.
 Demonstration read_csv_demonstration(const std::string& path);
+
+// The general CSV track: columns x, y, z; optionally an orientation as a quaternion
+// (qw, qx, qy, qz) or a rotation vector in radians (rx, ry, rz); times from a column t or,
+// without one, from `rate` [Hz]. Units "m" unless a comment line "# units: mm" (or cm)
+// before the header says otherwise. An empty or NaN position marks an invalid sample.
+CaptureTrack read_csv_track(const std::string& path, std::optional<double> rate = std::nullopt);
+CaptureInfo read_csv_info(const std::string& path, std::optional<double> rate = std::nullopt);
 
 }  // namespace isoemp

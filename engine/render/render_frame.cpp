@@ -23,6 +23,7 @@ Eigen::AlignedBox3d RenderFrame::bounds() const {
     for (const auto& p : line.points) box.extend(p);
   }
   for (const auto& o : obstacles) {
+    if (o.type == Obstacle::Type::kPlane) continue;  // unbounded
     const double r =
         o.type == Obstacle::Type::kBox ? 0.5 * o.size.norm() : o.radius + 0.5 * o.length;
     box.extend(o.pose.translation() + Eigen::Vector3d::Constant(r));
@@ -73,6 +74,14 @@ RenderFrame make_render_frame(const Problem& problem, const Snapshot& s,
           ? T - 1
           : std::clamp(static_cast<int>(std::lround(options.time / problem.dt)), 0, T - 1);
   frame.poses.push_back({s.q.row(at).transpose(), 1.0f, {}});
+  const CollisionWorld& world = problem.cost.world();
+  if (world.has_robot()) {  // arm mode: links in collision are drawn red
+    forward_kinematics(*problem.model, frame.poses.front().q, ws);
+    std::vector<CollisionWorld::LinkClearance> clearances;
+    world.link_clearances(ws, 0.0, clearances);
+    for (const auto& c : clearances)
+      frame.poses.front().highlighted_links.push_back(c.distance < 0.0);
+  }
   for (int k = 0; k < options.ghosts; ++k) {
     const int t = options.ghosts == 1
                       ? 0

@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "geometry/mesh_file.h"
+#include "geometry/triangle_mesh.h"
 #include "kinematics/forward_kinematics.h"
-#include "render/mesh_file.h"
 #include "render/shader_sources.h"
-#include "render/triangle_mesh.h"
 
 namespace isoemp {
 namespace {
@@ -121,6 +121,15 @@ LinkShape obstacle_shape(const Obstacle& o) {
       s.mesh = "capsule";
       s.radius = o.radius;
       s.length = o.length;
+      break;
+    case Obstacle::Type::kMesh:
+      s.type = LinkShape::Type::kMesh;
+      s.mesh = o.mesh;
+      s.scale = o.scale;
+      break;
+    case Obstacle::Type::kPlane:  // a thin 3 m square slab just below the surface
+      s.type = LinkShape::Type::kBox;
+      s.size = Eigen::Vector3d(3.0, 3.0, 0.004);
       break;
   }
   return s;
@@ -282,7 +291,13 @@ struct Renderer::Impl {
       if (frame.robot) draw_robot(frame, frame.poses[i]);
     }
     for (const Obstacle& o : frame.obstacles) {
-      draw_mesh(mesh(obstacle_shape(o)), o.pose, Eigen::Vector4f(0.75f, 0.35f, 0.30f, 0.35f));
+      Eigen::Isometry3d pose = o.pose;
+      if (o.type == Obstacle::Type::kPlane) {
+        pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), o.normal)
+                            .toRotationMatrix();
+        pose.translation() = (o.offset - 0.002) * o.normal;
+      }
+      draw_mesh(mesh(obstacle_shape(o)), pose, Eigen::Vector4f(0.75f, 0.35f, 0.30f, 0.35f));
     }
     glDepthMask(GL_TRUE);
     glBindVertexArray(0);

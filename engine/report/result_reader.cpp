@@ -12,7 +12,10 @@ namespace isoemp {
 namespace {
 
 // Numeric CSV rows after the header; each row must have `columns` values.
-std::vector<std::vector<double>> read_table(const std::string& path, size_t columns) {
+// The first `numeric` columns of every row are read as numbers (the rest are labels).
+std::vector<std::vector<double>> read_table(const std::string& path, size_t columns,
+                                            size_t numeric = 0) {
+  if (numeric == 0) numeric = columns;
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open (not a results folder of isoemp run?)");
   std::string line;
@@ -25,7 +28,12 @@ std::vector<std::vector<double>> read_table(const std::string& path, size_t colu
     std::vector<double> row;
     std::stringstream s(line);
     std::string cell;
+    size_t index = 0;
     while (std::getline(s, cell, ',')) {
+      if (index++ >= numeric) {
+        row.push_back(0.0);
+        continue;
+      }
       try {
         size_t used = 0;
         row.push_back(std::stod(cell, &used));
@@ -34,6 +42,7 @@ std::vector<std::vector<double>> read_table(const std::string& path, size_t colu
         throw Error(path + ":" + std::to_string(number) + ": '" + cell + "' is not a number");
       }
     }
+    if (!line.empty() && line.back() == ',') row.push_back(0.0);  // an empty last label
     if (row.size() != columns) {
       throw Error(path + ":" + std::to_string(number) + ": expected " + std::to_string(columns) +
                   " values, got " + std::to_string(row.size()));
@@ -69,7 +78,7 @@ Snapshot read_results(const std::string& dir, const Problem& problem) {
     }
   }
   const auto joints = read_table(base + "joints.csv", n + 1);
-  const auto trajectory = read_table(base + "trajectory.csv", 11);
+  const auto trajectory = read_table(base + "trajectory.csv", 13, 11);
   for (const auto& [name, rows] :
        {std::pair{"joints.csv", joints.size()}, std::pair{"trajectory.csv", trajectory.size()}}) {
     if (static_cast<int>(rows) != T) {

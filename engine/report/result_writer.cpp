@@ -1,8 +1,10 @@
 #include "report/result_writer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -82,7 +84,11 @@ void write_results(const std::string& dir, const RunRecord& run) {
   }
 
   std::ostringstream trajectory;
-  trajectory << "t,demo_x,demo_y,demo_z,x,y,z,fk_x,fk_y,fk_z,e\n";
+  // Clearance per step: of the end-effector path, or in arm mode of the nearest link (named).
+  const CollisionWorld& world = p.cost.world();
+  const bool arm = p.cost.collision().mode == CollisionSettings::Mode::kArm;
+  trajectory << "t,demo_x,demo_y,demo_z,x,y,z,fk_x,fk_y,fk_z,e,clearance,closest\n";
+  std::vector<CollisionWorld::LinkClearance> clearances;
   KinematicsWorkspace ws(*p.model);
   for (int t = 0; t < T; ++t) {
     const Eigen::Vector3d demo_W = last.T_WD * Eigen::Vector3d(p.X_H.row(t).transpose());
@@ -92,7 +98,23 @@ void write_results(const std::string& dir, const RunRecord& run) {
                                      Eigen::Vector3d(ws.end.translation())}) {
       trajectory << "," << number(v.x()) << "," << number(v.y()) << "," << number(v.z());
     }
-    trajectory << "," << number(last.e[t]) << "\n";
+    double clearance = std::numeric_limits<double>::infinity();
+    std::string closest = "";
+    if (arm) {
+      world.link_clearances(ws, std::numeric_limits<double>::infinity(), clearances);
+      for (size_t l = 0; l < clearances.size(); ++l) {
+        if (clearances[l].distance < clearance) {
+          clearance = clearances[l].distance;
+          closest = p.model->links()[l].name;
+        }
+      }
+    } else {
+      clearance = world.point_distance(last.X_W.row(t).transpose()).distance;
+      closest = "path";
+    }
+    trajectory << "," << number(last.e[t]) << ","
+               << (std::isinf(clearance) ? "inf" : number(clearance)) << ","
+               << (std::isinf(clearance) ? "" : closest) << "\n";
   }
 
   std::ostringstream costs;
@@ -113,6 +135,10 @@ void write_results(const std::string& dir, const RunRecord& run) {
   used.robot.urdf = std::filesystem::absolute(run.scene.resolve(run.scene.robot.urdf)).string();
   used.demonstration.file =
       std::filesystem::absolute(run.scene.resolve(run.scene.demonstration.file)).string();
+  for (Obstacle& o : used.obstacles) {
+    if (o.type == Obstacle::Type::kMesh)
+      o.mesh = std::filesystem::absolute(run.scene.resolve(o.mesh)).string();
+  }
   used.path.clear();
   write_file_atomically(base + "scene.json", scene_to_json(used));
   write_file_atomically(base + "summary.json", summary_json(run));  // last: marks a complete set

@@ -1,7 +1,7 @@
 #include "scene/problem_builder.h"
 
 #include "common/error.h"
-#include "demonstration/csv_demonstration_reader.h"
+#include "demonstration/demonstration_loader.h"
 #include "policy/location_transform.h"
 
 namespace isoemp {
@@ -14,7 +14,8 @@ std::shared_ptr<Problem> build_problem(const Scene& scene) {
   tool << scene.robot.tool_xyz, scene.robot.tool_rpy;
   model->set_tool(location_to_transform(tool));
 
-  const Demonstration demo = read_csv_demonstration(scene.resolve(scene.demonstration.file));
+  const Demonstration demo =
+      load_demonstration(scene.resolve(scene.demonstration.file), scene.demonstration.options);
   const Eigen::MatrixXd X_H = demo.position * scene.demonstration.scale.asDiagonal();
   const int T = demo.samples();
   if (scene.shape.basis > T) {
@@ -25,7 +26,17 @@ std::shared_ptr<Problem> build_problem(const Scene& scene) {
   GaussianBasis basis(T, scene.shape.basis, scene.shape.width);
 
   auto world = std::make_shared<CollisionWorld>();
-  for (const Obstacle& o : scene.obstacles) world->add(o);
+  for (const Obstacle& o : scene.obstacles) {
+    Obstacle placed = o;
+    if (placed.type == Obstacle::Type::kMesh) placed.mesh = scene.resolve(o.mesh);
+    world->add(placed);
+  }
+  CollisionSettings collision;
+  collision.margin = scene.collision.margin;
+  if (scene.collision.mode == Scene::Collision::Mode::kArm) {
+    collision.mode = CollisionSettings::Mode::kArm;
+    world->set_robot(model, scene.collision.capsules, scene.collision.self_collision);
+  }
   for (size_t i = 0; i < scene.via_points.size(); ++i) {
     if (scene.via_points[i].time > demo.duration() + 1e-9) {
       throw Error(where + ": via_points[" + std::to_string(i) +
@@ -33,7 +44,7 @@ std::shared_ptr<Problem> build_problem(const Scene& scene) {
                   " s demonstration");
     }
   }
-  CostModel cost(scene.weights, world, scene.collision.margin, scene.via_points, demo.dt(), model);
+  CostModel cost(scene.weights, world, collision, scene.via_points, demo.dt(), model);
 
   auto problem =
       std::make_shared<Problem>(model, X_H, demo.dt(), std::move(basis), std::move(cost));

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "demonstration/demonstration_loader.h"
 #include "ik/ik_solver.h"
 #include "policy/location_transform.h"
 
@@ -179,8 +180,22 @@ Obstacle read_obstacle(const Node& n, int index) {
           Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (b - a) / o.length)
               .toRotationMatrix();
     }
+  } else if (type == "mesh") {
+    n.expect_object({"type", "name", "file", "center", "rpy", "scale"});
+    o.type = Obstacle::Type::kMesh;
+    o.mesh = n.at("file").string();  // as written; resolved against the scene when loaded
+    o.pose.linear() = rpy_matrix(n.vector3("rpy", Eigen::Vector3d::Zero()));
+    o.pose.translation() = n.vector3("center", Eigen::Vector3d::Zero());
+    o.scale = n.vector3("scale", Eigen::Vector3d::Ones(), 1e-9);
+  } else if (type == "plane") {
+    n.expect_object({"type", "name", "normal", "offset"});
+    o.type = Obstacle::Type::kPlane;
+    o.normal = n.vector3("normal", Eigen::Vector3d::UnitZ());
+    if (!(o.normal.norm() > 1e-9)) n.at("normal").fail("a non-zero vector");
+    o.normal.normalize();
+    o.offset = n.number("offset", 0.0);
   } else {
-    n.at("type").fail("\"sphere\", \"box\" or \"capsule\"");
+    n.at("type").fail("\"sphere\", \"box\", \"capsule\", \"mesh\" or \"plane\"");
   }
   return o;
 }
@@ -209,6 +224,18 @@ json obstacle_json(const Obstacle& o) {
       j["radius"] = o.radius;
       break;
     }
+    case Obstacle::Type::kMesh:
+      j["type"] = "mesh";
+      j["file"] = o.mesh;
+      j["center"] = vec(o.pose.translation());
+      j["rpy"] = vec(matrix_rpy(o.pose.linear()));
+      j["scale"] = vec(o.scale);
+      break;
+    case Obstacle::Type::kPlane:
+      j["type"] = "plane";
+      j["normal"] = vec(o.normal);
+      j["offset"] = o.offset;
+      break;
   }
   return j;
 }
@@ -264,9 +291,63 @@ Scene load_scene(const std::string& file) {
   }
   {
     const Node n = top.at("demonstration");
-    n.expect_object({"file", "scale"});
+    n.expect_object({"file", "scale", "format", "marker", "markers", "joint", "up_axis", "units",
+                     "rate", "trim", "resample", "max_gap", "smooth"});
     s.demonstration.file = n.at("file").string();
     s.demonstration.scale = n.vector3("scale", Eigen::Vector3d::Ones());
+    DemonstrationOptions& o = s.demonstration.options;
+    if (n.has("format")) {
+      o.format = n.at("format").string();
+      if (o.format != "csv" && o.format != "trc" && o.format != "c3d" && o.format != "bvh") {
+        n.at("format").fail("\"csv\", \"trc\", \"c3d\" or \"bvh\"");
+      }
+    } else {
+      o.format = demonstration_format(s.demonstration.file, "", file + ": demonstration.format");
+    }
+    if (n.has("marker") + n.has("markers") + n.has("joint") > 1) {
+      throw Error(file + ": demonstration: give one of marker, markers or joint");
+    }
+    if (n.has("marker")) o.markers = {n.at("marker").string()};
+    if (n.has("markers")) {
+      const Node list = n.at("markers");
+      if (list.array_size() == 0) list.fail("a list of marker labels");
+      for (size_t i = 0; i < list.array_size(); ++i) o.markers.push_back(list.at(i).string());
+    }
+    o.joint = n.string("joint", "");
+    o.up_axis = n.string("up_axis", "z");
+    if (o.up_axis != "x" && o.up_axis != "y" && o.up_axis != "z") {
+      n.at("up_axis").fail("\"x\", \"y\" or \"z\"");
+    }
+    o.units = n.string("units", "");
+    if (n.has("units") && o.units != "m" && o.units != "cm" && o.units != "mm") {
+      n.at("units").fail("\"m\", \"cm\" or \"mm\"");
+    }
+    if (n.has("rate")) o.rate = n.at("rate").number(1e-9);
+    if (n.has("trim")) {
+      const Node t = n.at("trim");
+      t.expect_object({"start", "end", "first_frame", "last_frame"});
+      if ((t.has("start") || t.has("end")) && (t.has("first_frame") || t.has("last_frame"))) {
+        t.fail("times (start, end) or frames (first_frame, last_frame), not both");
+      }
+      if (t.has("start")) o.trim.start = t.at("start").number(0.0);
+      if (t.has("end")) o.trim.end = t.at("end").number(0.0);
+      if (t.has("first_frame")) o.trim.first_frame = t.at("first_frame").integer(1, 1 << 30);
+      if (t.has("last_frame")) o.trim.last_frame = t.at("last_frame").integer(1, 1 << 30);
+      if ((o.trim.start && o.trim.end && *o.trim.end <= *o.trim.start) ||
+          (o.trim.first_frame && o.trim.last_frame && *o.trim.last_frame <= *o.trim.first_frame)) {
+        t.fail("an end after the start");
+      }
+    }
+    if (n.has("resample")) {
+      const Node r = n.at("resample");
+      r.expect_object({"rate", "samples"});
+      if (r.has("rate") == r.has("samples")) r.fail("{\"rate\": Hz} or {\"samples\": N}");
+      if (r.has("rate")) o.resample.rate = r.at("rate").number(1e-9);
+      if (r.has("samples")) o.resample.samples = r.at("samples").integer(2, 100000000);
+    }
+    o.max_gap = n.number("max_gap", o.max_gap, 0.0);
+    o.smooth = n.integer("smooth", 0, 0, 100001);
+    if (o.smooth > 1 && o.smooth % 2 == 0) n.at("smooth").fail("an odd window (samples), or 0");
   }
   if (top.has("location")) {
     const Node n = top.at("location");
@@ -327,11 +408,21 @@ Scene load_scene(const std::string& file) {
   }
   if (top.has("collision")) {
     const Node n = top.at("collision");
-    n.expect_object({"mode", "margin"});
-    if (n.has("mode") && n.at("mode").string() != "path") {
-      n.at("mode").fail("\"path\" (the end-effector path against the obstacles)");
+    n.expect_object({"mode", "margin", "link_shapes", "self_collision"});
+    const std::string mode = n.string("mode", "path");
+    if (mode == "path") {
+      s.collision.mode = Scene::Collision::Mode::kPath;
+    } else if (mode == "arm") {
+      s.collision.mode = Scene::Collision::Mode::kArm;
+    } else {
+      n.at("mode").fail("\"path\" (the end-effector path) or \"arm\" (every link)");
     }
     s.collision.margin = n.number("margin", s.collision.margin, 0.0);
+    const std::string shapes = n.string("link_shapes", "urdf");
+    if (shapes != "urdf" && shapes != "capsules")
+      n.at("link_shapes").fail("\"urdf\" or \"capsules\"");
+    s.collision.capsules = shapes == "capsules";
+    s.collision.self_collision = n.boolean("self_collision", false);
   }
   if (top.has("obstacles")) {
     const Node list = top.at("obstacles");
@@ -389,7 +480,29 @@ std::string scene_to_json(const Scene& s) {
                 {"base_link", s.robot.base_link},
                 {"tip_link", s.robot.tip_link},
                 {"tool", {{"xyz", vec(s.robot.tool_xyz)}, {"rpy", vec(s.robot.tool_rpy)}}}};
-  j["demonstration"] = {{"file", s.demonstration.file}, {"scale", vec(s.demonstration.scale)}};
+  {
+    const DemonstrationOptions& o = s.demonstration.options;
+    json d = {{"file", s.demonstration.file},
+              {"scale", vec(s.demonstration.scale)},
+              {"up_axis", o.up_axis},
+              {"max_gap", o.max_gap},
+              {"smooth", o.smooth}};
+    if (!o.format.empty()) d["format"] = o.format;
+    if (o.markers.size() == 1) d["marker"] = o.markers[0];
+    if (o.markers.size() > 1) d["markers"] = o.markers;
+    if (!o.joint.empty()) d["joint"] = o.joint;
+    if (!o.units.empty()) d["units"] = o.units;
+    if (o.rate) d["rate"] = *o.rate;
+    json trim = json::object();
+    if (o.trim.start) trim["start"] = *o.trim.start;
+    if (o.trim.end) trim["end"] = *o.trim.end;
+    if (o.trim.first_frame) trim["first_frame"] = *o.trim.first_frame;
+    if (o.trim.last_frame) trim["last_frame"] = *o.trim.last_frame;
+    if (!trim.empty()) d["trim"] = trim;
+    if (o.resample.rate) d["resample"] = {{"rate", *o.resample.rate}};
+    if (o.resample.samples) d["resample"] = {{"samples", *o.resample.samples}};
+    j["demonstration"] = d;
+  }
   json locked = json::array();
   for (int c = 0; c < 6; ++c) {
     if (s.location.locked[c]) locked.push_back(location_component_names()[c]);
@@ -415,7 +528,10 @@ std::string scene_to_json(const Scene& s) {
                   {"v2", s.weights.v2},
                   {"v3", s.weights.v3},
                   {"joint_acceleration", s.weights.joint_acceleration}};
-  j["collision"] = {{"mode", "path"}, {"margin", s.collision.margin}};
+  j["collision"] = {{"mode", s.collision.mode == Scene::Collision::Mode::kArm ? "arm" : "path"},
+                    {"margin", s.collision.margin},
+                    {"link_shapes", s.collision.capsules ? "capsules" : "urdf"},
+                    {"self_collision", s.collision.self_collision}};
   j["obstacles"] = json::array();
   for (const Obstacle& o : s.obstacles) j["obstacles"].push_back(obstacle_json(o));
   j["via_points"] = json::array();

@@ -12,6 +12,7 @@
 #include "collision/obstacle.h"
 #include "cost/cost_model.h"
 #include "cost/via_point.h"
+#include "demonstration/demonstration_options.h"
 #include "ik/ik_options.h"
 #include "optim/problem.h"
 
@@ -33,6 +34,7 @@ struct Scene {
   struct Demonstration {
     std::string file;
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+    DemonstrationOptions options;  // format, marker(s) or joint, up axis, units, trim, ...
   } demonstration;
 
   struct Location {
@@ -63,7 +65,11 @@ struct Scene {
   CostWeights weights;
 
   struct Collision {
+    enum class Mode { kPath, kArm };
+    Mode mode = Mode::kPath;  // the end-effector path, or every link of the arm
     double margin = 0.02;
+    bool capsules = false;        // arm mode: cylinders collide as capsules
+    bool self_collision = false;  // arm mode: links that share no joint
   } collision;
 
   std::vector<Obstacle> obstacles;

@@ -25,7 +25,9 @@ TEST(CostModel, EachTermFollowsItsEquation) {
   weights.v2 = 5;
   weights.v3 = 7;
   weights.joint_acceleration = 0.5;
-  const CostModel cost(weights, world, 0.05, {via}, 0.1, model);
+  CollisionSettings collision;
+  collision.margin = 0.05;
+  const CostModel cost(weights, world, collision, {via}, 0.1, model);
 
   const int T = 3;
   Eigen::MatrixXd X_H = Eigen::MatrixXd::Zero(T, 3);

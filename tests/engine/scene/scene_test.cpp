@@ -18,7 +18,8 @@ std::string write(const std::string& name, const std::string& text) {
 }
 
 TEST(Scene, ShippedScenesLoadAndBuild) {
-  for (const char* name : {"letter_a_planar3r", "golf_lwr4", "golf_irb140", "golf_scara"}) {
+  for (const char* name :
+       {"letter_a_planar3r", "golf_lwr4", "golf_irb140", "golf_scara", "golf_lwr4_arm"}) {
     const Scene scene = load_scene(test::asset(std::string("scenes/") + name + ".json"));
     EXPECT_EQ(scene.name, name);
     const auto problem = build_problem(scene);
@@ -91,7 +92,15 @@ INSTANTIATE_TEST_SUITE_P(
                  "optimizer.rollouts: expected an integer in [2, 100000]"},
         BadScene{"{" + kBase + ", \"optimizer\": {\"method\": \"cma\"}}",
                  "optimizer.method: expected \"reps\" or \"pi2\""},
-        BadScene{"{\"demonstration\": {\"file\": \"d.csv\"}}", "robot: missing"}));
+        BadScene{"{\"demonstration\": {\"file\": \"d.csv\"}}", "robot: missing"},
+        BadScene{"{" + kBase + ", \"collision\": {\"mode\": \"links\"}}",
+                 "collision.mode: expected \"path\""},
+        BadScene{"{" + kBase + ", \"collision\": {\"link_shapes\": \"spheres\"}}",
+                 "collision.link_shapes: expected"},
+        BadScene{"{" + kBase + ", \"obstacles\": [{\"type\": \"plane\", \"normal\": [0, 0, 0]}]}",
+                 "obstacles[0].normal: expected a non-zero vector"},
+        BadScene{"{" + kBase + ", \"obstacles\": [{\"type\": \"mesh\"}]}",
+                 "obstacles[0].file: missing"}));
 
 TEST(Scene, ProblemBuilderChecksFilesAndCrossFieldRules) {
   const std::string robots = test::asset("robots/planar3r.urdf");

@@ -1,4 +1,4 @@
-#include "render/mesh_file.h"
+#include "geometry/mesh_file.h"
 
 #include <functional>
 

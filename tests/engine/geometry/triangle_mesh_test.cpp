@@ -1,11 +1,11 @@
-#include "render/triangle_mesh.h"
+#include "geometry/triangle_mesh.h"
 
 #include <fstream>
 
 #include <gtest/gtest.h>
 
 #include "common/error.h"
-#include "render/mesh_file.h"
+#include "geometry/mesh_file.h"
 #include "support/test_paths.h"
 
 namespace isoemp {

@@ -1,4 +1,4 @@
-#include "render/triangle_mesh.h"
+#include "geometry/triangle_mesh.h"
 
 #include <cmath>
 

@@ -1,0 +1,135 @@
+// isoemp import: a motion-capture file (C3D, TRC, BVH, CSV) to the project's demonstration CSV.
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "commands.h"
+#include "common/error.h"
+#include "demonstration/demonstration_loader.h"
+#include "demonstration/demonstration_preparation.h"
+#include "number_list.h"
+#include "report/atomic_file.h"
+
+namespace isoemp::cli {
+namespace {
+
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> names;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    const auto a = item.find_first_not_of(" \t");
+    const auto b = item.find_last_not_of(" \t");
+    if (a == std::string::npos) throw Error("--markers: an empty label in '" + text + "'");
+    names.push_back(item.substr(a, b - a + 1));
+  }
+  return names;
+}
+
+std::string demonstration_csv(const Demonstration& d) {
+  std::string out = d.has_orientation() ? "t,x,y,z,qw,qx,qy,qz\n" : "t,x,y,z\n";
+  char line[256];
+  for (int i = 0; i < d.samples(); ++i) {
+    std::snprintf(line, sizeof line, "%.9f,%.12g,%.12g,%.12g", d.t[i], d.position(i, 0),
+                  d.position(i, 1), d.position(i, 2));
+    out += line;
+    if (d.has_orientation()) {
+      const Eigen::Quaterniond& q = d.orientation[i];
+      std::snprintf(line, sizeof line, ",%.12g,%.12g,%.12g,%.12g", q.w(), q.x(), q.y(), q.z());
+      out += line;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_import_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "import", "Convert a motion capture (C3D, TRC, BVH, CSV) to a demonstration CSV (t,x,y,z)");
+  struct Options {
+    std::string file, out, marker, markers, joint, format, up = "z", units, trim;
+    std::optional<int> resample;
+    std::optional<double> rate, max_gap;
+    int smooth = 0;
+    bool list = false;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("file", opt->file, "capture file (.c3d, .trc, .bvh, .csv)")->required();
+  cmd->add_option("--out", opt->out, "demonstration CSV to write (t,x,y,z; m, s)");
+  cmd->add_flag("--list", opt->list, "print the rate, units, frames and markers or joints");
+  auto* marker = cmd->add_option("--marker", opt->marker, "C3D/TRC marker label to follow");
+  auto* markers =
+      cmd->add_option("--markers", opt->markers, "labels A,B,...: follow their mean point");
+  auto* joint = cmd->add_option("--joint", opt->joint, "BVH joint to follow");
+  marker->excludes(markers)->excludes(joint);
+  markers->excludes(joint);
+  cmd->add_option("--format", opt->format, "csv, trc, c3d or bvh (default: from the extension)");
+  cmd->add_option("--up", opt->up, "the capture's up axis x, y or z, turned onto +z (default z)");
+  cmd->add_option("--units", opt->units, "m, cm or mm: overrides the file's (BVH: cm assumed)");
+  auto* resample =
+      cmd->add_option("--resample", opt->resample, "resample to N samples over the same time");
+  auto* rate = cmd->add_option("--rate", opt->rate, "resample to this rate [Hz]");
+  resample->excludes(rate);
+  cmd->add_option("--trim", opt->trim, "keep the times a,b [s from the first frame]");
+  cmd->add_option("--max-gap", opt->max_gap,
+                  "longest run of invalid samples to fill by interpolation [s] (default 0.1)");
+  cmd->add_option("--smooth", opt->smooth, "centred moving average over W samples (odd)");
+  cmd->callback([opt] {
+    DemonstrationOptions o;
+    o.format = opt->format;
+    if (!opt->marker.empty()) o.markers = {opt->marker};
+    if (!opt->markers.empty()) o.markers = split_names(opt->markers);
+    o.joint = opt->joint;
+    if (opt->list) {
+      const CaptureInfo info = inspect_capture(opt->file, o);
+      std::cout << "file: " << info.source << "\nformat: " << info.format
+                << (info.note.empty() ? "" : " (" + info.note + ")") << "\nrate: " << info.rate
+                << " Hz\nframes: " << info.frames << "\nunits: " << info.units << "\n"
+                << (info.format == "bvh"   ? "joints"
+                    : info.format == "csv" ? "columns"
+                                           : "markers")
+                << " (" << info.points.size() << "):\n";
+      for (const std::string& p : info.points) std::cout << "  " << p << "\n";
+      return;
+    }
+    if (opt->out.empty()) throw Error("import: --out FILE is required (or --list)");
+    up_axis_rotation(opt->up, "--up");
+    o.up_axis = opt->up;
+    if (!opt->units.empty()) {
+      metres_per_unit(opt->units, "--units");
+      o.units = opt->units;
+    }
+    if (opt->resample) {
+      if (*opt->resample < 2) throw Error("--resample: expected at least 2 samples");
+      o.resample.samples = *opt->resample;
+    }
+    if (opt->rate) {
+      if (!(*opt->rate > 0)) throw Error("--rate: expected a positive rate");
+      o.resample.rate = *opt->rate;
+    }
+    if (!opt->trim.empty()) {
+      const std::vector<double> ab = parse_number_list(opt->trim, "--trim", 2);
+      if (!(ab[1] > ab[0]) || ab[0] < 0) throw Error("--trim: expected 0 <= a < b");
+      o.trim.start = ab[0];
+      o.trim.end = ab[1];
+    }
+    if (opt->max_gap) {
+      if (!(*opt->max_gap >= 0)) throw Error("--max-gap: expected seconds >= 0");
+      o.max_gap = *opt->max_gap;
+    }
+    if (opt->smooth < 0 || (opt->smooth > 1 && opt->smooth % 2 == 0)) {
+      throw Error("--smooth: expected an odd window of samples, or 0");
+    }
+    o.smooth = opt->smooth;
+    const Demonstration d = load_demonstration(opt->file, o);
+    write_file_atomically(opt->out, demonstration_csv(d));
+    std::printf("%s: %d samples over %.6g s (file rate %.6g Hz, units %s), %d invalid filled\n",
+                opt->out.c_str(), d.samples(), d.duration(), d.rate, d.units.c_str(),
+                d.filled_samples);
+  });
+}
+
+}  // namespace isoemp::cli

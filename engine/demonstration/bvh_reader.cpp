@@ -1,0 +1,142 @@
+#include "demonstration/bvh_reader.h"
+
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+
+#include <assimp/anim.h>
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+#include "common/error.h"
+#include "demonstration/marker_selection.h"
+
+namespace isoemp {
+namespace {
+
+constexpr const char* kAssumedUnits = "cm";
+
+// Owns the importer that owns the scene.
+struct Bvh {
+  std::unique_ptr<Assimp::Importer> importer;
+  const aiScene* scene = nullptr;
+  const aiAnimation* animation = nullptr;
+  std::vector<const aiNode*> joints;  // depth first, as in the file
+  std::map<const aiNode*, const aiNodeAnim*> channels;
+  int frames = 0;
+  double rate = 0;
+};
+
+Bvh load(const std::string& path) {
+  if (!std::ifstream(path)) throw Error(path + ": cannot open BVH file");
+  Bvh b;
+  b.importer = std::make_unique<Assimp::Importer>();
+  b.scene = b.importer->ReadFile(path, 0);
+  if (!b.scene || !b.scene->mRootNode) {
+    std::string why = b.importer->GetErrorString();
+    for (char& c : why) c = c == '\n' ? ' ' : c;
+    throw Error(path + ": not a readable BVH file (" + why + ")");
+  }
+  if (b.scene->mNumAnimations < 1) throw Error(path + ": the file holds no motion");
+  b.animation = b.scene->mAnimations[0];
+  std::function<void(const aiNode*)> walk = [&](const aiNode* n) {
+    b.joints.push_back(n);
+    for (unsigned i = 0; i < n->mNumChildren; ++i) walk(n->mChildren[i]);
+  };
+  walk(b.scene->mRootNode);
+  for (unsigned c = 0; c < b.animation->mNumChannels; ++c) {
+    const aiNodeAnim* ch = b.animation->mChannels[c];
+    const aiNode* node = b.scene->mRootNode->FindNode(ch->mNodeName);
+    if (node) b.channels[node] = ch;
+    b.frames = std::max<int>(b.frames, std::max(ch->mNumPositionKeys, ch->mNumRotationKeys));
+  }
+  b.rate = b.animation->mTicksPerSecond;
+  if (!(b.rate > 0) || b.frames < 1) {
+    throw Error(path + ": the motion has no frames or no frame time");
+  }
+  return b;
+}
+
+std::vector<std::string> names(const Bvh& b) {
+  std::vector<std::string> out;
+  for (const aiNode* n : b.joints) out.push_back(n->mName.C_Str());
+  return out;
+}
+
+// The node's transform in its parent at `frame`: channels where it has them (a channel with
+// a single key holds it for every frame), else its rest transform.
+Eigen::Isometry3d local(const Bvh& b, const aiNode* n, int frame) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  auto it = b.channels.find(n);
+  if (it == b.channels.end()) {
+    const aiMatrix4x4& m = n->mTransformation;
+    Eigen::Matrix4d M;
+    M << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+        m.d4;
+    T.matrix() = M;
+    return T;
+  }
+  const aiNodeAnim* ch = it->second;
+  if (ch->mNumPositionKeys > 0) {
+    const aiVector3D& p =
+        ch->mPositionKeys[std::min<unsigned>(frame, ch->mNumPositionKeys - 1)].mValue;
+    T.translation() = Eigen::Vector3d(p.x, p.y, p.z);
+  }
+  if (ch->mNumRotationKeys > 0) {
+    const aiQuaternion& q =
+        ch->mRotationKeys[std::min<unsigned>(frame, ch->mNumRotationKeys - 1)].mValue;
+    T.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
+  }
+  return T;
+}
+
+}  // namespace
+
+CaptureInfo read_bvh_info(const std::string& path) {
+  const Bvh b = load(path);
+  CaptureInfo info;
+  info.source = path;
+  info.format = "bvh";
+  info.units = kAssumedUnits;
+  info.rate = b.rate;
+  info.frames = b.frames;
+  info.points = names(b);
+  info.note = "BVH states no unit: cm assumed";
+  return info;
+}
+
+CaptureTrack read_bvh_track(const std::string& path, const std::string& joint) {
+  const Bvh b = load(path);
+  const std::vector<std::string> all = names(b);
+  if (joint.empty()) {
+    throw Error(path + ": choose a joint (the file has: " + label_list(all) + ")");
+  }
+  const aiNode* node = nullptr;
+  for (const aiNode* n : b.joints) {
+    if (!node && joint == n->mName.C_Str()) node = n;
+  }
+  if (!node)
+    throw Error(path + ": no joint '" + joint + "' (the file has: " + label_list(all) + ")");
+  std::vector<const aiNode*> chain;  // root first
+  for (const aiNode* n = node; n; n = n->mParent) chain.insert(chain.begin(), n);
+
+  const int T = b.frames;
+  CaptureTrack track;
+  track.source = path;
+  track.format = "bvh";
+  track.units = kAssumedUnits;
+  track.rate = b.rate;
+  track.t = Eigen::VectorXd::LinSpaced(T, 0.0, (T - 1) / b.rate);
+  track.position.resize(T, 3);
+  track.valid.assign(T, true);
+  for (int f = 0; f < T; ++f) {
+    Eigen::Isometry3d W = Eigen::Isometry3d::Identity();
+    for (const aiNode* n : chain) W = W * local(b, n, f);
+    track.position.row(f) = W.translation().transpose();
+    track.orientation.emplace_back(W.linear());
+  }
+  return track;
+}
+
+}  // namespace isoemp

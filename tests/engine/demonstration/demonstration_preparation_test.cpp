@@ -1,0 +1,140 @@
+#include "demonstration/demonstration_preparation.h"
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+
+namespace isoemp {
+namespace {
+
+// A straight line at constant speed, 11 frames at 10 Hz, in mm, y up.
+CaptureTrack line_track() {
+  CaptureTrack t;
+  t.source = "line.c3d";
+  t.units = "mm";
+  t.rate = 10;
+  t.t = Eigen::VectorXd::LinSpaced(11, 0.0, 1.0);
+  t.position.resize(11, 3);
+  for (int i = 0; i < 11; ++i) t.position.row(i) << 100.0 * i, 1000.0 + 10.0 * i, -20.0 * i;
+  t.valid.assign(11, true);
+  return t;
+}
+
+std::string error_of(const CaptureTrack& t, const DemonstrationOptions& o) {
+  try {
+    prepare_demonstration(t, o);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DemonstrationPreparation, UnitsAndUpAxis) {
+  DemonstrationOptions o;
+  o.up_axis = "y";
+  const Demonstration d = prepare_demonstration(line_track(), o);
+  // y-up (x, y, z) -> z-up (x, -z, y), mm -> m.
+  EXPECT_NEAR(d.position(3, 0), 0.3, 1e-12);
+  EXPECT_NEAR(d.position(3, 1), 0.06, 1e-12);
+  EXPECT_NEAR(d.position(3, 2), 1.03, 1e-12);
+  EXPECT_EQ(d.units, "mm");
+  EXPECT_DOUBLE_EQ(d.rate, 10);
+  o.up_axis = "x";  // (x, y, z) -> (-z, y, x)
+  const Demonstration e = prepare_demonstration(line_track(), o);
+  EXPECT_NEAR(e.position(3, 0), 0.06, 1e-12);
+  EXPECT_NEAR(e.position(3, 2), 0.3, 1e-12);
+  o.up_axis = "z";
+  o.units = "cm";
+  EXPECT_NEAR(prepare_demonstration(line_track(), o).position(3, 0), 3.0, 1e-12);
+  o.units = "furlong";
+  EXPECT_NE(error_of(line_track(), o).find("units 'furlong' are not known"), std::string::npos);
+  o.units = "";
+  o.up_axis = "w";
+  EXPECT_NE(error_of(line_track(), o).find("up axis 'w'"), std::string::npos);
+}
+
+TEST(DemonstrationPreparation, OrientationTurnsWithTheUpAxis) {
+  CaptureTrack t = line_track();
+  t.orientation.assign(11, Eigen::Quaterniond::Identity());
+  DemonstrationOptions o;
+  o.up_axis = "y";
+  const Demonstration d = prepare_demonstration(t, o);
+  ASSERT_TRUE(d.has_orientation());
+  // The capture's y axis is now z.
+  EXPECT_LT((d.orientation[0] * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+}
+
+TEST(DemonstrationPreparation, TrimByTimeOrFrames) {
+  DemonstrationOptions o;
+  o.trim.start = 0.2;
+  o.trim.end = 0.7;
+  Demonstration d = prepare_demonstration(line_track(), o);
+  ASSERT_EQ(d.samples(), 6);
+  EXPECT_DOUBLE_EQ(d.t[0], 0.0);
+  EXPECT_NEAR(d.duration(), 0.5, 1e-12);
+  EXPECT_NEAR(d.position(0, 0), 0.2, 1e-12);
+  o.trim = {};
+  o.trim.first_frame = 3;
+  o.trim.last_frame = 5;
+  d = prepare_demonstration(line_track(), o);
+  ASSERT_EQ(d.samples(), 3);
+  EXPECT_NEAR(d.position(0, 0), 0.2, 1e-12);
+  o.trim.last_frame = 12;
+  EXPECT_NE(error_of(line_track(), o).find("last_frame 12 is outside the file's frames 1..11"),
+            std::string::npos);
+  o.trim = {};
+  o.trim.start = 0.95;
+  EXPECT_NE(error_of(line_track(), o).find("the trim leaves 1 samples"), std::string::npos);
+}
+
+TEST(DemonstrationPreparation, ResampleToACountOrARate) {
+  DemonstrationOptions o;
+  o.resample.samples = 5;
+  Demonstration d = prepare_demonstration(line_track(), o);
+  ASSERT_EQ(d.samples(), 5);
+  EXPECT_NEAR(d.dt(), 0.25, 1e-12);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(d.position(k, 0), 0.25 * k, 1e-12);  // 1 m/s
+  o.resample = {};
+  o.resample.rate = 120;
+  d = prepare_demonstration(line_track(), o);
+  ASSERT_EQ(d.samples(), 121);
+  EXPECT_NEAR(d.position(7, 2), -0.02 * 10 * 7 / 120.0, 1e-12);
+  EXPECT_NEAR(d.t[120], 1.0, 1e-12);
+}
+
+TEST(DemonstrationPreparation, FillsShortGapsAndRefusesLongOnes) {
+  CaptureTrack t = line_track();
+  t.valid[0] = false;  // held at the start
+  t.valid[4] = t.valid[5] = false;
+  for (int i : {0, 4, 5}) t.position.row(i).setConstant(9e9);
+  DemonstrationOptions o;
+  o.max_gap = 0.2;
+  const Demonstration d = prepare_demonstration(t, o);
+  EXPECT_EQ(d.filled_samples, 3);
+  EXPECT_NEAR(d.position(0, 0), 0.1, 1e-12);
+  EXPECT_NEAR(d.position(4, 0), 0.4, 1e-12);
+  EXPECT_NEAR(d.position(5, 1), 1.05, 1e-12);
+  o.max_gap = 0.15;
+  EXPECT_NE(error_of(t, o).find("line.c3d: a gap of 2 invalid samples (0.2 s, frames 5..6) is "
+                                "longer than max_gap 0.15 s"),
+            std::string::npos)
+      << error_of(t, o);
+  t.valid.assign(11, false);
+  EXPECT_NE(error_of(t, o).find("no valid sample"), std::string::npos);
+}
+
+TEST(DemonstrationPreparation, SmoothingKeepsLinesAndEndsAndDampsNoise) {
+  CaptureTrack t = line_track();
+  DemonstrationOptions o;
+  o.smooth = 5;
+  Demonstration d = prepare_demonstration(t, o);
+  for (int i = 0; i < 11; ++i) EXPECT_NEAR(d.position(i, 0), 0.1 * i, 1e-12);
+  t.position(5, 0) += 50;  // a 5 cm spike: a fifth of it stays
+  d = prepare_demonstration(t, o);
+  EXPECT_NEAR(d.position(5, 0), 0.5 + 0.01, 1e-12);
+  o.smooth = 4;
+  EXPECT_NE(error_of(t, o).find("odd"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace isoemp
