@@ -25,44 +25,44 @@ struct CaseResult {
 // Success is judged the same way for every solver: the weighted residual it reached.
 constexpr double kSuccessResidual = 1e-5;
 
-CaseResult run_random(IkSolver& solver, const std::string& name,
-                      const std::vector<Eigen::Isometry3d>& targets,
-                      const std::vector<Eigen::VectorXd>& seeds) {
-  std::vector<double> us(targets.size());
-  int successes = 0;
-  IkResult result;
-  for (size_t i = 0; i < targets.size(); ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    solver.solve(targets[i], seeds[i], result);
-    us[i] =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-    successes += result.error_norm < kSuccessResidual ? 1 : 0;
-  }
-  CaseResult r{name, "random", 100.0 * successes / targets.size(), 0, 0};
-  for (double u : us) r.mean_us += u / us.size();
-  std::nth_element(us.begin(), us.begin() + us.size() / 2, us.end());
-  r.median_us = us[us.size() / 2];
-  return r;
-}
-
-CaseResult run_warm(IkSolver& solver, const std::string& name,
-                    const std::vector<Eigen::Isometry3d>& targets, const Eigen::VectorXd& q0) {
+// Times one solve per target; `seed_of(i, previous)` gives the start of solve i.
+template <class SeedOf>
+CaseResult run_case(IkSolver& solver, const std::string& name, const std::string& which,
+                    const std::vector<Eigen::Isometry3d>& targets, const Eigen::VectorXd& q0,
+                    SeedOf seed_of) {
   std::vector<double> us(targets.size());
   int successes = 0;
   IkResult result;
   result.q = q0;
   for (size_t i = 0; i < targets.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
-    solver.solve(targets[i], result.q, result);
+    solver.solve(targets[i], seed_of(i, result.q), result);
     us[i] =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     successes += result.error_norm < kSuccessResidual ? 1 : 0;
   }
-  CaseResult r{name, "warm", 100.0 * successes / targets.size(), 0, 0};
+  CaseResult r{name, which, 100.0 * successes / targets.size(), 0, 0};
   for (double u : us) r.mean_us += u / us.size();
   std::nth_element(us.begin(), us.begin() + us.size() / 2, us.end());
   r.median_us = us[us.size() / 2];
   return r;
+}
+
+// Random case: every solve from its own random seed.
+CaseResult run_random(IkSolver& solver, const std::string& name,
+                      const std::vector<Eigen::Isometry3d>& targets,
+                      const std::vector<Eigen::VectorXd>& seeds) {
+  return run_case(
+      solver, name, "random", targets, seeds.front(),
+      [&](size_t i, const Eigen::VectorXd&) -> const Eigen::VectorXd& { return seeds[i]; });
+}
+
+// Warm case: each solve from the solver's own previous answer.
+CaseResult run_warm(IkSolver& solver, const std::string& name,
+                    const std::vector<Eigen::Isometry3d>& targets, const Eigen::VectorXd& q0) {
+  return run_case(
+      solver, name, "warm", targets, q0,
+      [](size_t, const Eigen::VectorXd& previous) -> const Eigen::VectorXd& { return previous; });
 }
 
 // A smooth joint-space path inside the limits, kept off the zero configuration (where

@@ -138,7 +138,7 @@ std::string read_all(const std::string& path) {
   return s.str();
 }
 
-C3d parse(const Bytes& b) {
+C3d parse(Bytes& b) {
   C3d c;
   c.file = b.file();
   if (b.size() < 512) b.need(0, 512, "header");
@@ -156,7 +156,7 @@ C3d parse(const Bytes& b) {
     b.fail(param + 3, "unknown processor type " + std::to_string(processor) +
                           " (expected 84 Intel, 85 DEC or 86 SGI/MIPS)");
   }
-  const_cast<Bytes&>(b).set_processor(static_cast<Processor>(processor));
+  b.set_processor(static_cast<Processor>(processor));
   c.processor = static_cast<Processor>(processor);
 
   c.points = b.u16(2, "header");
@@ -292,7 +292,7 @@ const char* processor_name(Processor p) {
 }  // namespace
 
 CaptureInfo read_c3d_info(const std::string& path) {
-  const Bytes bytes(read_all(path), path);
+  Bytes bytes(read_all(path), path);
   const C3d c = parse(bytes);
   CaptureInfo info;
   info.source = path;
@@ -307,7 +307,7 @@ CaptureInfo read_c3d_info(const std::string& path) {
 }
 
 CaptureTrack read_c3d_track(const std::string& path, const std::vector<std::string>& markers) {
-  const Bytes b(read_all(path), path);
+  Bytes b(read_all(path), path);
   const C3d c = parse(b);
   const std::vector<int> chosen = select_markers(c.labels, markers, path);
   const int T = static_cast<int>(c.frames);
