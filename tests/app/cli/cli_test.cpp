@@ -103,25 +103,23 @@ TEST_P(CliBadInput, OneClearLineAndStatus2) {
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + std::to_string(getpid()) + "_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
 INSTANTIATE_TEST_SUITE_P(
     Cases, CliBadInput,
     ::testing::Values(
         BadCase{"fk /no/such.urdf --q 0", "/no/such.urdf: cannot open URDF file"},
-        BadCase{"fk " + write_temp("malformed.urdf", "<robot name='x'><link name='a'") + " --q 0",
-                "malformed.urdf: not a valid URDF"},
+        BadCase{
+            "fk " +
+                isoemp::test::write_temp_file("malformed.urdf", "<robot name='x'><link name='a'") +
+                " --q 0",
+            "malformed.urdf: not a valid URDF"},
         BadCase{"fk " + kLwr + " --tip nowhere --q 0", "unknown link 'nowhere'"},
         BadCase{"fk " +
-                    write_temp("fork.urdf",
-                               "<robot name='f'><link name='b'/><link name='l'/><link name='r'/>"
-                               "<joint name='jl' type='continuous'><parent link='b'/><child "
-                               "link='l'/></joint><joint name='jr' type='continuous'><parent "
-                               "link='b'/><child link='r'/></joint></robot>") +
+                    isoemp::test::write_temp_file(
+                        "fork.urdf",
+                        "<robot name='f'><link name='b'/><link name='l'/><link name='r'/>"
+                        "<joint name='jl' type='continuous'><parent link='b'/><child "
+                        "link='l'/></joint><joint name='jr' type='continuous'><parent "
+                        "link='b'/><child link='r'/></joint></robot>") +
                     " --q 0",
                 "branching tree"},
         BadCase{"fk " + kLwr + " --q 0,0,0", "--q: expected 7 joint values"},

@@ -52,12 +52,6 @@ std::string motion_text() {
   return text;
 }
 
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = test::temp_path(name);
-  std::ofstream(path) << text;
-  return path;
-}
-
 // BVH semantics: a joint's local transform is Trans(offset or position channels) times the
 // rotation channels in their listed order.
 Eigen::Matrix3d zxy(const double* deg) {
@@ -89,7 +83,7 @@ Eigen::Isometry3d expected(int frame, int depth) {
 }
 
 TEST(BvhReader, ListsJointsAndRate) {
-  const CaptureInfo info = read_bvh_info(write("list.bvh", motion_text()));
+  const CaptureInfo info = read_bvh_info(test::write_temp_file("list.bvh", motion_text()));
   EXPECT_EQ(info.format, "bvh");
   EXPECT_EQ(info.frames, 4);
   EXPECT_NEAR(info.rate, 120.0, 1e-3);
@@ -102,7 +96,7 @@ TEST(BvhReader, ListsJointsAndRate) {
 
 // assimp keeps single-precision floats: positions agree to float accuracy (1e-5 of 100 cm).
 TEST(BvhReader, WorldPositionAndOrientationOfAJointPerFrame) {
-  const std::string path = write("motion.bvh", motion_text());
+  const std::string path = test::write_temp_file("motion.bvh", motion_text());
   const char* joints[3] = {"Hips", "Arm", "Hand"};
   for (int depth = 0; depth < 3; ++depth) {
     const CaptureTrack t = read_bvh_track(path, joints[depth]);
@@ -127,7 +121,7 @@ TEST(BvhReader, WorldPositionAndOrientationOfAJointPerFrame) {
 }
 
 TEST(BvhReader, BadJointAndBadFilesAreClearErrors) {
-  const std::string path = write("joints.bvh", motion_text());
+  const std::string path = test::write_temp_file("joints.bvh", motion_text());
   try {
     read_bvh_track(path, "Knee");
     ADD_FAILURE() << "no error";
@@ -141,7 +135,7 @@ TEST(BvhReader, BadJointAndBadFilesAreClearErrors) {
   for (const std::string& bad :
        {full.substr(0, full.size() - 20), full.substr(0, full.find("MOTION") + 6),
         full.substr(0, 60), std::string("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n")}) {
-    const std::string p = write("bad.bvh", bad);
+    const std::string p = test::write_temp_file("bad.bvh", bad);
     try {
       read_bvh_track(p, "Hand");
       ADD_FAILURE() << "no error for:\n" << bad;

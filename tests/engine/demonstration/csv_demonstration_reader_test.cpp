@@ -10,15 +10,9 @@
 namespace isoemp {
 namespace {
 
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = test::temp_path(name);
-  std::ofstream(path) << text;
-  return path;
-}
-
 TEST(CsvDemonstration, ReadsColumnsByNameAndShiftsTime) {
-  const std::string path =
-      write("demo_ok.csv", "# comment\nz,t,x,extra,y\n3,1.0,1,9,2\n6,1.5,4,9,5\n9,2.0,7,9,8\n");
+  const std::string path = test::write_temp_file(
+      "demo_ok.csv", "# comment\nz,t,x,extra,y\n3,1.0,1,9,2\n6,1.5,4,9,5\n9,2.0,7,9,8\n");
   const Demonstration d = read_csv_demonstration(path);
   ASSERT_EQ(d.samples(), 3);
   EXPECT_DOUBLE_EQ(d.t[0], 0.0);
@@ -29,7 +23,7 @@ TEST(CsvDemonstration, ReadsColumnsByNameAndShiftsTime) {
 }
 
 void expect_error(const std::string& text, const std::string& fragment) {
-  const std::string path = write("demo_bad.csv", text);
+  const std::string path = test::write_temp_file("demo_bad.csv", text);
   try {
     read_csv_demonstration(path);
     ADD_FAILURE() << "no error for: " << text;

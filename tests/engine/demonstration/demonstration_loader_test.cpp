@@ -13,12 +13,6 @@
 namespace isoemp {
 namespace {
 
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = test::temp_path(name);
-  std::ofstream(path) << text;
-  return path;
-}
-
 std::string error_of(const std::function<void()>& f) {
   try {
     f();
@@ -41,9 +35,10 @@ TEST(DemonstrationLoader, FormatFromTheExtensionOrGiven) {
 
 TEST(DemonstrationLoader, CsvWithOrientationRateAndUnits) {
   // Quaternion columns, no time column (a rate given), millimetres stated in a comment.
-  const std::string q = write("q.csv",
-                              "# units: mm\nx,y,z,qw,qx,qy,qz\n1,2,3,1,0,0,0\n4,,6,0,0,0,1\n"
-                              "7,8,9,0,0,0,2\n");
+  const std::string q =
+      test::write_temp_file("q.csv",
+                            "# units: mm\nx,y,z,qw,qx,qy,qz\n1,2,3,1,0,0,0\n4,,6,0,0,0,1\n"
+                            "7,8,9,0,0,0,2\n");
   DemonstrationOptions o;
   o.rate = 50;
   const CaptureTrack t = read_capture_track(q, o);
@@ -57,15 +52,16 @@ TEST(DemonstrationLoader, CsvWithOrientationRateAndUnits) {
   ASSERT_TRUE(d.has_orientation());
   EXPECT_NEAR(d.orientation[2].z(), 1.0, 1e-12);  // normalized
   // Rotation vectors.
-  const std::string r = write("r.csv", "t,x,y,z,rx,ry,rz\n0,0,0,0,0,0,1.5\n0.5,1,1,1,0,0,0\n");
+  const std::string r =
+      test::write_temp_file("r.csv", "t,x,y,z,rx,ry,rz\n0,0,0,0,0,0,1.5\n0.5,1,1,1,0,0,0\n");
   const Demonstration e = load_demonstration(r, {});
   EXPECT_NEAR(e.orientation[0].angularDistance(Eigen::Quaterniond::Identity()), 1.5, 1e-12);
   EXPECT_NE(error_of([&] {
-              load_demonstration(write("h.csv", "t,x,y,z,qw,qx\n"), {});
+              load_demonstration(test::write_temp_file("h.csv", "t,x,y,z,qw,qx\n"), {});
             }).find("an orientation needs the columns"),
             std::string::npos);
   EXPECT_NE(error_of([&] {
-              load_demonstration(write("n.csv", "x,y,z\n1,2,3\n4,5,6\n"), {});
+              load_demonstration(test::write_temp_file("n.csv", "x,y,z\n1,2,3\n4,5,6\n"), {});
             }).find("header has no column 't'"),
             std::string::npos);
   // The project's plain CSV reads as before.
@@ -76,7 +72,7 @@ TEST(DemonstrationLoader, CsvWithOrientationRateAndUnits) {
 }
 
 TEST(DemonstrationLoader, SelectionMustSuitTheFormat) {
-  const std::string csv = write("sel.csv", "t,x,y,z\n0,0,0,0\n1,1,1,1\n");
+  const std::string csv = test::write_temp_file("sel.csv", "t,x,y,z\n0,0,0,0\n1,1,1,1\n");
   DemonstrationOptions o;
   o.markers = {"A"};
   EXPECT_NE(error_of([&] { load_demonstration(csv, o); }).find("no marker to choose"),
@@ -88,8 +84,9 @@ TEST(DemonstrationLoader, SelectionMustSuitTheFormat) {
 }
 
 std::string scene_with(const std::string& demonstration) {
-  return write("demo_scene.json",
-               R"({"robot": {"urdf": "r.urdf"}, "demonstration": )" + demonstration + "}");
+  return test::write_temp_file(
+      "demo_scene.json",
+      R"({"robot": {"urdf": "r.urdf"}, "demonstration": )" + demonstration + "}");
 }
 
 TEST(DemonstrationScene, ReadsEveryKeyAndWritesThemBack) {
@@ -109,7 +106,7 @@ TEST(DemonstrationScene, ReadsEveryKeyAndWritesThemBack) {
   EXPECT_DOUBLE_EQ(o.max_gap, 0.05);
   EXPECT_EQ(o.smooth, 5);
   const std::string text = scene_to_json(s);
-  const std::string again = write("demo_scene_again.json", text);
+  const std::string again = test::write_temp_file("demo_scene_again.json", text);
   EXPECT_EQ(scene_to_json(load_scene(again)), text);
 
   const Scene b = load_scene(scene_with(
@@ -119,7 +116,7 @@ TEST(DemonstrationScene, ReadsEveryKeyAndWritesThemBack) {
   EXPECT_EQ(*b.demonstration.options.trim.first_frame, 2);
   EXPECT_DOUBLE_EQ(*b.demonstration.options.resample.rate, 120);
   const std::string btext = scene_to_json(b);
-  EXPECT_EQ(scene_to_json(load_scene(write("b_again.json", btext))), btext);
+  EXPECT_EQ(scene_to_json(load_scene(test::write_temp_file("b_again.json", btext))), btext);
 }
 
 TEST(DemonstrationScene, FieldErrorsNameTheJsonPath) {

@@ -33,14 +33,8 @@ std::string trc_text(int frames = 6, const std::string& units = "mm") {
   return text;
 }
 
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = test::temp_path(name);
-  std::ofstream(path) << text;
-  return path;
-}
-
 TEST(TrcReader, ReadsHeaderMarkersAndPositions) {
-  const std::string path = write("ok.trc", trc_text());
+  const std::string path = test::write_temp_file("ok.trc", trc_text());
   const CaptureInfo info = read_trc_info(path);
   EXPECT_EQ(info.format, "trc");
   EXPECT_DOUBLE_EQ(info.rate, 60.0);
@@ -77,7 +71,7 @@ TEST(TrcReader, ReadsHeaderMarkersAndPositions) {
 }
 
 void expect_error(const std::string& text, const std::string& fragment) {
-  const std::string path = write("bad.trc", text);
+  const std::string path = test::write_temp_file("bad.trc", text);
   try {
     read_trc_track(path, {"Wrist"});
     ADD_FAILURE() << "no error, expected " << fragment;
@@ -104,7 +98,7 @@ TEST(TrcReader, TruncatedAndMalformedFilesNameTheLine) {
   bad = good;
   bad.replace(bad.find("\t2\tmm"), 2, "\t3");
   expect_error(bad, "bad.trc:4: 2 marker names, but NumMarkers is 3");
-  EXPECT_NO_THROW(read_trc_track(write("good.trc", good), {"Wrist"}));
+  EXPECT_NO_THROW(read_trc_track(test::write_temp_file("good.trc", good), {"Wrist"}));
 }
 
 }  // namespace

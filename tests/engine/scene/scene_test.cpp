@@ -11,12 +11,6 @@
 namespace isoemp {
 namespace {
 
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = test::temp_path(name);
-  std::ofstream(path) << text;
-  return path;
-}
-
 TEST(Scene, ShippedScenesLoadAndBuild) {
   for (const char* name :
        {"letter_a_planar3r", "golf_lwr4", "golf_irb140", "golf_scara", "golf_lwr4_arm"}) {
@@ -50,7 +44,7 @@ void PrintTo(const BadScene& c, std::ostream* os) { *os << c.message; }
 class SceneErrors : public ::testing::TestWithParam<BadScene> {};
 
 TEST_P(SceneErrors, NameTheJsonPathAndWhatWasExpected) {
-  const std::string path = write("bad_scene.json", GetParam().json);
+  const std::string path = test::write_temp_file("bad_scene.json", GetParam().json);
   try {
     load_scene(path);
     ADD_FAILURE() << "no error";
@@ -106,9 +100,9 @@ TEST(Scene, ProblemBuilderChecksFilesAndCrossFieldRules) {
   const std::string robots = test::asset("robots/planar3r.urdf");
   const std::string demo = test::asset("demos/letter_a.csv");
   auto scene_with = [&](const std::string& extra) {
-    return write("cross.json", "{\"robot\": {\"urdf\": \"" + robots +
-                                   "\"}, \"demonstration\": {\"file\": \"" + demo + "\"}" + extra +
-                                   "}");
+    return test::write_temp_file("cross.json", "{\"robot\": {\"urdf\": \"" + robots +
+                                                   "\"}, \"demonstration\": {\"file\": \"" + demo +
+                                                   "\"}" + extra + "}");
   };
   EXPECT_NO_THROW(build_problem(load_scene(scene_with(""))));
   EXPECT_THROW(build_problem(load_scene(scene_with(", \"ik\": {\"q0\": [0, 0]}"))), Error);
@@ -116,9 +110,9 @@ TEST(Scene, ProblemBuilderChecksFilesAndCrossFieldRules) {
   EXPECT_THROW(build_problem(load_scene(
                    scene_with(", \"via_points\": [{\"time\": 9, \"position\": [0,0,0]}]"))),
                Error);
-  const std::string missing =
-      write("missing.json",
-            "{\"robot\": {\"urdf\": \"nope.urdf\"}, \"demonstration\": {\"file\": \"d.csv\"}}");
+  const std::string missing = test::write_temp_file(
+      "missing.json",
+      "{\"robot\": {\"urdf\": \"nope.urdf\"}, \"demonstration\": {\"file\": \"d.csv\"}}");
   try {
     build_problem(load_scene(missing));
     ADD_FAILURE();
