@@ -29,6 +29,7 @@ add_library(libisoemp
   optim/rollout.cpp
   optim/worker_pool.cpp
   optim/isoemp_optimizer.cpp
+  optim/stomp_optimizer.cpp
   scene/scene.cpp
   scene/problem_builder.cpp
   report/atomic_file.cpp
@@ -76,6 +77,7 @@ add_library(libisoemp_render
   render/glfw_window_context.cpp
   render/renderer.cpp
   render/render_frame.cpp
+  render/headless_picture.cpp
 )
 target_include_directories(libisoemp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_render
@@ -83,3 +85,18 @@ target_link_libraries(libisoemp_render
   PRIVATE isoemp_glad PkgConfig::OSMESA PkgConfig::GLFW PkgConfig::STB
           ${CMAKE_DL_LIBS})
 set_target_properties(libisoemp_render PROPERTIES OUTPUT_NAME isoemp_render)
+
+# --- libisoemp_experiment: the paper's experiments (tables, gnuplot figures, snapshots) ---
+add_library(libisoemp_experiment
+  experiment/experiment.cpp
+  experiment/experiment_context.cpp
+  experiment/gnuplot.cpp
+  experiment/letter_a_experiment.cpp
+  experiment/golf_scale_experiment.cpp
+  experiment/robots_experiment.cpp
+  experiment/speeds_experiment.cpp
+)
+target_include_directories(libisoemp_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(libisoemp_experiment
+  PUBLIC libisoemp libisoemp_render PRIVATE nlohmann_json::nlohmann_json)
+set_target_properties(libisoemp_experiment PROPERTIES OUTPUT_NAME isoemp_experiment)

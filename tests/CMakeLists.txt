@@ -39,7 +39,8 @@ isoemp_test(demonstration_test
 isoemp_test(optim_test
   engine/optim/exploration_noise_test.cpp
   engine/optim/policy_updater_test.cpp
-  engine/optim/isoemp_optimizer_test.cpp)
+  engine/optim/isoemp_optimizer_test.cpp
+  engine/optim/stomp_optimizer_test.cpp)
 isoemp_test(scene_test engine/scene/scene_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp)
 isoemp_test(render_test
@@ -51,7 +52,7 @@ target_compile_definitions(render_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURREN
 # Counts heap allocations by interposing malloc: its own executable.
 isoemp_test(allocation_test engine/kinematics/allocation_test.cpp)
 
-foreach(name cli_test run_test import_test)
+foreach(name cli_test run_test import_test experiment_test)
   isoemp_test(${name} app/cli/${name}.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)

@@ -9,6 +9,8 @@ add_executable(isoemp
   run_command.cpp
   render_command.cpp
   import_command.cpp
+  experiment_command.cpp
   headless_pictures.cpp
 )
-target_link_libraries(isoemp PRIVATE libisoemp libisoemp_render nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(isoemp PRIVATE libisoemp libisoemp_render libisoemp_experiment nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_definitions(isoemp PRIVATE ISOEMP_ASSETS_DIR="${ISOEMP_ASSETS_DIR}")

@@ -1,32 +1,17 @@
 #pragma once
 
-#include <optional>
 #include <string>
 
-#include "optim/problem.h"
-#include "optim/snapshot.h"
+#include "render/headless_picture.h"
 #include "render/orbit_camera.h"
-#include "render/render_frame.h"
 
 namespace isoemp::cli {
-
-struct PictureOptions {
-  int width = 1280;
-  int height = 960;
-  std::optional<OrbitCamera> camera;  // default: one that frames the whole motion
-  FrameOptions frame;
-};
 
 // "1280x960" -> width, height; "az,el,dist[,tx,ty,tz]" (degrees, metres) -> a camera. Throw
 // Error naming the option.
 void parse_size(const std::string& text, PictureOptions& options);
 OrbitCamera parse_camera(const std::string& text);
 
-// Headless pictures through OSMesa (no display needed): one PNG of the snapshot, or `count`
-// frames of the robot executing it (frame_0000.png ...) in `dir` with a fixed camera.
-void write_picture(const Problem& problem, const Snapshot& snapshot, const PictureOptions& options,
-                   const std::string& png);
-void write_frames(const Problem& problem, const Snapshot& snapshot, const PictureOptions& options,
-                  int count, const std::string& dir);
+// write_picture and write_frames live in render/headless_picture.h (isoemp::).
 
 }  // namespace isoemp::cli

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace isoemp {
+
+struct ExperimentOptions {
+  std::string out;     // folder for tables, figures, report.md and results.json
+  std::string assets;  // the shipped assets folder (scenes/, robots/, demos/)
+  std::uint64_t seed = 1;
+  bool quick = false;    // few updates and placements: a smoke test, not the paper's figures
+  bool pictures = true;  // solution snapshots through the renderer
+  int threads = 0;       // <= 0: one per core
+};
+
+// The paper's experiments by name: letter-a, golf-scale, robots, speeds.
+std::vector<std::string> experiment_names();
+
+// Runs one experiment, writes its files into options.out and returns the short table it
+// prints. Throws Error for an unknown name or a missing tool (gnuplot).
+std::string run_experiment(const std::string& name, const ExperimentOptions& options);
+
+}  // namespace isoemp

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "experiment/experiment.h"
+#include "optim/problem.h"
+#include "optim/snapshot.h"
+#include "scene/scene.h"
+
+namespace isoemp {
+
+// What every experiment needs: where to write, the shipped scenes, the ISOEMP runs.
+struct ExperimentContext {
+  ExperimentOptions options;
+
+  // A shipped scene (assets/scenes/FILE) with the experiment's seed.
+  Scene scene(const std::string& file) const;
+  // Writes out/NAME atomically.
+  void write(const std::string& name, const std::string& content) const;
+  // out/NAME.png: the snapshot drawn by the renderer (skipped without pictures), by a camera
+  // at this elevation [rad] that frames the whole motion.
+  void picture(const Problem& problem, const Snapshot& snapshot, const std::string& name,
+               double elevation = 0.45) const;
+  std::string path(const std::string& name) const { return options.out + "/" + name; }
+};
+
+struct IsoempRun {
+  std::shared_ptr<Problem> problem;
+  std::vector<std::shared_ptr<const Snapshot>> history;
+};
+IsoempRun run_isoemp(const Scene& scene, int threads);
+
+// Mean ||X_H,t - X_D,t|| (ISOEMP's deformation of the demonstration) [m].
+double mean_deviation(const Problem& problem, const Snapshot& snapshot);
+// Mean and sample standard deviation.
+double mean_of(const std::vector<double>& v);
+double std_of(const std::vector<double>& v);
+// Fixed-point text.
+std::string fmt(double value, int digits = 3);
+
+}  // namespace isoemp

@@ -1,0 +1,107 @@
+// golf-scale (paper Fig. 8): the golf swing scaled 3x in X and Y on the IRB 140, w = 100,
+// v1 in {1, 10, 100}, no obstacles: the trade between reaching and keeping the shape.
+#include <algorithm>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "experiment/experiment_list.h"
+#include "experiment/gnuplot.h"
+
+namespace isoemp {
+
+std::string run_golf_scale_experiment(const ExperimentContext& cx) {
+  Scene base = cx.scene("golf_irb140.json");
+  // The raw swing is 2 m across; at 0.4 it fits the IRB 140 like the paper's, then 3x in X, Y.
+  base.demonstration.scale = Eigen::Vector3d(1.2, 1.2, 0.4);
+  base.obstacles.clear();
+  base.via_points.clear();
+  base.weights.w = 100;
+  base.shape.sigma = 0.05;  // the shape must move by decimetres
+  if (cx.options.quick) {
+    base.optimizer.updates = 8;
+    base.optimizer.rollouts = 8;
+  }
+  const std::vector<double> v1s = {1, 10, 100};
+  const std::vector<double> paper_ik = {0.24, 0.49, 1.00}, paper_dev = {103, 47, 8};
+  std::vector<double> ik, dev, err;
+  for (double v1 : v1s) {
+    Scene s = base;
+    s.weights.v1 = v1;
+    const IsoempRun run = run_isoemp(s, cx.options.threads);
+    const Snapshot& last = *run.history.back();
+    ik.push_back(last.cost.ik);
+    dev.push_back(100 * mean_deviation(*run.problem, last));
+    err.push_back(last.e.mean());
+    cx.picture(*run.problem, last, "v1_" + fmt(v1, 0));
+  }
+  const double top = *std::max_element(ik.begin(), ik.end());
+  std::vector<double> ikn;
+  for (double c : ik) ikn.push_back(top > 0 ? c / top : 0.0);
+
+  nlohmann::json r;
+  r["v1"] = v1s;
+  r["ik_normalized"] = ikn;
+  r["deviation_cm"] = dev;
+  r["ik_cost"] = ik;
+  r["mean_ik_error_m"] = err;
+  r["paper_ik_normalized"] = paper_ik;
+  r["paper_deviation_cm"] = paper_dev;
+  r["updates"] = base.optimizer.updates;
+  r["rollouts"] = base.optimizer.rollouts;
+  r["seed"] = cx.options.seed;
+  r["quick"] = cx.options.quick;
+  std::ostringstream csv, dat;
+  csv << "v1,ik_cost,ik_normalized,deviation_cm,mean_ik_error_m,paper_ik_normalized,"
+         "paper_deviation_cm\n";
+  for (size_t i = 0; i < v1s.size(); ++i) {
+    csv << v1s[i] << "," << ik[i] << "," << ikn[i] << "," << dev[i] << "," << err[i] << ","
+        << paper_ik[i] << "," << paper_dev[i] << "\n";
+    dat << "\"v1=" << v1s[i] << "\" " << ikn[i] << " " << paper_ik[i] << " " << dev[i] << " "
+        << paper_dev[i] << "\n";
+  }
+  cx.write("golf_scale.csv", csv.str());
+  const std::string bars =
+      "set style data histogram\nset style histogram cluster gap 1\n"
+      "set style fill solid 0.8 border -1\nset yrange [0:*]\nset key top left\n";
+  plot_png(cx.path("ik_normalized.png"),
+           bars +
+               "set title 'IK cost normalized to the largest'\n"
+               "plot 'g.dat' u 2:xtic(1) t 'ours' lc rgb '#1f4e9c', '' u 3 t 'paper' lc rgb "
+               "'#999999'",
+           {{"g.dat", dat.str()}});
+  plot_png(cx.path("deviation.png"),
+           bars +
+               "set title 'mean deviation from the demonstration [cm]'\n"
+               "plot 'g.dat' u 4:xtic(1) t 'ours' lc rgb '#1f4e9c', '' u 5 t 'paper' lc rgb "
+               "'#999999'",
+           {{"g.dat", dat.str()}});
+
+  std::ostringstream md, table;
+  md << "# golf-scale: weighing reach against shape (paper Fig. 8)\n\n"
+     << "IRB 140, the golf swing at scale (1.2, 1.2, 0.4) (our raw swing is 2 m across; 0.4 "
+        "makes it the size the arm can follow, then 3x in X and Y), w = 100, no obstacles and "
+        "no via-point, shape noise 0.05 m, "
+     << base.optimizer.updates << " updates of " << base.optimizer.rollouts << " roll-outs"
+     << (cx.options.quick ? " (--quick)" : "") << ".\n\n"
+     << "| v1 | IK normalized | paper | deviation [cm] | paper | mean IK error [m] |\n"
+     << "| --- | --- | --- | --- | --- | --- |\n";
+  table << "golf-scale   v1   IK norm (paper)   deviation cm (paper)\n";
+  for (size_t i = 0; i < v1s.size(); ++i) {
+    md << "| " << v1s[i] << " | " << fmt(ikn[i], 2) << " | " << fmt(paper_ik[i], 2) << " | "
+       << fmt(dev[i], 1) << " | " << fmt(paper_dev[i], 0) << " | " << fmt(err[i], 4) << " |\n";
+    table << "           " << fmt(v1s[i], 0) << "   " << fmt(ikn[i], 2) << " ("
+          << fmt(paper_ik[i], 2) << ")        " << fmt(dev[i], 1) << " (" << fmt(paper_dev[i], 0)
+          << ")\n";
+  }
+  md << "\n![IK](ik_normalized.png) ![deviation](deviation.png)\n\n"
+     << "The trend to compare: a small v1 lets the shape shrink into reach (low IK cost, large "
+        "deviation), a large v1 keeps it (high IK cost, small deviation). Absolute numbers depend "
+        "on our swing and the update count.\n\n"
+     << "Solutions: ![v1=1](v1_1.png) ![v1=10](v1_10.png) ![v1=100](v1_100.png)\n";
+  cx.write("report.md", md.str());
+  cx.write("results.json", r.dump(2) + "\n");
+  return table.str();
+}
+
+}  // namespace isoemp

@@ -1,0 +1,104 @@
+// robots (paper Fig. 9): the same swing, costs and update count on SCARA, IRB 140 and LWR4.
+#include <algorithm>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "experiment/experiment_list.h"
+#include "experiment/gnuplot.h"
+
+namespace isoemp {
+
+std::string run_robots_experiment(const ExperimentContext& cx) {
+  const std::vector<std::string> robots = {"scara", "irb140", "lwr4"};
+  const std::vector<double> paper_ik = {1.00, 0.35, 0.40}, paper_dev = {69, 48, 29};
+  std::vector<double> ik, dev, err;
+  int updates = 0, rollouts = 0;
+  for (const std::string& robot : robots) {
+    Scene s = cx.scene("golf_" + robot + ".json");
+    // Shared: the swing, weights, noise and counts; each robot keeps its scene's placement
+    // and q0 (the bases differ in height and reach).
+    s.demonstration.scale = Eigen::Vector3d(1.2, 1.2, 0.4);
+    s.obstacles.clear();
+    s.via_points.clear();
+    s.weights.w = 100;
+    s.weights.v1 = 10;
+    s.shape.sigma = 0.05;
+    s.location.sigma.setConstant(0.02);
+    s.optimizer.updates = cx.options.quick ? 8 : 100;
+    s.optimizer.rollouts = cx.options.quick ? 8 : 30;
+    updates = s.optimizer.updates;
+    rollouts = s.optimizer.rollouts;
+    const IsoempRun run = run_isoemp(s, cx.options.threads);
+    const Snapshot& last = *run.history.back();
+    ik.push_back(last.cost.ik);
+    dev.push_back(100 * mean_deviation(*run.problem, last));
+    err.push_back(last.e.mean());
+    cx.picture(*run.problem, last, robot);
+  }
+  const double top = *std::max_element(ik.begin(), ik.end());
+  std::vector<double> ikn;
+  for (double c : ik) ikn.push_back(top > 0 ? c / top : 0.0);
+
+  nlohmann::json r;
+  r["robots"] = robots;
+  r["ik_normalized"] = ikn;
+  r["deviation_cm"] = dev;
+  r["ik_cost"] = ik;
+  r["mean_ik_error_m"] = err;
+  r["paper_ik_normalized"] = paper_ik;
+  r["paper_deviation_cm"] = paper_dev;
+  r["updates"] = updates;
+  r["rollouts"] = rollouts;
+  r["seed"] = cx.options.seed;
+  r["quick"] = cx.options.quick;
+  std::ostringstream csv, dat, md, table;
+  csv << "robot,ik_cost,ik_normalized,deviation_cm,mean_ik_error_m,paper_ik_normalized,"
+         "paper_deviation_cm\n";
+  md << "# robots: one swing, three arms (paper Fig. 9)\n\n"
+     << "The golf swing at scale (1.2, 1.2, 0.4) as in golf-scale, w = 100, v1 = 10, no "
+        "obstacles or via-point, "
+     << updates << " updates of " << rollouts << " roll-outs"
+     << (cx.options.quick ? " (--quick)" : "")
+     << "; each arm starts from its shipped scene's placement and q0.\n\n"
+     << "| robot | IK normalized | paper | deviation [cm] | paper | mean IK error [m] |\n"
+     << "| --- | --- | --- | --- | --- | --- |\n";
+  table << "robots     IK norm (paper)   deviation cm (paper)\n";
+  for (size_t i = 0; i < robots.size(); ++i) {
+    csv << robots[i] << "," << ik[i] << "," << ikn[i] << "," << dev[i] << "," << err[i] << ","
+        << paper_ik[i] << "," << paper_dev[i] << "\n";
+    dat << robots[i] << " " << ikn[i] << " " << paper_ik[i] << " " << dev[i] << " " << paper_dev[i]
+        << "\n";
+    md << "| " << robots[i] << " | " << fmt(ikn[i], 2) << " | " << fmt(paper_ik[i], 2) << " | "
+       << fmt(dev[i], 1) << " | " << fmt(paper_dev[i], 0) << " | " << fmt(err[i], 4) << " |\n";
+    table << robots[i] << std::string(11 - robots[i].size(), ' ') << fmt(ikn[i], 2) << " ("
+          << fmt(paper_ik[i], 2) << ")       " << fmt(dev[i], 1) << " (" << fmt(paper_dev[i], 0)
+          << ")\n";
+  }
+  cx.write("robots.csv", csv.str());
+  const std::string bars =
+      "set style data histogram\nset style histogram cluster gap 1\n"
+      "set style fill solid 0.8 border -1\nset yrange [0:*]\nset key top right\n";
+  plot_png(cx.path("ik_normalized.png"),
+           bars +
+               "set title 'IK cost normalized to the largest'\n"
+               "plot 'r.dat' u 2:xtic(1) t 'ours' lc rgb '#1f4e9c', '' u 3 t 'paper' lc rgb "
+               "'#999999'",
+           {{"r.dat", dat.str()}});
+  plot_png(cx.path("deviation.png"),
+           bars +
+               "set title 'mean deviation from the demonstration [cm]'\n"
+               "plot 'r.dat' u 4:xtic(1) t 'ours' lc rgb '#1f4e9c', '' u 5 t 'paper' lc rgb "
+               "'#999999'",
+           {{"r.dat", dat.str()}});
+  md << "\n![IK](ik_normalized.png) ![deviation](deviation.png)\n\n"
+     << "The paper finds the SCARA worst on both counts and the LWR4 deforming the swing least. "
+        "Our arms are this project's URDFs and our swing is not the paper's, so only the order "
+        "is comparable.\n\n"
+     << "Solutions: ![scara](scara.png) ![irb140](irb140.png) ![lwr4](lwr4.png)\n";
+  cx.write("report.md", md.str());
+  cx.write("results.json", r.dump(2) + "\n");
+  return table.str();
+}
+
+}  // namespace isoemp

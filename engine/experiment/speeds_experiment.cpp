@@ -1,0 +1,140 @@
+// speeds (paper Fig. 11): the LWR4 with yaw locked; (a) location only, (b, c) a via-point at
+// the ball asking for 50 % less and 50 % more horizontal speed than the demonstration.
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "experiment/experiment_list.h"
+#include "experiment/gnuplot.h"
+#include "kinematics/forward_kinematics.h"
+#include "policy/location_transform.h"
+
+namespace isoemp {
+namespace {
+
+Eigen::MatrixXd fk_path(const Problem& p, const Snapshot& s) {
+  Eigen::MatrixXd X(s.q.rows(), 3);
+  for (int t = 0; t < s.q.rows(); ++t) {
+    X.row(t) = end_pose(*p.model, s.q.row(t).transpose()).translation().transpose();
+  }
+  return X;
+}
+
+}  // namespace
+
+std::string run_speeds_experiment(const ExperimentContext& cx) {
+  Scene base = cx.scene("golf_lwr4.json");
+  base.location.locked[5] = true;  // yaw
+  if (cx.options.quick) {
+    base.optimizer.updates = 8;
+    base.optimizer.rollouts = 8;
+  }
+  const int K = base.optimizer.updates;
+
+  // (a) shape frozen: only where D sits may change.
+  Scene a = base;
+  a.shape.sigma = 0.0;
+  const IsoempRun ra = run_isoemp(a, cx.options.threads);
+  const Eigen::Vector3d offset =
+      100 * (ra.history.back()->T_WD.translation() - ra.history.front()->T_WD.translation());
+  const double a_err = ra.history.back()->e.mean();
+  cx.picture(*ra.problem, *ra.history.back(), "location_only");
+
+  // (b, c) the demonstration's horizontal speed at the ball, placed in W as the initial guess.
+  const Problem& p0 = *ra.problem;
+  const double via_time = base.via_points.at(0).time;
+  const int t_via = p0.cost.step_at(via_time, static_cast<int>(p0.X_H.rows()));
+  const Eigen::Isometry3d T0 = location_to_transform(p0.theta0.theta_L);
+  const Eigen::MatrixXd X_H_W =
+      (p0.X_H * T0.linear().transpose()).rowwise() + T0.translation().transpose();
+  const double demo_speed = p0.cost.horizontal_speed(X_H_W, t_via);
+
+  const std::vector<std::string> cases = {"slower", "faster"};
+  const std::vector<double> factors = {0.5, 1.5};
+  std::vector<double> target, reached, err;
+  std::ostringstream profile;
+  profile << "# t demo slower faster\n";
+  std::vector<Eigen::MatrixXd> paths;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    Scene s = base;
+    s.via_points[0].speed = factors[i] * demo_speed;
+    const IsoempRun run = run_isoemp(s, cx.options.threads);
+    const Snapshot& last = *run.history.back();
+    paths.push_back(fk_path(*run.problem, last));
+    target.push_back(factors[i] * demo_speed);
+    reached.push_back(run.problem->cost.horizontal_speed(paths.back(), t_via));
+    err.push_back(last.e.mean());
+    cx.picture(*run.problem, last, cases[i]);
+  }
+  for (int t = 0; t < X_H_W.rows(); ++t) {
+    profile << t * p0.dt << " " << p0.cost.horizontal_speed(X_H_W, t) << " "
+            << p0.cost.horizontal_speed(paths[0], t) << " " << p0.cost.horizontal_speed(paths[1], t)
+            << "\n";
+  }
+
+  nlohmann::json r;
+  r["offset_cm"] = {offset.x(), offset.y(), offset.z()};
+  r["location_only_mean_ik_error_m"] = a_err;
+  r["cases"] = cases;
+  r["demo_speed"] = demo_speed;
+  r["speed_target"] = target;
+  r["speed_reached"] = reached;
+  r["mean_ik_error_m"] = err;
+  r["paper_offset_cm"] = {68.8, -0.3, 47.0};
+  r["updates"] = K;
+  r["rollouts"] = base.optimizer.rollouts;
+  r["seed"] = cx.options.seed;
+  r["quick"] = cx.options.quick;
+  std::ostringstream csv;
+  csv << "case,speed_target,speed_reached,mean_ik_error_m\n";
+  for (size_t i = 0; i < cases.size(); ++i) {
+    csv << cases[i] << "," << target[i] << "," << reached[i] << "," << err[i] << "\n";
+  }
+  cx.write("speeds.csv", csv.str());
+  cx.write("speed_profile.csv", profile.str());
+  plot_png(
+      cx.path("speed_profile.png"),
+      "set title 'horizontal speed of the robot (FK) and of the demonstration'\n"
+      "set xlabel 't [s]'\nset ylabel 'speed [m/s]'\nset key top left\n"
+      "set arrow from " +
+          std::to_string(via_time) + ", graph 0 to " + std::to_string(via_time) +
+          ", graph 1 nohead dt 2\n"
+          "plot 'p.dat' u 1:2 w l lw 2 lc rgb '#999999' t 'demonstration', '' u 1:3 w l lw 2 "
+          "lc rgb '#1f4e9c' t '50 % slower', '' u 1:4 w l lw 2 lc rgb '#c0392b' t '50 % faster'",
+      {{"p.dat", profile.str()}});
+
+  std::ostringstream md, table;
+  md << "# speeds: where and how fast (paper Fig. 11)\n\n"
+     << "LWR4 (golf_lwr4 scene: table, column, via-point at the ball) with yaw locked, " << K
+     << " updates of " << base.optimizer.rollouts << " roll-outs"
+     << (cx.options.quick ? " (--quick)" : "") << ".\n\n"
+     << "(a) shape frozen (sigma_S = 0), location only: frame D moved by [" << fmt(offset.x(), 1)
+     << ", " << fmt(offset.y(), 1) << ", " << fmt(offset.z(), 1)
+     << "] cm from the initial guess (paper: [68.8, -0.3, 47.0] cm for its own setup and initial "
+        "guess, so only the fact that the location alone absorbs the mismatch compares); mean IK "
+        "error "
+     << fmt(a_err, 4) << " m.\n\n"
+     << "(b, c) the demonstration passes the ball at " << fmt(demo_speed, 2)
+     << " m/s horizontally; a via-point asks for 50 % less and more:\n\n"
+     << "| case | target [m/s] | reached [m/s] | mean IK error [m] |\n| --- | --- | --- | --- |\n";
+  table << "speeds  offset cm [" << fmt(offset.x(), 1) << ", " << fmt(offset.y(), 1) << ", "
+        << fmt(offset.z(), 1) << "] (paper [68.8, -0.3, 47.0])\n"
+        << "        demo " << fmt(demo_speed, 2) << " m/s\n";
+  for (size_t i = 0; i < cases.size(); ++i) {
+    md << "| " << cases[i] << " | " << fmt(target[i], 2) << " | " << fmt(reached[i], 2) << " | "
+       << fmt(err[i], 4) << " |\n";
+    table << "        " << cases[i] << " target " << fmt(target[i], 2) << " reached "
+          << fmt(reached[i], 2) << " m/s, IK error " << fmt(err[i], 4) << " m\n";
+  }
+  md << "\n![speed](speed_profile.png)\n\nThe paper reaches both speeds with small IK errors. "
+        "Ours does not move the speed much (compare reached with the demonstration's): the speed "
+        "term v3 |speed - target| at one step is a small share of the cost, and the smooth shape "
+        "noise (eq. 8, 20 basis functions) rarely changes the speed locally without moving the "
+        "whole swing. The IK error is small in both cases, as in the paper.\n\n"
+        "Solutions: ![a](location_only.png) ![b](slower.png) ![c](faster.png)\n";
+  cx.write("report.md", md.str());
+  cx.write("results.json", r.dump(2) + "\n");
+  return table.str();
+}
+
+}  // namespace isoemp

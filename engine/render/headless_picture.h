@@ -1,0 +1,27 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "optim/problem.h"
+#include "optim/snapshot.h"
+#include "render/orbit_camera.h"
+#include "render/render_frame.h"
+
+namespace isoemp {
+
+struct PictureOptions {
+  int width = 1280;
+  int height = 960;
+  std::optional<OrbitCamera> camera;  // default: one that frames the whole motion
+  FrameOptions frame;
+};
+
+// Headless pictures through OSMesa (no display needed): one PNG of the snapshot, or `count`
+// frames of the robot executing it (frame_0000.png ...) in `dir` with a fixed camera.
+void write_picture(const Problem& problem, const Snapshot& snapshot, const PictureOptions& options,
+                   const std::string& png);
+void write_frames(const Problem& problem, const Snapshot& snapshot, const PictureOptions& options,
+                  int count, const std::string& dir);
+
+}  // namespace isoemp

@@ -1,0 +1,116 @@
+// isoemp experiment NAME --quick end to end: the report's structure and the robust trends.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/test_paths.h"
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run(const std::string& args, std::string* err = nullptr, std::string* out = nullptr) {
+  const std::string base = isoemp::test::temp_path("experiment_cli");
+  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(ISOEMP_CLI) + " " +
+                              args + " >" + base + "_out.txt 2>" + base + "_err.txt";
+  const int status = std::system(command.c_str());
+  if (err) *err = slurp(base + "_err.txt");
+  if (out) *out = slurp(base + "_out.txt");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Runs the experiment quickly and returns results.json after checking the common files.
+nlohmann::json quick(const std::string& name, const std::vector<std::string>& files,
+                     std::string* table = nullptr) {
+  const std::string out = isoemp::test::temp_path("experiment_" + name);
+  std::filesystem::remove_all(out);
+  std::string err, stdout_text;
+  EXPECT_EQ(run("experiment " + name + " --quick --threads 1 --out " + out, &err, &stdout_text), 0)
+      << err;
+  if (table) *table = stdout_text;
+  for (const std::string& f : files) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+    EXPECT_GT(
+        std::filesystem::exists(out + "/" + f) ? std::filesystem::file_size(out + "/" + f) : 0, 0u)
+        << f;
+  }
+  const std::string report = slurp(out + "/report.md");
+  EXPECT_NE(report.find("paper"), std::string::npos);
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().filename().string().rfind(".plot_", 0), std::string::npos);
+  }
+  return nlohmann::json::parse(slurp(out + "/results.json"));
+}
+
+TEST(ExperimentCommand, LetterAComparesIsoempWithStomp) {
+  std::string table;
+  const auto r = quick(
+      "letter-a",
+      {"report.md", "results.json", "costs.csv", "cost.png", "isoemp_final.png", "stomp_final.png"},
+      &table);
+  EXPECT_NE(table.find("STOMP"), std::string::npos) << table;
+  for (const char* key : {"isoemp_final_mean", "stomp_final_mean", "isoemp_mean", "isoemp_std",
+                          "stomp_mean", "stomp_std"}) {
+    EXPECT_TRUE(r.contains(key)) << key;
+  }
+  ASSERT_EQ(r["isoemp_mean"].size(), r["updates"].get<size_t>() + 1);
+  // Robust even in a few updates: ISOEMP starts higher (w = 100 against v1 = 1 on the same
+  // distance), and both methods lower their mean cost.
+  EXPECT_GT(r["isoemp_mean"][0].get<double>(), r["stomp_mean"][0].get<double>());
+  EXPECT_LT(r["isoemp_final_mean"].get<double>(), r["isoemp_mean"][0].get<double>());
+  EXPECT_LE(r["stomp_final_mean"].get<double>(), r["stomp_mean"][0].get<double>());
+}
+
+TEST(ExperimentCommand, GolfScaleTradesReachForShape) {
+  const auto r = quick("golf-scale", {"report.md", "results.json", "golf_scale.csv",
+                                      "ik_normalized.png", "deviation.png", "v1_1.png"});
+  ASSERT_EQ(r["v1"].size(), 3u);
+  ASSERT_EQ(r["ik_normalized"].size(), 3u);
+  ASSERT_EQ(r["deviation_cm"].size(), 3u);
+  // v1 = 1 reaches better and deforms more than v1 = 100.
+  EXPECT_LT(r["ik_normalized"][0].get<double>(), r["ik_normalized"][2].get<double>());
+  EXPECT_GT(r["deviation_cm"][0].get<double>(), r["deviation_cm"][2].get<double>());
+}
+
+TEST(ExperimentCommand, RobotsCompareThreeArms) {
+  const auto r = quick("robots", {"report.md", "results.json", "robots.csv", "ik_normalized.png",
+                                  "deviation.png", "scara.png", "lwr4.png"});
+  EXPECT_EQ(r["robots"], nlohmann::json({"scara", "irb140", "lwr4"}));
+  ASSERT_EQ(r["ik_normalized"].size(), 3u);
+  ASSERT_EQ(r["deviation_cm"].size(), 3u);
+  double top = 0;
+  for (const auto& v : r["ik_normalized"]) top = std::max(top, v.get<double>());
+  EXPECT_DOUBLE_EQ(top, 1.0);
+}
+
+TEST(ExperimentCommand, SpeedsReportsOffsetAndSpeeds) {
+  const auto r = quick("speeds", {"report.md", "results.json", "speeds.csv", "speed_profile.csv",
+                                  "speed_profile.png", "location_only.png"});
+  ASSERT_EQ(r["offset_cm"].size(), 3u);
+  ASSERT_EQ(r["speed_target"].size(), 2u);
+  ASSERT_EQ(r["speed_reached"].size(), 2u);
+  ASSERT_EQ(r["mean_ik_error_m"].size(), 2u);
+  EXPECT_LT(r["speed_target"][0].get<double>(), r["speed_target"][1].get<double>());
+}
+
+TEST(ExperimentCommand, UnknownNameIsOneLineAndStatus2) {
+  std::string err;
+  EXPECT_EQ(run("experiment nonsense --quick --out " + isoemp::test::temp_path("exp_bad"), &err),
+            2);
+  EXPECT_NE(err.find("unknown name 'nonsense'"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+}
+
+}  // namespace
