@@ -53,7 +53,7 @@ target_compile_definitions(render_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURREN
 isoemp_test(allocation_test engine/kinematics/allocation_test.cpp)
 
 foreach(name cli_test run_test import_test experiment_test)
-  isoemp_test(${name} app/cli/${name}.cpp)
+  isoemp_test(${name} app/cli/${name}.cpp support/cli_runner.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(${name} isoemp)

@@ -67,4 +67,24 @@ void plot_png(const std::string& png, const std::string& commands,
   fs::rename(partial, target);
 }
 
+void plot_paper_bars(const std::string& dir, const std::string& rows,
+                     const std::string& key_position) {
+  const std::string bars =
+      "set style data histogram\nset style histogram cluster gap 1\n"
+      "set style fill solid 0.8 border -1\nset yrange [0:*]\nset key " +
+      key_position + "\n";
+  plot_png(dir + "/ik_normalized.png",
+           bars +
+               "set title 'IK cost normalized to the largest'\n"
+               "plot 'bars.dat' u 2:xtic(1) t 'ours' lc rgb '#1f4e9c', '' u 3 t 'paper' lc rgb "
+               "'#999999'",
+           {{"bars.dat", rows}});
+  plot_png(dir + "/deviation.png",
+           bars +
+               "set title 'mean deviation from the demonstration [cm]'\n"
+               "plot 'bars.dat' u 4:xtic(1) t 'ours' lc rgb '#1f4e9c', '' u 5 t 'paper' lc rgb "
+               "'#999999'",
+           {{"bars.dat", rows}});
+}
+
 }  // namespace isoemp

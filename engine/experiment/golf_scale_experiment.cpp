@@ -61,21 +61,7 @@ std::string run_golf_scale_experiment(const ExperimentContext& cx) {
         << paper_dev[i] << "\n";
   }
   cx.write("golf_scale.csv", csv.str());
-  const std::string bars =
-      "set style data histogram\nset style histogram cluster gap 1\n"
-      "set style fill solid 0.8 border -1\nset yrange [0:*]\nset key top left\n";
-  plot_png(cx.path("ik_normalized.png"),
-           bars +
-               "set title 'IK cost normalized to the largest'\n"
-               "plot 'g.dat' u 2:xtic(1) t 'ours' lc rgb '#1f4e9c', '' u 3 t 'paper' lc rgb "
-               "'#999999'",
-           {{"g.dat", dat.str()}});
-  plot_png(cx.path("deviation.png"),
-           bars +
-               "set title 'mean deviation from the demonstration [cm]'\n"
-               "plot 'g.dat' u 4:xtic(1) t 'ours' lc rgb '#1f4e9c', '' u 5 t 'paper' lc rgb "
-               "'#999999'",
-           {{"g.dat", dat.str()}});
+  plot_paper_bars(cx.options.out, dat.str(), "top left");
 
   std::ostringstream md, table;
   md << "# golf-scale: weighing reach against shape (paper Fig. 8)\n\n"

@@ -76,21 +76,7 @@ std::string run_robots_experiment(const ExperimentContext& cx) {
           << ")\n";
   }
   cx.write("robots.csv", csv.str());
-  const std::string bars =
-      "set style data histogram\nset style histogram cluster gap 1\n"
-      "set style fill solid 0.8 border -1\nset yrange [0:*]\nset key top right\n";
-  plot_png(cx.path("ik_normalized.png"),
-           bars +
-               "set title 'IK cost normalized to the largest'\n"
-               "plot 'r.dat' u 2:xtic(1) t 'ours' lc rgb '#1f4e9c', '' u 3 t 'paper' lc rgb "
-               "'#999999'",
-           {{"r.dat", dat.str()}});
-  plot_png(cx.path("deviation.png"),
-           bars +
-               "set title 'mean deviation from the demonstration [cm]'\n"
-               "plot 'r.dat' u 4:xtic(1) t 'ours' lc rgb '#1f4e9c', '' u 5 t 'paper' lc rgb "
-               "'#999999'",
-           {{"r.dat", dat.str()}});
+  plot_paper_bars(cx.options.out, dat.str(), "top right");
   md << "\n![IK](ik_normalized.png) ![deviation](deviation.png)\n\n"
      << "The paper finds the SCARA worst on both counts and the LWR4 deforming the swing least. "
         "Our arms are this project's URDFs and our swing is not the paper's, so only the order "

@@ -9,26 +9,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli_runner.h"
 #include "support/test_paths.h"
 
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int run(const std::string& args, std::string* err = nullptr, std::string* out = nullptr) {
-  const std::string base = isoemp::test::temp_path("experiment_cli");
-  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(ISOEMP_CLI) + " " +
-                              args + " >" + base + "_out.txt 2>" + base + "_err.txt";
-  const int status = std::system(command.c_str());
-  if (err) *err = slurp(base + "_err.txt");
-  if (out) *out = slurp(base + "_out.txt");
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 // Runs the experiment quickly and returns results.json after checking the common files.
 nlohmann::json quick(const std::string& name, const std::vector<std::string>& files,
@@ -36,7 +20,9 @@ nlohmann::json quick(const std::string& name, const std::vector<std::string>& fi
   const std::string out = isoemp::test::temp_path("experiment_" + name);
   std::filesystem::remove_all(out);
   std::string err, stdout_text;
-  EXPECT_EQ(run("experiment " + name + " --quick --threads 1 --out " + out, &err, &stdout_text), 0)
+  EXPECT_EQ(isoemp::test::run_isoemp("experiment " + name + " --quick --threads 1 --out " + out,
+                                     &err, &stdout_text),
+            0)
       << err;
   if (table) *table = stdout_text;
   for (const std::string& f : files) {
@@ -45,13 +31,13 @@ nlohmann::json quick(const std::string& name, const std::vector<std::string>& fi
         std::filesystem::exists(out + "/" + f) ? std::filesystem::file_size(out + "/" + f) : 0, 0u)
         << f;
   }
-  const std::string report = slurp(out + "/report.md");
+  const std::string report = isoemp::test::read_text_file(out + "/report.md");
   EXPECT_NE(report.find("paper"), std::string::npos);
   for (const auto& entry : std::filesystem::directory_iterator(out)) {
     EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
     EXPECT_EQ(entry.path().filename().string().rfind(".plot_", 0), std::string::npos);
   }
-  return nlohmann::json::parse(slurp(out + "/results.json"));
+  return nlohmann::json::parse(isoemp::test::read_text_file(out + "/results.json"));
 }
 
 TEST(ExperimentCommand, LetterAComparesIsoempWithStomp) {
@@ -107,7 +93,8 @@ TEST(ExperimentCommand, SpeedsReportsOffsetAndSpeeds) {
 
 TEST(ExperimentCommand, UnknownNameIsOneLineAndStatus2) {
   std::string err;
-  EXPECT_EQ(run("experiment nonsense --quick --out " + isoemp::test::temp_path("exp_bad"), &err),
+  EXPECT_EQ(isoemp::test::run_isoemp(
+                "experiment nonsense --quick --out " + isoemp::test::temp_path("exp_bad"), &err),
             2);
   EXPECT_NE(err.find("unknown name 'nonsense'"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;

@@ -11,27 +11,11 @@
 
 #include "demonstration/csv_demonstration_reader.h"
 #include "engine/demonstration/c3d_writer.h"
+#include "support/cli_runner.h"
 #include "support/test_paths.h"
 
 namespace isoemp {
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int run(const std::string& args, std::string* err = nullptr, std::string* out = nullptr) {
-  const std::string base = test::temp_path("import_cli");
-  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(ISOEMP_CLI) + " " +
-                              args + " >" + base + "_out.txt 2>" + base + "_err.txt";
-  const int status = std::system(command.c_str());
-  if (err) *err = slurp(base + "_err.txt");
-  if (out) *out = slurp(base + "_out.txt");
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 // The letter "a" (assets/demos) as marker "Pen" of a y-up capture in mm at 120 Hz, beside a
 // second marker; Pen is lost for three frames.
@@ -54,18 +38,19 @@ TEST(ImportCommand, ListsAndConvertsAC3dMarker) {
   const std::string c3d = test::temp_path("letter.c3d");
   test::write_c3d(c3d, letter_capture());
   std::string out, err;
-  ASSERT_EQ(run("import " + c3d + " --list", &err, &out), 0) << err;
+  ASSERT_EQ(isoemp::test::run_isoemp("import " + c3d + " --list", &err, &out), 0) << err;
   for (const char* line : {"format: c3d (Intel, float data)", "rate: 120 Hz", "units: mm",
                            "markers (2):", "  Pen\n", "  Elbow\n"}) {
     EXPECT_NE(out.find(line), std::string::npos) << line << " in\n" << out;
   }
   const std::string csv = test::temp_path("letter_import.csv");
-  ASSERT_EQ(run("import " + c3d + " --marker Pen --up y --resample 100 --out " + csv, &err, &out),
+  ASSERT_EQ(isoemp::test::run_isoemp(
+                "import " + c3d + " --marker Pen --up y --resample 100 --out " + csv, &err, &out),
             0)
       << err;
   EXPECT_NE(out.find("100 samples"), std::string::npos) << out;
   EXPECT_NE(out.find("3 invalid filled"), std::string::npos) << out;
-  EXPECT_EQ(slurp(csv).substr(0, 8), "t,x,y,z\n");
+  EXPECT_EQ(isoemp::test::read_text_file(csv).substr(0, 8), "t,x,y,z\n");
   const Demonstration d = read_csv_demonstration(csv);
   const Demonstration letter = read_csv_demonstration(test::asset("demos/letter_a.csv"));
   ASSERT_EQ(d.samples(), 100);
@@ -80,17 +65,21 @@ TEST(ImportCommand, BadInputIsOneLineAndStatus2) {
   test::write_c3d(c3d, letter_capture());
   const std::string csv = test::temp_path("never.csv");
   std::string err;
-  EXPECT_EQ(run("import " + c3d + " --marker Nose --out " + csv, &err), 2);
+  EXPECT_EQ(isoemp::test::run_isoemp("import " + c3d + " --marker Nose --out " + csv, &err), 2);
   EXPECT_NE(err.find("no marker 'Nose' (the file has: Pen, Elbow)"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-  EXPECT_EQ(run("import " + c3d + " --marker Pen --max-gap 0.01 --out " + csv, &err), 2);
+  EXPECT_EQ(
+      isoemp::test::run_isoemp("import " + c3d + " --marker Pen --max-gap 0.01 --out " + csv, &err),
+      2);
   EXPECT_NE(err.find("longer than max_gap"), std::string::npos) << err;
-  const std::string bytes = slurp(c3d);
+  const std::string bytes = isoemp::test::read_text_file(c3d);
   std::ofstream(c3d, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  EXPECT_EQ(run("import " + c3d + " --marker Pen --out " + csv, &err), 2);
+  EXPECT_EQ(isoemp::test::run_isoemp("import " + c3d + " --marker Pen --out " + csv, &err), 2);
   EXPECT_NE(err.find(": byte "), std::string::npos) << err;
   EXPECT_NE(err.find("truncated point data"), std::string::npos) << err;
-  EXPECT_EQ(run("import " + c3d + " --marker Pen --joint Hand --out " + csv, &err), 2);
+  EXPECT_EQ(
+      isoemp::test::run_isoemp("import " + c3d + " --marker Pen --joint Hand --out " + csv, &err),
+      2);
   EXPECT_FALSE(std::filesystem::exists(csv));
 }
 
@@ -111,13 +100,16 @@ TEST(ImportCommand, SceneWithAC3dDemonstrationRunsEndToEnd) {
     "optimizer": {"rollouts": 4, "updates": 2, "seed": 1}
   })";
   std::string err;
-  ASSERT_EQ(run("run " + dir + "/scene.json --quiet --out " + dir + "/out", &err), 0) << err;
-  const auto summary = nlohmann::json::parse(slurp(dir + "/out/summary.json"));
+  ASSERT_EQ(
+      isoemp::test::run_isoemp("run " + dir + "/scene.json --quiet --out " + dir + "/out", &err), 0)
+      << err;
+  const auto summary =
+      nlohmann::json::parse(isoemp::test::read_text_file(dir + "/out/summary.json"));
   EXPECT_EQ(summary["samples"].get<int>(), 120);
-  const std::string joints = slurp(dir + "/out/joints.csv");
+  const std::string joints = isoemp::test::read_text_file(dir + "/out/joints.csv");
   EXPECT_EQ(std::count(joints.begin(), joints.end(), '\n'), 121);
   // The results' copy of the scene keeps the demonstration keys.
-  const auto used = nlohmann::json::parse(slurp(dir + "/out/scene.json"));
+  const auto used = nlohmann::json::parse(isoemp::test::read_text_file(dir + "/out/scene.json"));
   EXPECT_EQ(used["demonstration"]["marker"], "Pen");
   EXPECT_EQ(used["demonstration"]["up_axis"], "y");
   EXPECT_EQ(used["demonstration"]["resample"]["samples"], 120);

@@ -9,34 +9,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli_runner.h"
 #include "support/test_paths.h"
 
 namespace {
-
-int run(const std::string& args, std::string* err = nullptr, std::string* out = nullptr) {
-  const std::string dir = ::testing::TempDir();
-  const std::string tag = std::to_string(getpid());
-  // No display: rendering must go through OSMesa alone.
-  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(ISOEMP_CLI) + " " +
-                              args + " >" + dir + tag + "_out.txt 2>" + dir + tag + "_err.txt";
-  const int status = std::system(command.c_str());
-  auto slurp = [](const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  if (err) *err = slurp(dir + tag + "_err.txt");
-  if (out) *out = slurp(dir + tag + "_out.txt");
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const std::string kLetter = isoemp::test::asset("scenes/letter_a_planar3r.json");
 
@@ -44,12 +20,15 @@ TEST(RunCommand, WritesEveryResultFile) {
   const std::string out = isoemp::test::temp_path("run_files");
   std::filesystem::remove_all(out);
   std::string err;
-  ASSERT_EQ(run("run " + kLetter + " --updates 3 --rollouts 6 --out " + out, &err), 0) << err;
+  ASSERT_EQ(
+      isoemp::test::run_isoemp("run " + kLetter + " --updates 3 --rollouts 6 --out " + out, &err),
+      0)
+      << err;
   for (const char* f :
        {"summary.json", "joints.csv", "trajectory.csv", "costs.csv", "scene.json"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   }
-  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  const auto summary = nlohmann::json::parse(isoemp::test::read_text_file(out + "/summary.json"));
   for (const char* key : {"initial", "final", "updates", "seconds", "converged", "T_WD",
                           "mean_ik_error_m", "max_ik_error_m", "mean_deviation_m", "seed"}) {
     EXPECT_TRUE(summary.contains(key)) << key;
@@ -60,16 +39,20 @@ TEST(RunCommand, WritesEveryResultFile) {
   EXPECT_EQ(summary["updates"].get<int>(), 3);
   EXPECT_EQ(summary["T_WD"].size(), 4u);
   // joints.csv: header + 240 samples; costs.csv: header + updates 0..3.
-  const std::string joints = slurp(out + "/joints.csv");
+  const std::string joints = isoemp::test::read_text_file(out + "/joints.csv");
   EXPECT_EQ(std::count(joints.begin(), joints.end(), '\n'), 241);
   EXPECT_EQ(joints.substr(0, joints.find('\n')), "t,joint_1,joint_2,joint_3");
-  const std::string costs = slurp(out + "/costs.csv");
+  const std::string costs = isoemp::test::read_text_file(out + "/costs.csv");
   EXPECT_EQ(std::count(costs.begin(), costs.end(), '\n'), 5);
   // The copied scene runs again from the results folder.
-  ASSERT_EQ(run("run " + out + "/scene.json --updates 0 --out " + out + "/again --quiet", &err), 0)
+  ASSERT_EQ(isoemp::test::run_isoemp(
+                "run " + out + "/scene.json --updates 0 --out " + out + "/again --quiet", &err),
+            0)
       << err;
   // Plain progress lines when stderr is not a terminal.
-  ASSERT_EQ(run("run " + kLetter + " --updates 2 --rollouts 4 --out " + out, &err), 0);
+  ASSERT_EQ(
+      isoemp::test::run_isoemp("run " + kLetter + " --updates 2 --rollouts 4 --out " + out, &err),
+      0);
   EXPECT_NE(err.find("update 2/2 cost"), std::string::npos) << err;
 }
 
@@ -77,19 +60,22 @@ TEST(RunCommand, SameSeedSameSummaryForOneAndTwoThreads) {
   const std::string a = isoemp::test::temp_path("run_t1");
   const std::string b = isoemp::test::temp_path("run_t2");
   ASSERT_EQ(
-      run("run " + kLetter + " --updates 5 --rollouts 8 --seed 7 --threads 1 --quiet --out " + a),
+      isoemp::test::run_isoemp("run " + kLetter +
+                               " --updates 5 --rollouts 8 --seed 7 --threads 1 --quiet --out " + a),
       0);
   ASSERT_EQ(
-      run("run " + kLetter + " --updates 5 --rollouts 8 --seed 7 --threads 2 --quiet --out " + b),
+      isoemp::test::run_isoemp("run " + kLetter +
+                               " --updates 5 --rollouts 8 --seed 7 --threads 2 --quiet --out " + b),
       0);
-  auto sa = nlohmann::json::parse(slurp(a + "/summary.json"));
-  auto sb = nlohmann::json::parse(slurp(b + "/summary.json"));
+  auto sa = nlohmann::json::parse(isoemp::test::read_text_file(a + "/summary.json"));
+  auto sb = nlohmann::json::parse(isoemp::test::read_text_file(b + "/summary.json"));
   EXPECT_GT(sa["seconds"].get<double>(), 0.0);
   sa.erase("seconds");  // wall time is the one field that may differ
   sb.erase("seconds");
   EXPECT_EQ(sa.dump(), sb.dump());
   EXPECT_EQ(sa["seed"].get<int>(), 7);
-  EXPECT_EQ(slurp(a + "/joints.csv"), slurp(b + "/joints.csv"));
+  EXPECT_EQ(isoemp::test::read_text_file(a + "/joints.csv"),
+            isoemp::test::read_text_file(b + "/joints.csv"));
 }
 
 TEST(RunCommand, BadSceneIsOneLineAndStatus2) {
@@ -97,16 +83,18 @@ TEST(RunCommand, BadSceneIsOneLineAndStatus2) {
   std::ofstream(path)
       << R"({"robot": {"urdf": "x.urdf"}, "demonstration": {"file": "d.csv"}, "weights": {"v9": 1}})";
   std::string err;
-  EXPECT_EQ(run("run " + path, &err), 2);
+  EXPECT_EQ(isoemp::test::run_isoemp("run " + path, &err), 2);
   EXPECT_NE(err.find("weights.v9: unknown key"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-  EXPECT_EQ(run("run /no/scene.json", &err), 2);
+  EXPECT_EQ(isoemp::test::run_isoemp("run /no/scene.json", &err), 2);
   EXPECT_NE(err.find("/no/scene.json: cannot open scene file"), std::string::npos) << err;
 }
 
 TEST(BenchRun, PrintsThreeWaysAndTheRatioLine) {
   std::string out, err;
-  ASSERT_EQ(run("bench run " + kLetter + " --updates 2 --rollouts 4", &err, &out), 0) << err;
+  ASSERT_EQ(
+      isoemp::test::run_isoemp("bench run " + kLetter + " --updates 2 --rollouts 4", &err, &out), 0)
+      << err;
   for (const char* row : {"lm", "kdl-lma", "paper"})
     EXPECT_NE(out.find(row), std::string::npos) << out;
   double kdl = 0, paper = 0;
@@ -127,7 +115,9 @@ namespace {
 TEST(RenderCommand, DrawsWithoutAnyDisplay) {
   const std::string png = isoemp::test::temp_path("render_cli.png");
   std::string err;
-  ASSERT_EQ(run("render " + kLetter + " --png " + png + " --size 320x240", &err), 0) << err;
+  ASSERT_EQ(
+      isoemp::test::run_isoemp("render " + kLetter + " --png " + png + " --size 320x240", &err), 0)
+      << err;
   EXPECT_TRUE(std::filesystem::exists(png));
   std::ifstream in(png, std::ios::binary);
   char magic[8];
@@ -137,9 +127,12 @@ TEST(RenderCommand, DrawsWithoutAnyDisplay) {
 
 TEST(RenderCommand, DrawsAResultAtATimeWithACamera) {
   const std::string out = isoemp::test::temp_path("render_result");
-  ASSERT_EQ(run("run " + kLetter + " --updates 2 --rollouts 4 --quiet --out " + out), 0);
+  ASSERT_EQ(
+      isoemp::test::run_isoemp("run " + kLetter + " --updates 2 --rollouts 4 --quiet --out " + out),
+      0);
   std::string err;
-  EXPECT_EQ(run("render " + kLetter + " --result " + out +
+  EXPECT_EQ(isoemp::test::run_isoemp(
+                "render " + kLetter + " --result " + out +
                     " --time 1.0 --camera 30,40,2.5,0.6,0.2,0 --size 200x150 --ghosts 3 --png " +
                     out + "/view.png",
                 &err),
@@ -150,11 +143,12 @@ TEST(RenderCommand, DrawsAResultAtATimeWithACamera) {
 
 TEST(RenderCommand, BadOptionsAreOneLineAndStatus2) {
   std::string err;
-  EXPECT_EQ(run("render " + kLetter + " --png x.png --size 12by4", &err), 2);
+  EXPECT_EQ(isoemp::test::run_isoemp("render " + kLetter + " --png x.png --size 12by4", &err), 2);
   EXPECT_NE(err.find("--size: expected WIDTHxHEIGHT"), std::string::npos) << err;
-  EXPECT_EQ(run("render " + kLetter + " --png x.png --camera 1,2", &err), 2);
+  EXPECT_EQ(isoemp::test::run_isoemp("render " + kLetter + " --png x.png --camera 1,2", &err), 2);
   EXPECT_NE(err.find("--camera: expected azimuth,elevation,distance"), std::string::npos) << err;
-  EXPECT_EQ(run("render " + kLetter + " --png x.png --result /no/results", &err), 2);
+  EXPECT_EQ(
+      isoemp::test::run_isoemp("render " + kLetter + " --png x.png --result /no/results", &err), 2);
   EXPECT_NE(err.find("/no/results/summary.json: cannot open"), std::string::npos) << err;
 }
 
@@ -162,7 +156,8 @@ TEST(RunCommand, WritesFinalPngAndFrames) {
   const std::string out = isoemp::test::temp_path("run_pictures");
   std::string err;
   ASSERT_EQ(
-      run("run " + kLetter +
+      isoemp::test::run_isoemp(
+          "run " + kLetter +
               " --updates 2 --rollouts 4 --quiet --png --frames 3 --size 160x120 --out " + out,
           &err),
       0)
