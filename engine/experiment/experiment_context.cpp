@@ -1,5 +1,7 @@
 #include "experiment/experiment_context.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 
@@ -65,6 +67,20 @@ std::string fmt(double value, int digits) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", digits, value);
   return text;
+}
+
+void IkDeviationSeries::add(const IsoempRun& run) {
+  const Snapshot& last = *run.history.back();
+  ik.push_back(last.cost.ik);
+  deviation_cm.push_back(100 * mean_deviation(*run.problem, last));
+  mean_ik_error_m.push_back(last.e.mean());
+}
+
+std::vector<double> IkDeviationSeries::ik_normalized() const {
+  const double top = ik.empty() ? 0.0 : *std::max_element(ik.begin(), ik.end());
+  std::vector<double> out;
+  for (double c : ik) out.push_back(top > 0 ? c / top : 0.0);
+  return out;
 }
 
 }  // namespace isoemp

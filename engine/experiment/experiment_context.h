@@ -34,6 +34,14 @@ struct IsoempRun {
 };
 IsoempRun run_isoemp(const Scene& scene, int threads);
 
+// What the paper's Figs. 8 and 9 compare over a series of runs: the final IK cost (and it
+// normalized to the largest), the mean deviation from the demonstration, the mean IK error.
+struct IkDeviationSeries {
+  std::vector<double> ik, deviation_cm, mean_ik_error_m;
+  void add(const IsoempRun& run);
+  std::vector<double> ik_normalized() const;
+};
+
 // Mean ||X_H,t - X_D,t|| (ISOEMP's deformation of the demonstration) [m].
 double mean_deviation(const Problem& problem, const Snapshot& snapshot);
 // Mean and sample standard deviation.

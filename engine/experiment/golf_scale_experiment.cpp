@@ -24,20 +24,19 @@ std::string run_golf_scale_experiment(const ExperimentContext& cx) {
   }
   const std::vector<double> v1s = {1, 10, 100};
   const std::vector<double> paper_ik = {0.24, 0.49, 1.00}, paper_dev = {103, 47, 8};
-  std::vector<double> ik, dev, err;
+  IkDeviationSeries series;
   for (double v1 : v1s) {
     Scene s = base;
     s.weights.v1 = v1;
     const IsoempRun run = run_isoemp(s, cx.options.threads);
     const Snapshot& last = *run.history.back();
-    ik.push_back(last.cost.ik);
-    dev.push_back(100 * mean_deviation(*run.problem, last));
-    err.push_back(last.e.mean());
+    series.add(run);
     cx.picture(*run.problem, last, "v1_" + fmt(v1, 0));
   }
-  const double top = *std::max_element(ik.begin(), ik.end());
-  std::vector<double> ikn;
-  for (double c : ik) ikn.push_back(top > 0 ? c / top : 0.0);
+  const std::vector<double>& ik = series.ik;
+  const std::vector<double>& dev = series.deviation_cm;
+  const std::vector<double>& err = series.mean_ik_error_m;
+  const std::vector<double> ikn = series.ik_normalized();
 
   nlohmann::json r;
   r["v1"] = v1s;

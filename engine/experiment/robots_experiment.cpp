@@ -12,7 +12,7 @@ namespace isoemp {
 std::string run_robots_experiment(const ExperimentContext& cx) {
   const std::vector<std::string> robots = {"scara", "irb140", "lwr4"};
   const std::vector<double> paper_ik = {1.00, 0.35, 0.40}, paper_dev = {69, 48, 29};
-  std::vector<double> ik, dev, err;
+  IkDeviationSeries series;
   int updates = 0, rollouts = 0;
   for (const std::string& robot : robots) {
     Scene s = cx.scene("golf_" + robot + ".json");
@@ -31,14 +31,13 @@ std::string run_robots_experiment(const ExperimentContext& cx) {
     rollouts = s.optimizer.rollouts;
     const IsoempRun run = run_isoemp(s, cx.options.threads);
     const Snapshot& last = *run.history.back();
-    ik.push_back(last.cost.ik);
-    dev.push_back(100 * mean_deviation(*run.problem, last));
-    err.push_back(last.e.mean());
+    series.add(run);
     cx.picture(*run.problem, last, robot);
   }
-  const double top = *std::max_element(ik.begin(), ik.end());
-  std::vector<double> ikn;
-  for (double c : ik) ikn.push_back(top > 0 ? c / top : 0.0);
+  const std::vector<double>& ik = series.ik;
+  const std::vector<double>& dev = series.deviation_cm;
+  const std::vector<double>& err = series.mean_ik_error_m;
+  const std::vector<double> ikn = series.ik_normalized();
 
   nlohmann::json r;
   r["robots"] = robots;
