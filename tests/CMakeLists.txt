@@ -49,6 +49,12 @@ isoemp_test(render_test
   support/golden_image.cpp)
 target_link_libraries(render_test PRIVATE libisoemp_render)
 target_compile_definitions(render_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+# A real window needs a display: ctest runs it inside a virtual X server.
+add_executable(window_test engine/render/glfw_window_context_test.cpp)
+target_link_libraries(window_test PRIVATE isoemp_test_support GTest::gtest_main libisoemp_render)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME GlfwWindowContext.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:window_test>)
+
 # Counts heap allocations by interposing malloc: its own executable.
 isoemp_test(allocation_test engine/kinematics/allocation_test.cpp)
 
