@@ -74,7 +74,9 @@ void add_bench_run_command(CLI::App& bench) {
     // itself and not the different paths two searches would take.
     std::optional<double> arm_share;
     std::string arm_line;
-    if (!scene.obstacles.empty()) {
+    // Only for scenes meant for arm mode: a path-mode scene may hold obstacles that stand for
+    // the robot's own body (the golf scenes' column), which every link would then hit.
+    if (!scene.obstacles.empty() && scene.collision.mode == Scene::Collision::Mode::kArm) {
       scene.ik.method = IkMethod::kLevenbergMarquardt;
       scene.collision.mode = Scene::Collision::Mode::kPath;
       const auto path_problem = build_problem(scene);

@@ -252,9 +252,14 @@ void CollisionWorld::link_clearances(const KinematicsWorkspace& ws, double cutof
   placed.resize(L);
   for (size_t l = 0; l < L; ++l) {
     placed[l].clear();
+    if (links[l].joint < 0 && !impl_->self_collision) continue;  // never checked
     const Eigen::Isometry3d T = link_pose(ws, links[l]);
     for (const Convex& c : impl_->links[l]) {
-      const Eigen::Isometry3d pose = T * c.local;
+      // Composed by hand: Eigen's Isometry3d product multiplies full 4x4 matrices.
+      Eigen::Isometry3d pose;
+      pose.linear().noalias() = T.linear() * c.local.linear();
+      pose.translation().noalias() = T.linear() * c.local.translation() + T.translation();
+      pose.makeAffine();
       placed[l].push_back({pose, world_box(c, pose)});
     }
   }
