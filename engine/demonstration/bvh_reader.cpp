@@ -122,14 +122,7 @@ CaptureTrack read_bvh_track(const std::string& path, const std::string& joint) {
   for (const aiNode* n = node; n; n = n->mParent) chain.insert(chain.begin(), n);
 
   const int T = b.frames;
-  CaptureTrack track;
-  track.source = path;
-  track.format = "bvh";
-  track.units = kAssumedUnits;
-  track.rate = b.rate;
-  track.t = Eigen::VectorXd::LinSpaced(T, 0.0, (T - 1) / b.rate);
-  track.position.resize(T, 3);
-  track.valid.assign(T, true);
+  CaptureTrack track = CaptureTrack::uniform(path, "bvh", kAssumedUnits, b.rate, T);
   for (int f = 0; f < T; ++f) {
     Eigen::Isometry3d W = Eigen::Isometry3d::Identity();
     for (const aiNode* n : chain) W = W * local(b, n, f);

@@ -311,14 +311,7 @@ CaptureTrack read_c3d_track(const std::string& path, const std::vector<std::stri
   const C3d c = parse(b);
   const std::vector<int> chosen = select_markers(c.labels, markers, path);
   const int T = static_cast<int>(c.frames);
-  CaptureTrack track;
-  track.source = path;
-  track.format = "c3d";
-  track.units = c.units;
-  track.rate = c.rate;
-  track.t = Eigen::VectorXd::LinSpaced(T, 0.0, (T - 1) / c.rate);
-  track.position = Eigen::MatrixXd::Zero(T, 3);
-  track.valid.assign(T, true);
+  CaptureTrack track = CaptureTrack::uniform(path, "c3d", c.units, c.rate, T);
   const size_t w = c.word();
   for (int f = 0; f < T; ++f) {
     for (int m : chosen) {

@@ -19,6 +19,20 @@ struct CaptureTrack {
   Eigen::MatrixXd position;                     // T x 3 in `units`
   std::vector<bool> valid;                      // T; false where the capture lost the point
   std::vector<Eigen::Quaterniond> orientation;  // empty, or T
+
+  // T frames at a fixed rate, all valid, positions zero: what the readers fill in.
+  static CaptureTrack uniform(const std::string& source, const std::string& format,
+                              const std::string& units, double rate, int T) {
+    CaptureTrack track;
+    track.source = source;
+    track.format = format;
+    track.units = units;
+    track.rate = rate;
+    track.t = Eigen::VectorXd::LinSpaced(T, 0.0, (T - 1) / rate);
+    track.position = Eigen::MatrixXd::Zero(T, 3);
+    track.valid.assign(T, true);
+    return track;
+  }
 };
 
 }  // namespace isoemp

@@ -108,14 +108,7 @@ CaptureTrack read_trc_track(const std::string& path, const std::vector<std::stri
   const Trc trc = parse(path);
   const std::vector<int> chosen = select_markers(trc.markers, markers, path);
   const int T = static_cast<int>(trc.rows.size());
-  CaptureTrack track;
-  track.source = path;
-  track.format = "trc";
-  track.units = trc.units;
-  track.rate = trc.rate;
-  track.t = Eigen::VectorXd::LinSpaced(T, 0.0, (T - 1) / trc.rate);
-  track.position = Eigen::MatrixXd::Zero(T, 3);
-  track.valid.assign(T, true);
+  CaptureTrack track = CaptureTrack::uniform(path, "trc", trc.units, trc.rate, T);
   for (int f = 0; f < T; ++f) {
     const auto& cells = trc.rows[f];
     const std::string where = path + ":" + std::to_string(trc.row_lines[f]) + ": ";
