@@ -1,1 +1,2 @@
+add_subdirectory(editor)
 add_subdirectory(cli)

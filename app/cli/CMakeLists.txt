@@ -10,7 +10,9 @@ add_executable(isoemp
   render_command.cpp
   import_command.cpp
   experiment_command.cpp
+  edit_command.cpp
+  bench_edit_command.cpp
   headless_pictures.cpp
 )
-target_link_libraries(isoemp PRIVATE libisoemp libisoemp_render libisoemp_experiment nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(isoemp PRIVATE libisoemp libisoemp_render libisoemp_experiment libisoemp_editor nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(isoemp PRIVATE ISOEMP_ASSETS_DIR="${ISOEMP_ASSETS_DIR}")

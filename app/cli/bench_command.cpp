@@ -7,6 +7,7 @@ void add_bench_command(CLI::App& app) {
   bench->require_subcommand(1);
   add_bench_ik_command(*bench);
   add_bench_run_command(*bench);
+  add_bench_edit_command(*bench);
 }
 
 }  // namespace isoemp::cli

@@ -12,8 +12,10 @@ void add_run_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_import_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
+void add_edit_command(CLI::App& app);
 // Subcommands of `bench`.
 void add_bench_ik_command(CLI::App& bench);
 void add_bench_run_command(CLI::App& bench);
+void add_bench_edit_command(CLI::App& bench);
 
 }  // namespace isoemp::cli

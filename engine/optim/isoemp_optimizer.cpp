@@ -1,5 +1,6 @@
 #include "optim/isoemp_optimizer.h"
 
+#include "common/error.h"
 #include "optim/exploration_noise.h"
 #include "optim/rollout.h"
 #include "optim/worker_pool.h"
@@ -7,7 +8,15 @@
 namespace isoemp {
 
 IsoempOptimizer::IsoempOptimizer(std::shared_ptr<const Problem> problem, int threads)
-    : problem_(std::move(problem)), pool_(std::make_unique<WorkerPool>(threads)) {
+    : pool_(std::make_unique<WorkerPool>(threads)) {
+  theta_ = problem->theta0;
+  adopt(std::move(problem));
+  start_ = std::chrono::steady_clock::now();
+}
+
+void IsoempOptimizer::adopt(std::shared_ptr<const Problem> problem) {
+  problem_ = std::move(problem);
+  workspaces_.clear();
   for (int i = 0; i < pool_->size(); ++i) {
     workspaces_.push_back(std::make_unique<RolloutWorkspace>(*problem_));
   }
@@ -18,8 +27,17 @@ IsoempOptimizer::IsoempOptimizer(std::shared_ptr<const Problem> problem, int thr
   } else {
     updater_ = std::make_unique<RepsUpdater>(o.epsilon);
   }
-  theta_ = problem_->theta0;
-  start_ = std::chrono::steady_clock::now();
+}
+
+void IsoempOptimizer::set_problem(std::shared_ptr<const Problem> problem) {
+  if (problem->model->dof() != problem_->model->dof() ||
+      problem->X_H.rows() != problem_->X_H.rows() ||
+      problem->basis.N() != problem_->basis.N()) {
+    throw Error("the new problem has another robot, length or basis count: restart the search");
+  }
+  adopt(std::move(problem));
+  done_ = false;
+  evaluated_ = false;
 }
 
 IsoempOptimizer::~IsoempOptimizer() = default;
@@ -30,23 +48,31 @@ void IsoempOptimizer::add_observer(OptimizationObserver* observer) {
   observers_.push_back(observer);
 }
 
-bool IsoempOptimizer::step() {
-  if (done_) return false;
+std::shared_ptr<const Snapshot> IsoempOptimizer::evaluate() {
   const Problem& p = *problem_;
-  const std::uint64_t base = p.optimizer.seed;
-
   // The clean roll-out; its restarts use index 0 of a stream no noisy roll-out shares.
   Rollout clean;
-  run_rollout(p, theta_, derive_seed(base, update_, ~0ull), *workspaces_[0], clean);
+  run_rollout(p, theta_, derive_seed(p.optimizer.seed, update_, ~0ull), *workspaces_[0], clean);
   auto snapshot = std::make_shared<Snapshot>(to_snapshot(std::move(clean)));
   snapshot->update = update_;
   snapshot->converged = snapshot->cost.total < p.optimizer.min_total_cost;
   snapshot->seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   done_ = snapshot->converged || update_ >= p.optimizer.updates;
+  if (!history_.empty() && history_.back()->update == update_) history_.pop_back();  // re-priced
   history_.push_back(snapshot);
   for (OptimizationObserver* o : observers_) o->on_snapshot(snapshot);
+  evaluated_ = true;
+  return snapshot;
+}
+
+bool IsoempOptimizer::step() {
   if (done_) return false;
+  if (!evaluated_) evaluate();  // unless evaluate() has just published this update
+  evaluated_ = false;
+  if (done_) return false;
+  const Problem& p = *problem_;
+  const std::uint64_t base = p.optimizer.seed;
 
   // Noisy roll-outs in parallel: each writes only its own slot.
   const int K = p.optimizer.rollouts;

@@ -31,15 +31,29 @@ class IsoempOptimizer {
   // done) explores and updates. Returns false once the search is over (success, or the
   // clean roll-out after the last update has been published).
   bool step();
+  // Publishes the clean roll-out of the current theta without exploring: after step(), to show
+  // the update's result at once (step() then does not repeat it), or after set_problem, to show
+  // what the new cost makes of it. It replaces a published snapshot of the same update.
+  std::shared_ptr<const Snapshot> evaluate();
   // Steps until done; returns the last snapshot.
   std::shared_ptr<const Snapshot> run();
 
+  // Swaps in a problem of the same structure (robot, T, N): weights, noise, obstacles,
+  // via-points, the updater or the update count take effect at the next step; theta and the
+  // update count stay, and the next step re-publishes the current update under the new cost.
+  // Throws Error when the structure differs.
+  void set_problem(std::shared_ptr<const Problem> problem);
+
   const Problem& problem() const { return *problem_; }
+  const PolicyParameters& theta() const { return theta_; }
+  int update() const { return update_; }
   int threads() const;
   bool done() const { return done_; }
   const std::vector<std::shared_ptr<const Snapshot>>& history() const { return history_; }
 
  private:
+  void adopt(std::shared_ptr<const Problem> problem);
+
   std::shared_ptr<const Problem> problem_;
   std::unique_ptr<WorkerPool> pool_;
   std::vector<std::unique_ptr<RolloutWorkspace>> workspaces_;
@@ -50,6 +64,7 @@ class IsoempOptimizer {
   PolicyParameters theta_;
   int update_ = 0;
   bool done_ = false;
+  bool evaluated_ = false;  // the latest snapshot is this update's, under this problem
   std::chrono::steady_clock::time_point start_;
 };
 

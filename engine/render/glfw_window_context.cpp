@@ -65,6 +65,7 @@ int GlfwWindowContext::height() const {
 void GlfwWindowContext::present() { glfwSwapBuffers(impl_->window); }
 bool GlfwWindowContext::should_close() const { return glfwWindowShouldClose(impl_->window); }
 void GlfwWindowContext::request_close() { glfwSetWindowShouldClose(impl_->window, GLFW_TRUE); }
+void GlfwWindowContext::cancel_close() { glfwSetWindowShouldClose(impl_->window, GLFW_FALSE); }
 void GlfwWindowContext::poll_events() { glfwPollEvents(); }
 void GlfwWindowContext::set_title(const std::string& title) {
   glfwSetWindowTitle(impl_->window, title.c_str());

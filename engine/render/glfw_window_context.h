@@ -23,6 +23,7 @@ class GlfwWindowContext : public GlContext {
 
   bool should_close() const;
   void request_close();
+  void cancel_close();  // the user declined (e.g. unsaved changes)
   void poll_events();
   void set_title(const std::string& title);
   // Files dropped onto the window since the last call.

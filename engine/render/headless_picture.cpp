@@ -32,15 +32,22 @@ void write_frames(const Problem& problem, const Snapshot& snapshot, const Pictur
                   int count, const std::string& dir) {
   const auto context = make_offscreen_context(options.width, options.height);
   Renderer renderer;
-  const OrbitCamera camera = camera_for(problem, snapshot, options);
+  write_frames(renderer, problem, snapshot, camera_for(problem, snapshot, options), options.width,
+               options.height, options.frame, count, dir);
+}
+
+void write_frames(Renderer& renderer, const Problem& problem, const Snapshot& snapshot,
+                  const OrbitCamera& camera, int width, int height, const FrameOptions& options,
+                  int count, const std::string& dir) {
   const double duration = problem.dt * (snapshot.X_W.rows() - 1);
   for (int k = 0; k < count; ++k) {
-    FrameOptions frame = options.frame;
+    FrameOptions frame = options;
     frame.time = count == 1 ? duration : duration * k / (count - 1);
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%04d.png", k);
-    write_png(dir + name, renderer.render_image(make_render_frame(problem, snapshot, frame), camera,
-                                                options.width, options.height));
+    write_png(dir + name,
+              renderer.render_image(make_render_frame(problem, snapshot, frame), camera, width,
+                                    height));
   }
 }
 

@@ -24,4 +24,10 @@ void write_picture(const Problem& problem, const Snapshot& snapshot, const Pictu
 void write_frames(const Problem& problem, const Snapshot& snapshot, const PictureOptions& options,
                   int count, const std::string& dir);
 
+class Renderer;
+// The frames with a renderer of the current context (the editor's window) and a given camera.
+void write_frames(Renderer& renderer, const Problem& problem, const Snapshot& snapshot,
+                  const OrbitCamera& camera, int width, int height, const FrameOptions& options,
+                  int count, const std::string& dir);
+
 }  // namespace isoemp

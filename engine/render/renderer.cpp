@@ -144,6 +144,10 @@ struct Renderer::Impl {
   Eigen::Matrix4f view_projection;
   Eigen::Vector3f eye;
   int width = 0, height = 0;
+  struct Multisample {
+    GLuint fbo = 0, color = 0, depth = 0;
+    int width = 0, height = 0;
+  } multisample;
 
   const GpuMesh& mesh(const LinkShape& s) {
     const std::string key = key_of(s);
@@ -331,55 +335,83 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &impl_->line_vbo);
   glDeleteProgram(impl_->mesh_program);
   glDeleteProgram(impl_->line_program);
+  if (impl_->multisample.fbo != 0) {
+    glDeleteFramebuffers(1, &impl_->multisample.fbo);
+    glDeleteRenderbuffers(1, &impl_->multisample.color);
+    glDeleteRenderbuffers(1, &impl_->multisample.depth);
+  }
 }
 
-void Renderer::draw(const RenderFrame& frame, const OrbitCamera& camera, int width, int height) {
+void Renderer::draw(const RenderFrame& frame, const OrbitCamera& camera, int width, int height,
+                    int x, int y) {
+  // Drawn with 4x multisampling into the renderer's own buffer, then resolved into whatever
+  // framebuffer was bound (a window's, or render_image's), at (x, y) from its bottom left.
+  GLint target = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  Impl::Multisample& ms = impl_->multisample;
+  if (ms.width != width || ms.height != height) {
+    if (ms.fbo == 0) {
+      glGenFramebuffers(1, &ms.fbo);
+      glGenRenderbuffers(1, &ms.color);
+      glGenRenderbuffers(1, &ms.depth);
+    }
+    GLint max_samples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    const GLsizei samples = std::min<GLint>(4, max_samples);
+    glBindRenderbuffer(GL_RENDERBUFFER, ms.color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, ms.depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width,
+                                     height);
+    glBindFramebuffer(GL_FRAMEBUFFER, ms.fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms.color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms.depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      glBindFramebuffer(GL_FRAMEBUFFER, target);
+      throw Error("OpenGL: cannot make a multisampled framebuffer");
+    }
+    ms.width = width;
+    ms.height = height;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, ms.fbo);
   impl_->draw(frame, camera, width, height);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, ms.fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  glBlitFramebuffer(0, 0, width, height, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 
 Image Renderer::render_image(const RenderFrame& frame, const OrbitCamera& camera, int width,
                              int height) {
-  // Multisampled colour and depth, resolved into a plain framebuffer for reading.
-  GLuint fbo[2], color[2], depth;
-  glGenFramebuffers(2, fbo);
-  glGenRenderbuffers(2, color);
-  glGenRenderbuffers(1, &depth);
-  GLint max_samples = 0;
-  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  const GLsizei samples = std::min<GLint>(4, max_samples);
-  glBindRenderbuffer(GL_RENDERBUFFER, color[0]);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color[0]);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw Error("OpenGL: cannot make a multisampled framebuffer");
-  }
-  impl_->draw(frame, camera, width, height);
-
-  glBindRenderbuffer(GL_RENDERBUFFER, color[1]);
+  GLuint fbo = 0, color = 0;
+  glGenFramebuffers(1, &fbo);
+  glGenRenderbuffers(1, &color);
+  glBindRenderbuffer(GL_RENDERBUFFER, color);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color[1]);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
-  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[1]);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+  draw(frame, camera, width, height);
+  Image image = read_framebuffer(0, 0, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteRenderbuffers(1, &color);
+  return image;
+}
+
+Image read_framebuffer(int x, int y, int width, int height) {
   Image image{width, height, std::vector<std::uint8_t>(static_cast<size_t>(width) * height * 4)};
   std::vector<std::uint8_t> rows(image.rgba.size());
+  GLint target = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, target);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
   const size_t stride = static_cast<size_t>(width) * 4;
-  for (int y = 0; y < height; ++y) {  // GL rows come bottom-up
-    std::copy_n(rows.data() + (height - 1 - y) * stride, stride, image.rgba.data() + y * stride);
+  for (int r = 0; r < height; ++r) {  // GL rows come bottom-up
+    std::copy_n(rows.data() + (height - 1 - r) * stride, stride, image.rgba.data() + r * stride);
   }
   for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;  // opaque picture
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(2, fbo);
-  glDeleteRenderbuffers(2, color);
-  glDeleteRenderbuffers(1, &depth);
   return image;
 }
 

@@ -18,14 +18,20 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Draws into the currently bound framebuffer of the given size (the editor's window).
-  void draw(const RenderFrame& frame, const OrbitCamera& camera, int width, int height);
-  // Draws with 4x multisampling into an offscreen framebuffer and reads it back.
+  // Draws with 4x multisampling into the currently bound framebuffer (a window's), in the
+  // width x height rectangle whose bottom-left corner is at (x, y).
+  void draw(const RenderFrame& frame, const OrbitCamera& camera, int width, int height, int x = 0,
+            int y = 0);
+  // Draws into an offscreen framebuffer and reads it back.
   Image render_image(const RenderFrame& frame, const OrbitCamera& camera, int width, int height);
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The pixels of a rectangle of the bound framebuffer (GL coordinates: from the bottom left),
+// as an opaque image with rows top to bottom.
+Image read_framebuffer(int x, int y, int width, int height);
 
 }  // namespace isoemp

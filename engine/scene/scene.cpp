@@ -247,6 +247,23 @@ std::string Scene::resolve(const std::string& relative) const {
   return (std::filesystem::path(path).parent_path() / relative).lexically_normal().string();
 }
 
+Scene relocated(const Scene& scene, const std::string& new_path) {
+  namespace fs = std::filesystem;
+  const fs::path to = fs::absolute(fs::path(new_path)).parent_path();
+  const auto move = [&](std::string& file) {
+    if (file.empty() || file[0] == '/') return;
+    file = fs::absolute(scene.resolve(file)).lexically_normal().lexically_relative(to).string();
+  };
+  Scene out = scene;
+  out.path = new_path;
+  move(out.robot.urdf);
+  move(out.demonstration.file);
+  for (Obstacle& o : out.obstacles) {
+    if (o.type == Obstacle::Type::kMesh) move(o.mesh);
+  }
+  return out;
+}
+
 Scene load_scene(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw Error(file + ": cannot open scene file");

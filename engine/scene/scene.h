@@ -82,6 +82,10 @@ struct Scene {
 
 // Reads and checks a scene file. Throws Error "FILE: json.path: what was expected".
 Scene load_scene(const std::string& path);
+// The same scene to be stored at `new_path`: its relative file paths (URDF, demonstration,
+// meshes) rewritten to point at the same files from there; absolute paths stay.
+Scene relocated(const Scene& scene, const std::string& new_path);
+
 // The scene as JSON text (every key, defaults included); paths as in the scene.
 std::string scene_to_json(const Scene& scene);
 

@@ -1,0 +1,58 @@
+// isoemp edit: the interactive editor, or (--headless / --png) a screenshot of it.
+#include <filesystem>
+
+#include "commands.h"
+#include "common/error.h"
+#include "editor_loop.h"
+#include "headless_pictures.h"
+#include "scene/scene.h"
+
+namespace isoemp::cli {
+
+void add_edit_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "edit", "Open the interactive editor (GLFW window), or draw it headless into a PNG");
+  struct Options {
+    std::string scene, png, size;
+    bool headless = false;
+    int updates = 0, threads = 0;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("scene", opt->scene, "scene JSON file to open");
+  cmd->add_flag("--headless", opt->headless,
+                "draw into an OSMesa buffer (no display needed); needs --png");
+  cmd->add_option("--png", opt->png,
+                  "save the whole editor (view and panels) to this PNG once the K updates of "
+                  "--updates are shown, then exit");
+  cmd->add_option("--size", opt->size, "window size WIDTHxHEIGHT (default 1280x800)");
+  cmd->add_option("--updates", opt->updates, "with --png: updates K to run first")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", opt->threads, "search threads (default: one per core but one)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([opt] {
+    if (opt->headless && opt->png.empty()) throw Error("--headless: needs --png OUT.png");
+    if (opt->updates > 0 && opt->png.empty())
+      throw Error("--updates: only with --png (in the window, press Run)");
+    editor::EditorLaunch launch;
+    PictureOptions size;
+    size.width = 1280;
+    size.height = 800;
+    if (!opt->size.empty()) parse_size(opt->size, size);
+    launch.width = size.width;
+    launch.height = size.height;
+    launch.headless = opt->headless;
+    launch.png = opt->png;
+    launch.updates = opt->updates;
+    launch.options.threads = opt->threads;
+    launch.options.interactive = opt->png.empty();
+    launch.options.assets_dir = ISOEMP_ASSETS_DIR;
+    if (!opt->scene.empty()) {
+      // A screenshot of a scene that cannot be read is an error, not a picture of one.
+      if (!launch.options.interactive) load_scene(opt->scene);
+      launch.options.scene = opt->scene;
+    }
+    editor::run_editor(launch);
+  });
+}
+
+}  // namespace isoemp::cli

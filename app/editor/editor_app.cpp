@@ -1,0 +1,559 @@
+#include "editor_app.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include <imgui.h>
+
+#include "camera_control.h"
+#include "common/error.h"
+#include "render/headless_picture.h"
+#include "render/png_image.h"
+#include "render/renderer.h"
+#include "report/result_writer.h"
+#include "scene_panel.h"
+
+namespace isoemp::editor {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr float kLeftWidth = 350.0f;
+constexpr float kRightWidth = 390.0f;
+constexpr double kAutosaveSeconds = 5.0;
+const std::vector<std::string> kDemonstrationExtensions = {".csv", ".trc", ".c3d", ".bvh"};
+
+int search_threads(int requested) {
+  if (requested > 0) return requested;
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  return std::max(1, cores - 1);
+}
+
+bool has_extension(const std::string& path, const std::vector<std::string>& extensions) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  return std::find(extensions.begin(), extensions.end(), ext) != extensions.end();
+}
+
+const ImGuiWindowFlags kPanel = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+
+}  // namespace
+
+EditorApp::EditorApp(const EditorOptions& options, UserFiles files)
+    : options_(options), files_(std::move(files)), session_(search_threads(options.threads)) {
+  if (options_.interactive) {
+    try {
+      recovery_ = files_.read_recovery();
+      recovery_open_ = recovery_.has_value();
+    } catch (const std::exception& e) {
+      status_ = std::string("the recovery file could not be read: ") + e.what();
+    }
+  }
+  if (!options_.scene.empty()) open_scene(options_.scene);
+  if (!options_.interactive) playback_ = {false, 0.0, 1.0, true};
+}
+
+EditorApp::~EditorApp() = default;
+
+bool EditorApp::caught_up() const { return view_ && view_->scene_revision == document_.revision(); }
+
+void EditorApp::show_error(const std::string& message) {
+  error_ = message;
+  error_open_ = true;
+  status_ = message;
+}
+
+void EditorApp::open_scene(const std::string& path) {
+  try {
+    document_.open(path);
+    files_.add_recent(path);
+    status_ = "opened " + path;
+    framed_for_revision_ = -1;
+  } catch (const std::exception& e) {
+    show_error(e.what());
+  }
+}
+
+void EditorApp::guard_unsaved(std::function<void()> then) {
+  if (document_.has_scene() && document_.dirty()) {
+    after_confirm_ = std::move(then);
+    confirm_open_ = true;
+  } else {
+    then();
+  }
+}
+
+void EditorApp::save(bool choose_path) {
+  if (!document_.has_scene()) return;
+  if (choose_path || document_.path().empty()) {
+    file_dialog_.open("Save scene as", "save", {".json"}, document_.path(), true);
+    return;
+  }
+  try {
+    document_.save();
+    files_.add_recent(document_.path());
+    files_.clear_recovery();
+    status_ = "saved " + document_.path();
+  } catch (const std::exception& e) {
+    show_error(e.what());
+  }
+}
+
+void EditorApp::request_quit() {
+  guard_unsaved([this] { quit_ = true; });
+}
+
+void EditorApp::drop_files(const std::vector<std::string>& paths) {
+  for (const std::string& p : paths) {
+    if (has_extension(p, {".json"})) {
+      guard_unsaved([this, p] { open_scene(p); });
+    } else if (has_extension(p, kDemonstrationExtensions)) {
+      if (!document_.has_scene()) {
+        show_error(p + ": open a scene first, then drop the demonstration on it");
+        continue;
+      }
+      document_.import_demonstration(p);
+      status_ = "demonstration " + fs::path(p).filename().string() + " placed at frame D";
+    } else {
+      show_error(p + ": expected a scene (.json) or a demonstration (.csv, .trc, .c3d, .bvh)");
+    }
+  }
+}
+
+void EditorApp::file_chosen(const std::string& path) {
+  const std::string purpose = file_dialog_.purpose();
+  try {
+    if (purpose == "open") {
+      guard_unsaved([this, path] { open_scene(path); });
+    } else if (purpose == "save") {
+      document_.save_as(path);
+      files_.add_recent(path);
+      files_.clear_recovery();
+      status_ = "saved " + path;
+    } else if (purpose == "demonstration") {
+      document_.import_demonstration(path);
+    } else if (purpose == "urdf" || purpose == "mesh") {
+      Scene s = document_.scene();
+      const std::string base = fs::absolute(s.path.empty() ? "." : s.path).parent_path().string();
+      const std::string stored =
+          s.path.empty() ? path : fs::path(path).lexically_relative(base).string();
+      if (purpose == "urdf") {
+        s.robot.urdf = stored;
+      } else if (document_.selection.kind == Selection::Kind::kObstacle) {
+        Obstacle& o = s.obstacles.at(document_.selection.index);
+        o.type = Obstacle::Type::kMesh;
+        o.mesh = stored;
+      }
+      document_.edit(s, "choose " + purpose);
+    } else if (purpose == "results") {
+      if (!view_ || !view_->problem || view_->history.empty()) throw Error("nothing to export yet");
+      write_results(
+          path, {*view_->scene, *view_->problem, view_->history, view_->history.back()->seconds});
+      status_ = "results written to " + path + "/";
+    } else if (purpose == "screenshot") {
+      pending_screenshot_ = path;
+    } else if (purpose == "frames") {
+      pending_frames_ = path;
+    }
+  } catch (const std::exception& e) {
+    show_error(e.what());
+  }
+}
+
+void EditorApp::shortcuts() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  const bool ctrl = io.KeyCtrl;
+  if (ctrl && ImGui::IsKeyPressed('Z', false)) {
+    if (io.KeyShift)
+      document_.redo();
+    else
+      document_.undo();
+  }
+  if (ctrl && ImGui::IsKeyPressed('Y', false)) document_.redo();
+  if (ctrl && ImGui::IsKeyPressed('S', false)) save(io.KeyShift);
+  if (ctrl && ImGui::IsKeyPressed('O', false))
+    file_dialog_.open("Open scene", "open", {".json"}, document_.path(), false);
+  if (ctrl && ImGui::IsKeyPressed('Q', false)) request_quit();
+  if (ctrl || !document_.has_scene()) return;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false)) document_.delete_selected();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) document_.selection = {};
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false) && view_) {
+    if (view_->running)
+      session_.pause();
+    else
+      session_.run();
+  }
+  if (ImGui::IsKeyPressed('N', false)) session_.step();
+  if (ImGui::IsKeyPressed('F', false)) scene_view_.frame_all(document_, *view_, view_rect_);
+  if (ImGui::IsKeyPressed('1', false))
+    scene_view_.camera = preset_view(scene_view_.camera, ViewPreset::kTop);
+  if (ImGui::IsKeyPressed('2', false))
+    scene_view_.camera = preset_view(scene_view_.camera, ViewPreset::kFront);
+  if (ImGui::IsKeyPressed('3', false))
+    scene_view_.camera = preset_view(scene_view_.camera, ViewPreset::kSide);
+}
+
+void EditorApp::menu_bar() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  const bool scene = document_.has_scene();
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open scene...", "Ctrl+O"))
+      file_dialog_.open("Open scene", "open", {".json"}, document_.path(), false);
+    if (ImGui::BeginMenu("Open recent")) {
+      const auto recent = files_.recent();
+      if (recent.empty()) ImGui::TextDisabled("(none yet)");
+      for (const std::string& p : recent) {
+        if (ImGui::MenuItem(p.c_str())) guard_unsaved([this, p] { open_scene(p); });
+      }
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Save", "Ctrl+S", false, scene)) save(false);
+    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S", false, scene)) save(true);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Import demonstration...", nullptr, false, scene))
+      file_dialog_.open("Import demonstration", "demonstration", kDemonstrationExtensions,
+                        document_.scene().resolve(document_.scene().demonstration.file), false);
+    ImGui::Separator();
+    const bool result = view_ && view_->latest();
+    if (ImGui::MenuItem("Export results...", nullptr, false, result))
+      file_dialog_.open("Export results (a folder)", "results", {},
+                        "results/" + document_.scene().name, true);
+    if (ImGui::MenuItem("Export screenshot...", nullptr, false, result))
+      file_dialog_.open("Export screenshot", "screenshot", {".png"},
+                        document_.scene().name + ".png", true);
+    if (ImGui::MenuItem("Export frames...", nullptr, false, result))
+      file_dialog_.open("Export frames (a folder)", "frames", {},
+                        "frames/" + document_.scene().name, true);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    const auto& h = document_.history();
+    if (ImGui::MenuItem(("Undo " + h.undo_label()).c_str(), "Ctrl+Z", false, h.can_undo()))
+      document_.undo();
+    if (ImGui::MenuItem(("Redo " + h.redo_label()).c_str(), "Ctrl+Y", false, h.can_redo()))
+      document_.redo();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Select frame D", nullptr, false, scene))
+      document_.selection = {Selection::Kind::kFrameD, -1};
+    if (ImGui::MenuItem("Delete selection", "Del", false,
+                        document_.selection.kind == Selection::Kind::kObstacle ||
+                            document_.selection.kind == Selection::Kind::kViaPoint))
+      document_.delete_selected();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Frame all", "F", false, scene))
+      scene_view_.frame_all(document_, *view_, view_rect_);
+    if (ImGui::MenuItem("Top", "1"))
+      scene_view_.camera = preset_view(scene_view_.camera, ViewPreset::kTop);
+    if (ImGui::MenuItem("Front", "2"))
+      scene_view_.camera = preset_view(scene_view_.camera, ViewPreset::kFront);
+    if (ImGui::MenuItem("Side", "3"))
+      scene_view_.camera = preset_view(scene_view_.camera, ViewPreset::kSide);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Search")) {
+    const bool ready = view_ && view_->problem;
+    if (ImGui::MenuItem(view_ && view_->running ? "Pause" : "Run", "Space", false, ready)) {
+      if (view_->running)
+        session_.pause();
+      else
+        session_.run();
+    }
+    if (ImGui::MenuItem("Step one update", "N", false, ready)) session_.step();
+    if (ImGui::MenuItem("Reset", nullptr, false, ready)) session_.reset();
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+ViewRect EditorApp::layout(float& menu_height, float& status_height) const {
+  const ImGuiIO& io = ImGui::GetIO();
+  menu_height = ImGui::GetFrameHeight();
+  status_height = ImGui::GetFrameHeight() + 4.0f;
+  const bool panels = document_.has_scene();
+  ViewRect r;
+  r.x = panels ? kLeftWidth : 0.0f;
+  r.y = menu_height;
+  r.width = std::max(1.0f, io.DisplaySize.x - (panels ? kLeftWidth + kRightWidth : 0.0f));
+  r.height = std::max(1.0f, io.DisplaySize.y - menu_height - status_height);
+  return r;
+}
+
+void EditorApp::welcome(const ViewRect& rect) {
+  ImGui::SetNextWindowPos(ImVec2(rect.x + rect.width * 0.5f, rect.y + rect.height * 0.4f),
+                          ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::Begin("Welcome to isoemp", nullptr, kPanel | ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::TextUnformatted(
+      "Open a scene: File > Open, drop a .json file on this window,\nor pick one below. Then "
+      "drop a demonstration (.csv, .trc, .c3d, .bvh)\nonto it, place frame D, and press Run.");
+  ImGui::Separator();
+  const auto recent = files_.recent();
+  if (!recent.empty()) ImGui::TextDisabled("Recent");
+  for (const std::string& p : recent) {
+    if (ImGui::Selectable(p.c_str())) open_scene(p);
+  }
+  std::vector<std::string> shipped;
+  std::error_code ec;
+  const std::string dir = options_.assets_dir + "/scenes";
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->path().extension() == ".json") shipped.push_back(it->path().string());
+  }
+  std::sort(shipped.begin(), shipped.end());
+  if (!shipped.empty()) ImGui::TextDisabled("Shipped scenes");
+  for (const std::string& p : shipped) {
+    if (ImGui::Selectable(fs::path(p).filename().string().c_str())) open_scene(p);
+  }
+  ImGui::End();
+}
+
+void EditorApp::status_bar(float y, float height, double frame_seconds) {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0, y));
+  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, height));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 2));
+  ImGui::Begin("##status", nullptr,
+               kPanel | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  std::string text = status_;
+  if (view_ && !view_->message.empty()) text = view_->message;
+  if (view_ && view_->running) text = "searching...";
+  ImGui::TextUnformatted(text.c_str());
+  if (options_.interactive) {
+    frame_times_.push_back(frame_seconds);
+    if (frame_times_.size() > 60) frame_times_.erase(frame_times_.begin());
+    std::vector<double> sorted = frame_times_;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    char timing[96];
+    std::snprintf(timing, sizeof timing, "frame %.1f ms (%.0f fps)  |  %.1f updates/s",
+                  1000.0 * sorted[sorted.size() / 2],
+                  sorted[sorted.size() / 2] > 0 ? 1.0 / sorted[sorted.size() / 2] : 0.0,
+                  view_ ? view_->updates_per_second : 0.0);
+    ImGui::SameLine(io.DisplaySize.x - ImGui::CalcTextSize(timing).x - 12);
+    ImGui::TextUnformatted(timing);
+  }
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+void EditorApp::modals() {
+  if (auto chosen = file_dialog_.draw()) file_chosen(*chosen);
+
+  if (confirm_open_) {
+    ImGui::OpenPopup("Unsaved changes");
+    confirm_open_ = false;
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("Save the changes to %s first?", document_.title().c_str());
+    auto proceed = [this] {
+      auto then = std::move(after_confirm_);
+      after_confirm_ = nullptr;
+      ImGui::CloseCurrentPopup();
+      if (then) then();
+    };
+    if (ImGui::Button("Save", ImVec2(90, 0))) {
+      if (document_.path().empty()) {
+        ImGui::CloseCurrentPopup();
+        save(true);  // choose a path; the pending action waits for another request
+      } else {
+        save(false);
+        if (!document_.dirty()) proceed();
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard", ImVec2(90, 0))) {
+      files_.clear_recovery();
+      proceed();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(90, 0))) {
+      after_confirm_ = nullptr;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  if (recovery_open_) {
+    ImGui::OpenPopup("Recover unsaved scene?");
+    recovery_open_ = false;
+  }
+  if (ImGui::BeginPopupModal("Recover unsaved scene?", nullptr,
+                             ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The editor stopped with unsaved changes to %s (autosaved %s).",
+                recovery_->original_path.empty() ? "a new scene" : recovery_->original_path.c_str(),
+                recovery_->saved_at.c_str());
+    if (ImGui::Button("Recover", ImVec2(110, 0))) {
+      document_.adopt_recovered(recovery_->scene, recovery_->original_path);
+      framed_for_revision_ = -1;
+      status_ = "recovered the autosave: save it to keep it";
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard it", ImVec2(110, 0))) {
+      files_.clear_recovery();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  if (error_open_) {
+    ImGui::OpenPopup("Error");
+    error_open_ = false;
+  }
+  if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
+    ImGui::TextUnformatted(error_.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("OK", ImVec2(90, 0))) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+void EditorApp::autosave() {
+  if (!options_.interactive || !document_.has_scene()) return;
+  if (!document_.dirty() || document_.revision() == autosaved_revision_) return;
+  if (since_autosave_ < kAutosaveSeconds) return;
+  since_autosave_ = 0.0;
+  try {
+    files_.write_recovery(document_.scene(), document_.path());
+    autosaved_revision_ = document_.revision();
+  } catch (const std::exception& e) {
+    status_ = std::string("autosave failed: ") + e.what();
+  }
+}
+
+void EditorApp::build_ui(double frame_seconds) {
+  since_autosave_ += frame_seconds;
+  if (document_.has_scene() && document_.revision() != posted_revision_) {
+    session_.set_scene(document_.scene(), document_.revision());
+    posted_revision_ = document_.revision();
+  }
+  view_ = session_.view();
+  const SessionView& view = *view_;
+
+  float menu_height = 0, status_height = 0;
+  view_rect_ = layout(menu_height, status_height);
+  // A newly opened scene is framed once its first picture exists.
+  if (document_.has_scene() && framed_for_revision_ < 0 && view.latest() &&
+      view.scene_revision == document_.revision()) {
+    scene_view_.frame_all(document_, view, view_rect_);
+    framed_for_revision_ = document_.revision();
+  }
+  if (view.problem) {
+    const double duration =
+        view.problem->dt * std::max<Eigen::Index>(view.problem->X_H.rows() - 1, 1);
+    if (playback_.follow_end) {
+      playback_.time = duration;
+    } else if (playback_.playing) {
+      playback_.time = std::fmod(playback_.time + frame_seconds * playback_.speed, duration);
+    }
+    playback_.time = std::clamp(playback_.time, 0.0, duration);
+  }
+
+  shortcuts();
+  menu_bar();
+  const ImGuiIO& io = ImGui::GetIO();
+  if (document_.has_scene()) {
+    const float panel_height = io.DisplaySize.y - menu_height - status_height;
+    ImGui::SetNextWindowPos(ImVec2(0, menu_height));
+    ImGui::SetNextWindowSize(ImVec2(kLeftWidth, panel_height));
+    ImGui::Begin("Scene", nullptr, kPanel);
+    SceneRequests requests;
+    draw_scene_panel(document_, view, requests);
+    ImGui::End();
+    if (requests.browse_urdf)
+      file_dialog_.open("Choose the robot's URDF", "urdf", {".urdf"},
+                        document_.scene().resolve(document_.scene().robot.urdf), false);
+    if (requests.browse_demonstration)
+      file_dialog_.open("Import demonstration", "demonstration", kDemonstrationExtensions,
+                        document_.scene().resolve(document_.scene().demonstration.file), false);
+    if (requests.browse_mesh)
+      file_dialog_.open("Choose a mesh", "mesh", {".stl", ".obj", ".dae"}, "", false);
+    if (requests.add_via_point) {
+      // On the adapted trajectory at that time, where the user will most likely refine it.
+      Eigen::Vector3d at = document_.scene().location.xyz;
+      if (view.latest() && view.problem) {
+        const int T = static_cast<int>(view.latest()->X_W.rows());
+        const int t = std::clamp(
+            static_cast<int>(std::lround(requests.via_time / view.problem->dt)), 0, T - 1);
+        at = view.latest()->X_W.row(t).transpose();
+      }
+      document_.add_via_point(requests.via_time, at);
+    }
+
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - kRightWidth, menu_height));
+    ImGui::SetNextWindowSize(ImVec2(kRightWidth, panel_height));
+    ImGui::Begin("Search", nullptr, kPanel);
+    RunRequests run;
+    draw_run_panel(session_, view, playback_, run);
+    ImGui::End();
+    const std::string name = document_.scene().name;
+    if (run.export_results)
+      file_dialog_.open("Export results (a folder)", "results", {}, "results/" + name, true);
+    if (run.export_screenshot)
+      file_dialog_.open("Export screenshot", "screenshot", {".png"}, name + ".png", true);
+    if (run.export_frames)
+      file_dialog_.open("Export frames (a folder)", "frames", {}, "frames/" + name, true);
+
+    if (!view.error.empty() && view.scene_revision == document_.revision()) {
+      ImGui::SetNextWindowPos(ImVec2(view_rect_.x + 10, view_rect_.y + 10));
+      ImGui::SetNextWindowSize(ImVec2(view_rect_.width - 20, 0));
+      ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(150, 30, 30, 235));
+      ImGui::Begin("##error", nullptr, kPanel | ImGuiWindowFlags_NoTitleBar);
+      ImGui::TextWrapped("The scene cannot be searched: %s", view.error.c_str());
+      ImGui::End();
+      ImGui::PopStyleColor();
+    } else if (const Snapshot* s = view.latest(); s && s->e.mean() > 0.05) {
+      ImGui::SetNextWindowPos(ImVec2(view_rect_.x + 10, view_rect_.y + 10));
+      ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(120, 90, 20, 220));
+      ImGui::Begin("##reach", nullptr,
+                   kPanel | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_AlwaysAutoResize);
+      ImGui::Text(
+          "The robot misses the trajectory by %.3f m on average: move frame D\n"
+          "closer, or run the search.",
+          s->e.mean());
+      ImGui::End();
+      ImGui::PopStyleColor();
+    }
+    scene_view_.interact(document_, view, view_rect_);
+  } else {
+    welcome(view_rect_);
+  }
+  status_bar(io.DisplaySize.y - status_height, status_height, frame_seconds);
+  modals();
+  autosave();
+}
+
+void EditorApp::draw_view(Renderer& renderer, int framebuffer_width, int framebuffer_height) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float sx = io.DisplaySize.x > 0 ? framebuffer_width / io.DisplaySize.x : 1.0f;
+  const float sy = io.DisplaySize.y > 0 ? framebuffer_height / io.DisplaySize.y : 1.0f;
+  const int w = std::max(1, static_cast<int>(view_rect_.width * sx));
+  const int h = std::max(1, static_cast<int>(view_rect_.height * sy));
+  const int x = static_cast<int>(view_rect_.x * sx);
+  const int y = framebuffer_height - static_cast<int>((view_rect_.y + view_rect_.height) * sy);
+  if (!view_) return;
+  const RenderFrame frame = scene_view_.frame(document_, *view_, playback_.time);
+  renderer.draw(frame, scene_view_.camera, w, h, x, y);
+  try {
+    if (pending_screenshot_) {
+      write_png(*pending_screenshot_, renderer.render_image(frame, scene_view_.camera, w, h));
+      status_ = "screenshot written to " + *pending_screenshot_;
+    }
+    if (pending_frames_ && view_->problem && view_->latest()) {
+      write_frames(renderer, *view_->problem, *view_->latest(), scene_view_.camera, w, h,
+                   FrameOptions{}, 60, *pending_frames_);
+      status_ = "60 frames written to " + *pending_frames_ + "/";
+    }
+  } catch (const std::exception& e) {
+    show_error(e.what());
+  }
+  pending_screenshot_.reset();
+  pending_frames_.reset();
+}
+
+}  // namespace isoemp::editor

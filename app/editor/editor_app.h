@@ -1,0 +1,92 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "editor_document.h"
+#include "file_dialog.h"
+#include "optimization_session.h"
+#include "run_panel.h"
+#include "scene_view.h"
+#include "user_files.h"
+
+namespace isoemp {
+class Renderer;
+}
+
+namespace isoemp::editor {
+
+struct EditorOptions {
+  std::string scene;        // opened at start ("" : the welcome screen)
+  int threads = 0;          // the search's threads; 0: one per core but one, kept for the UI
+  bool interactive = true;  // false (screenshots): no recovery offer, autosave or timings
+  std::string assets_dir;   // the shipped scenes, offered on the welcome screen
+};
+
+// The editor, whatever made its window: the panels, the 3D view, the shortcuts and dialogs,
+// over an EditorDocument and an OptimizationSession. Per frame the platform calls build_ui
+// between ImGui::NewFrame and ImGui::Render, then draw_view, then renders ImGui's draw data.
+class EditorApp {
+ public:
+  EditorApp(const EditorOptions& options, UserFiles files);
+  ~EditorApp();
+
+  void build_ui(double frame_seconds);
+  void draw_view(Renderer& renderer, int framebuffer_width, int framebuffer_height);
+  void drop_files(const std::vector<std::string>& paths);
+  // The window's close button: asks first when there are unsaved changes.
+  void request_quit();
+  bool quit() const { return quit_; }
+  std::string title() const { return document_.title(); }
+
+  EditorDocument& document() { return document_; }
+  OptimizationSession& session() { return session_; }
+  Playback& playback() { return playback_; }
+  // The last view taken from the search reflects the document as it is now.
+  bool caught_up() const;
+
+ private:
+  void open_scene(const std::string& path);
+  void guard_unsaved(std::function<void()> then);
+  void save(bool choose_path);
+  void show_error(const std::string& message);
+  void shortcuts();
+  void menu_bar();
+  void welcome(const ViewRect& rect);
+  void status_bar(float y, float height, double frame_seconds);
+  void modals();
+  void file_chosen(const std::string& path);
+  void autosave();
+  ViewRect layout(float& menu_height, float& status_height) const;
+
+  EditorOptions options_;
+  UserFiles files_;
+  EditorDocument document_;
+  OptimizationSession session_;
+  std::shared_ptr<const SessionView> view_;
+  int posted_revision_ = -1;
+  int framed_for_revision_ = -1;
+  SceneView scene_view_;
+  ViewRect view_rect_;
+  Playback playback_;
+  FileDialog file_dialog_;
+
+  std::function<void()> after_confirm_;
+  bool confirm_open_ = false;
+  std::optional<UserFiles::Recovery> recovery_;
+  bool recovery_open_ = false;
+  std::string error_;
+  bool error_open_ = false;
+  std::string status_;
+  bool quit_ = false;
+
+  std::optional<std::string> pending_screenshot_, pending_frames_;
+  double since_autosave_ = 0.0;
+  int autosaved_revision_ = -1;
+  std::vector<double> frame_times_;
+};
+
+}  // namespace isoemp::editor

@@ -1,0 +1,132 @@
+#include "run_panel.h"
+
+#include <algorithm>
+
+#include <imgui.h>
+
+#include "line_plot.h"
+#include "optimization_session.h"
+#include "property_widgets.h"
+
+namespace isoemp::editor {
+namespace {
+
+constexpr unsigned kTotal = IM_COL32(240, 240, 240, 255);
+constexpr unsigned kIk = IM_COL32(90, 160, 255, 255);
+constexpr unsigned kDissimilarity = IM_COL32(110, 210, 110, 255);
+constexpr unsigned kCollision = IM_COL32(240, 90, 80, 255);
+constexpr unsigned kVia = IM_COL32(250, 180, 60, 255);
+constexpr unsigned kAcceleration = IM_COL32(200, 120, 230, 255);
+
+void cost_row(const char* name, double value, unsigned color) {
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(color), "%s", name);
+  ImGui::TableNextColumn();
+  ImGui::Text("%.5g", value);
+}
+
+}  // namespace
+
+void draw_run_panel(OptimizationSession& session, const SessionView& view, Playback& playback,
+                    RunRequests& requests) {
+  const Snapshot* latest = view.latest();
+  const bool ready = view.problem != nullptr;
+  ImGui::BeginDisabled(!ready);
+  if (view.running) {
+    if (ImGui::Button("Pause", ImVec2(70, 0))) session.pause();
+  } else {
+    ImGui::BeginDisabled(view.done);
+    if (ImGui::Button("Run", ImVec2(70, 0))) session.run();
+    ImGui::EndDisabled();
+  }
+  help_tooltip("Runs the search on a worker thread (Space); the view follows every update.");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(view.done);
+  if (ImGui::Button("Step")) session.step();
+  ImGui::EndDisabled();
+  help_tooltip("One update: the clean roll-out, the noisy roll-outs and the new parameters (N).");
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) session.reset();
+  help_tooltip("Back to the initial guess (update 0).");
+  ImGui::EndDisabled();
+
+  if (latest) {
+    const int K = view.problem->optimizer.updates;
+    ImGui::SameLine();
+    ImGui::ProgressBar(K > 0 ? static_cast<float>(latest->update) / K : 1.0f, ImVec2(-1, 0),
+                       (std::to_string(latest->update) + " / " + std::to_string(K)).c_str());
+    if (ImGui::BeginTable("costs", 2, ImGuiTableFlags_SizingStretchSame)) {
+      cost_row("total", latest->cost.total, kTotal);
+      cost_row("IK (w)", latest->cost.ik, kIk);
+      cost_row("dissimilarity (v1)", latest->cost.dissimilarity, kDissimilarity);
+      cost_row("collision (v2)", latest->cost.collision, kCollision);
+      cost_row("via-points (v3)", latest->cost.via_point, kVia);
+      cost_row("joint acceleration", latest->cost.joint_acceleration, kAcceleration);
+      ImGui::EndTable();
+    }
+    ImGui::Text("mean IK error %.4g m, max %.4g m", latest->e.mean(), latest->e.maxCoeff());
+  }
+
+  if (ImGui::CollapsingHeader("Cost per update", ImGuiTreeNodeFlags_DefaultOpen)) {
+    std::vector<PlotSeries> series = {{"total", kTotal, {}, {}},
+                                      {"IK", kIk, {}, {}},
+                                      {"dissim.", kDissimilarity, {}, {}},
+                                      {"coll.", kCollision, {}, {}},
+                                      {"via", kVia, {}, {}}};
+    for (const auto& s : view.history) {
+      const double values[] = {s->cost.total, s->cost.ik, s->cost.dissimilarity, s->cost.collision,
+                               s->cost.via_point};
+      for (int i = 0; i < 5; ++i) {
+        series[i].x.push_back(s->update);
+        series[i].y.push_back(values[i]);
+      }
+    }
+    series.erase(std::remove_if(series.begin() + 1, series.end(),
+                                [](const PlotSeries& s) {
+                                  return std::all_of(s.y.begin(), s.y.end(),
+                                                     [](double v) { return v <= 0; });
+                                }),
+                 series.end());
+    line_plot("cost", series, 150.0f, true, "update");
+  }
+  if (ImGui::CollapsingHeader("IK residual over time", ImGuiTreeNodeFlags_DefaultOpen)) {
+    std::vector<PlotSeries> series = {{"e_t [m]", kIk, {}, {}}};
+    if (latest && view.problem) {
+      for (Eigen::Index t = 0; t < latest->e.size(); ++t) {
+        series[0].x.push_back(t * view.problem->dt);
+        series[0].y.push_back(latest->e[t]);
+      }
+    }
+    line_plot("residual", series, 120.0f, false, "t [s]");
+  }
+  if (ImGui::CollapsingHeader("Playback", ImGuiTreeNodeFlags_DefaultOpen) && view.problem) {
+    const double duration =
+        view.problem->dt * std::max<Eigen::Index>(view.problem->X_H.rows() - 1, 1);
+    ImGui::Checkbox("play", &playback.playing);
+    help_tooltip("The robot plays the current solution, looping.");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    const double zero = 0.0;
+    if (ImGui::SliderScalar("##t", ImGuiDataType_Double, &playback.time, &zero, &duration,
+                            "t = %.2f s"))
+      playback.playing = false;
+    ImGui::SetNextItemWidth(120);
+    const double slow = 0.05, fast = 4.0;
+    ImGui::SliderScalar("speed", ImGuiDataType_Double, &playback.speed, &slow, &fast, "%.2fx");
+  }
+  if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::BeginDisabled(!latest);
+    if (ImGui::Button("Results...")) requests.export_results = true;
+    help_tooltip("The same folder as `isoemp run`: summary.json, joints.csv, trajectory.csv, ...");
+    ImGui::SameLine();
+    if (ImGui::Button("Screenshot...")) requests.export_screenshot = true;
+    help_tooltip("A PNG of the 3D view.");
+    ImGui::SameLine();
+    if (ImGui::Button("Frames...")) requests.export_frames = true;
+    help_tooltip("PNG frames of the robot executing the result (frame_0000.png ...).");
+    ImGui::EndDisabled();
+  }
+}
+
+}  // namespace isoemp::editor

@@ -1,0 +1,27 @@
+#pragma once
+
+namespace isoemp::editor {
+
+class OptimizationSession;
+struct SessionView;
+
+// The robot playing the current solution in the view.
+struct Playback {
+  bool playing = true;
+  double time = 0.0;        // [s] into the motion
+  double speed = 1.0;       // x real time
+  bool follow_end = false;  // show the last sample (screenshots)
+};
+
+struct RunRequests {
+  bool export_results = false;
+  bool export_screenshot = false;
+  bool export_frames = false;
+};
+
+// The right panel: run, pause, step and reset; the costs of the latest update; the clean cost
+// per update (total and each term) and the IK residual over time (paper Fig. 4), both live.
+void draw_run_panel(OptimizationSession& session, const SessionView& view, Playback& playback,
+                    RunRequests& requests);
+
+}  // namespace isoemp::editor
