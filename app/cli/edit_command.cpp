@@ -45,6 +45,7 @@ void add_edit_command(CLI::App& app) {
     launch.updates = opt->updates;
     launch.options.threads = opt->threads;
     launch.options.interactive = opt->png.empty();
+    launch.options.fast_motion = opt->png.empty();  // screenshots are always smooth
     launch.options.assets_dir = ISOEMP_ASSETS_DIR;
     if (!opt->scene.empty()) {
       // A screenshot of a scene that cannot be read is an error, not a picture of one.

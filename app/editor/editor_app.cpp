@@ -537,14 +537,35 @@ void EditorApp::draw_view(Renderer& renderer, int framebuffer_width, int framebu
   const int x = static_cast<int>(view_rect_.x * sx);
   const int y = framebuffer_height - static_cast<int>((view_rect_.y + view_rect_.height) * sy);
   if (!view_) return;
-  const RenderFrame frame = scene_view_.frame(document_, *view_, playback_.time);
-  renderer.draw(frame, scene_view_.camera, w, h, x, y);
+  // The 3D picture is drawn again only when something in it changed: while things move it is
+  // drawn with one sample per pixel (llvmpipe spends most of a frame on multisampling), and
+  // once they stop, once more smoothly, then copied from the renderer's buffer.
+  const Eigen::Vector4d pose(scene_view_.camera.azimuth, scene_view_.camera.elevation,
+                             scene_view_.camera.distance, playback_.time);
+  ViewKey key{view_.get(), document_.revision(),      document_.selection,
+              pose,        scene_view_.camera.target, {w, h, x, y}};
+  const bool changed = !(key == last_view_key_);
+  const bool smooth = !options_.fast_motion || !changed;
+  RenderFrame frame;
+  if (changed || (smooth && !view_smooth_) || pending_screenshot_ || pending_frames_) {
+    frame = scene_view_.frame(document_, *view_, playback_.time);
+  }
+  if (!changed && view_smooth_ && renderer.redraw(x, y)) {
+    // nothing moved since the smooth picture
+  } else {
+    renderer.set_samples(smooth ? 4 : 0);
+    renderer.draw(frame, scene_view_.camera, w, h, x, y);
+    view_smooth_ = smooth;
+  }
+  last_view_key_ = key;
   try {
     if (pending_screenshot_) {
+      view_smooth_ = false;  // render_image used the renderer's buffers
       write_png(*pending_screenshot_, renderer.render_image(frame, scene_view_.camera, w, h));
       status_ = "screenshot written to " + *pending_screenshot_;
     }
     if (pending_frames_ && view_->problem && view_->latest()) {
+      view_smooth_ = false;
       write_frames(renderer, *view_->problem, *view_->latest(), scene_view_.camera, w, h,
                    FrameOptions{}, 60, *pending_frames_);
       status_ = "60 frames written to " + *pending_frames_ + "/";

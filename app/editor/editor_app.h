@@ -24,6 +24,7 @@ struct EditorOptions {
   int threads = 0;          // the search's threads; 0: one per core but one, kept for the UI
   bool interactive = true;  // false (screenshots): no recovery offer, autosave or timings
   std::string assets_dir;   // the shipped scenes, offered on the welcome screen
+  bool fast_motion = true;  // a picture that moves is drawn with one sample per pixel
 };
 
 // The editor, whatever made its window: the panels, the 3D view, the shortcuts and dialogs,
@@ -84,6 +85,21 @@ class EditorApp {
   bool quit_ = false;
 
   std::optional<std::string> pending_screenshot_, pending_frames_;
+  // What the last 3D picture showed.
+  struct ViewKey {
+    const SessionView* view = nullptr;
+    int revision = -1;
+    Selection selection;
+    Eigen::Vector4d camera_and_time = Eigen::Vector4d::Zero();
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    Eigen::Vector4i rect = Eigen::Vector4i::Zero();
+    bool operator==(const ViewKey& o) const {
+      return view == o.view && revision == o.revision && selection == o.selection &&
+             camera_and_time == o.camera_and_time && target == o.target && rect == o.rect;
+    }
+  };
+  ViewKey last_view_key_;
+  bool view_smooth_ = false;
   double since_autosave_ = 0.0;
   int autosaved_revision_ = -1;
   std::vector<double> frame_times_;

@@ -144,10 +144,39 @@ struct Renderer::Impl {
   Eigen::Matrix4f view_projection;
   Eigen::Vector3f eye;
   int width = 0, height = 0;
-  struct Multisample {
+  // An offscreen colour + depth target, remade when the size or sample count changes.
+  struct Target {
     GLuint fbo = 0, color = 0, depth = 0;
-    int width = 0, height = 0;
-  } multisample;
+    int width = 0, height = 0, samples = -1;
+    bool fit(int w, int h, int s) {
+      if (w == width && h == height && s == samples) return true;
+      if (fbo == 0) {
+        glGenFramebuffers(1, &fbo);
+        glGenRenderbuffers(1, &color);
+        glGenRenderbuffers(1, &depth);
+      }
+      glBindRenderbuffer(GL_RENDERBUFFER, color);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_RGBA8, w, h);
+      glBindRenderbuffer(GL_RENDERBUFFER, depth);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH_COMPONENT24, w, h);
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+      width = w;
+      height = h;
+      samples = s;
+      return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    }
+    void release() {
+      if (fbo == 0) return;
+      glDeleteFramebuffers(1, &fbo);
+      glDeleteRenderbuffers(1, &color);
+      glDeleteRenderbuffers(1, &depth);
+    }
+  };
+  Target multisample, resolved;
+  int samples = 4;
+  bool has_picture = false;
 
   const GpuMesh& mesh(const LinkShape& s) {
     const std::string key = key_of(s);
@@ -335,51 +364,54 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &impl_->line_vbo);
   glDeleteProgram(impl_->mesh_program);
   glDeleteProgram(impl_->line_program);
-  if (impl_->multisample.fbo != 0) {
-    glDeleteFramebuffers(1, &impl_->multisample.fbo);
-    glDeleteRenderbuffers(1, &impl_->multisample.color);
-    glDeleteRenderbuffers(1, &impl_->multisample.depth);
-  }
 }
+
+void Renderer::set_samples(int samples) { impl_->samples = std::clamp(samples, 0, 16); }
 
 void Renderer::draw(const RenderFrame& frame, const OrbitCamera& camera, int width, int height,
                     int x, int y) {
-  // Drawn with 4x multisampling into the renderer's own buffer, then resolved into whatever
-  // framebuffer was bound (a window's, or render_image's), at (x, y) from its bottom left.
+  // Drawn into the renderer's own buffers (multisampled, then resolved), kept for redraw(),
+  // and copied into whatever framebuffer was bound (a window's, or render_image's).
   GLint target = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-  Impl::Multisample& ms = impl_->multisample;
-  if (ms.width != width || ms.height != height) {
-    if (ms.fbo == 0) {
-      glGenFramebuffers(1, &ms.fbo);
-      glGenRenderbuffers(1, &ms.color);
-      glGenRenderbuffers(1, &ms.depth);
-    }
-    GLint max_samples = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    const GLsizei samples = std::min<GLint>(4, max_samples);
-    glBindRenderbuffer(GL_RENDERBUFFER, ms.color);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glBindRenderbuffer(GL_RENDERBUFFER, ms.depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width,
-                                     height);
-    glBindFramebuffer(GL_FRAMEBUFFER, ms.fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms.color);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms.depth);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  const int samples = std::min<GLint>(impl_->samples, max_samples);
+  Impl::Target& resolved = impl_->resolved;
+  if (!resolved.fit(width, height, 0)) {
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+    throw Error("OpenGL: cannot make a framebuffer for the view");
+  }
+  if (samples > 1) {
+    Impl::Target& ms = impl_->multisample;
+    if (!ms.fit(width, height, samples)) {
       glBindFramebuffer(GL_FRAMEBUFFER, target);
       throw Error("OpenGL: cannot make a multisampled framebuffer");
     }
-    ms.width = width;
-    ms.height = height;
+    glBindFramebuffer(GL_FRAMEBUFFER, ms.fbo);
+    impl_->draw(frame, camera, width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved.fbo);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  } else {
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved.fbo);
+    impl_->draw(frame, camera, width, height);
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, ms.fbo);
-  impl_->draw(frame, camera, width, height);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, ms.fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-  glBlitFramebuffer(0, 0, width, height, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, target);
+  impl_->has_picture = true;
+  redraw(x, y);
+}
+
+bool Renderer::redraw(int x, int y) {
+  if (!impl_->has_picture) return false;
+  const Impl::Target& resolved = impl_->resolved;
+  GLint target = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved.fbo);
+  glBlitFramebuffer(0, 0, resolved.width, resolved.height, x, y, x + resolved.width,
+                    y + resolved.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  return true;
 }
 
 Image Renderer::render_image(const RenderFrame& frame, const OrbitCamera& camera, int width,
@@ -391,7 +423,11 @@ Image Renderer::render_image(const RenderFrame& frame, const OrbitCamera& camera
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+  const int samples = impl_->samples;
+  impl_->samples = 4;  // pictures are always smooth
   draw(frame, camera, width, height);
+  impl_->samples = samples;
+  impl_->has_picture = false;  // the view's picture is no longer in the buffers
   Image image = read_framebuffer(0, 0, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glDeleteFramebuffers(1, &fbo);

@@ -18,11 +18,17 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Draws with 4x multisampling into the currently bound framebuffer (a window's), in the
-  // width x height rectangle whose bottom-left corner is at (x, y).
+  // Draws into the currently bound framebuffer (a window's), in the width x height rectangle
+  // whose bottom-left corner is at (x, y), with the set multisampling.
   void draw(const RenderFrame& frame, const OrbitCamera& camera, int width, int height, int x = 0,
             int y = 0);
-  // Draws into an offscreen framebuffer and reads it back.
+  // Copies the last picture draw() made to (x, y) again, without drawing; false when there is
+  // none. The editor redraws nothing while nothing moves.
+  bool redraw(int x, int y);
+  // Samples per pixel of draw(): 4 by default; 0 or 1 is much cheaper on a software renderer.
+  // render_image() always uses 4.
+  void set_samples(int samples);
+  // Draws into an offscreen framebuffer with 4x multisampling and reads it back.
   Image render_image(const RenderFrame& frame, const OrbitCamera& camera, int width, int height);
 
  private:
