@@ -58,10 +58,27 @@ add_test(NAME GlfwWindowContext.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:w
 # Counts heap allocations by interposing malloc: its own executable.
 isoemp_test(allocation_test engine/kinematics/allocation_test.cpp)
 
-foreach(name cli_test run_test import_test experiment_test)
+# The editor's state, worker and view math, without a window.
+isoemp_test(editor_test
+  app/editor/undo_history_test.cpp
+  app/editor/editor_document_test.cpp
+  app/editor/optimization_session_test.cpp
+  app/editor/view_math_test.cpp
+  app/editor/user_files_test.cpp)
+target_link_libraries(editor_test PRIVATE libisoemp_editor_model)
+# The editor in a real window, under a virtual X server.
+add_executable(editor_window_test app/editor/editor_window_test.cpp)
+target_link_libraries(editor_window_test PRIVATE isoemp_test_support GTest::gtest_main
+                                                 libisoemp_editor)
+add_test(NAME EditorWindow.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:editor_window_test>)
+
+foreach(name cli_test run_test import_test experiment_test edit_test)
   isoemp_test(${name} app/cli/${name}.cpp support/cli_runner.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(${name} isoemp)
 endforeach()
 target_sources(import_test PRIVATE engine/demonstration/c3d_writer.cpp)
+target_sources(edit_test PRIVATE support/golden_image.cpp)
+target_link_libraries(edit_test PRIVATE libisoemp_render)
+target_compile_definitions(edit_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

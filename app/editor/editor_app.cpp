@@ -68,8 +68,8 @@ void EditorApp::show_error(const std::string& message) {
 void EditorApp::open_scene(const std::string& path) {
   try {
     document_.open(path);
-    files_.add_recent(path);
-    status_ = "opened " + path;
+    if (options_.interactive) files_.add_recent(path);
+    status_ = "opened " + fs::path(path).filename().string();
     framed_for_revision_ = -1;
   } catch (const std::exception& e) {
     show_error(e.what());

@@ -24,7 +24,8 @@ void EditorDocument::replace(Scene scene) {
   history_ = UndoHistory(std::move(scene));
   has_scene_ = true;
   selection = {};
-  saved_revision_ = ++revision_;
+  ++revision_;
+  saved_id_ = history_.current_id();
 }
 
 void EditorDocument::open(const std::string& path) { replace(load_scene(path)); }
@@ -38,13 +39,14 @@ void EditorDocument::save_as(const std::string& path) {
   if (!has_scene_) throw Error("no scene to save");
   write_file_atomically(path, scene_to_json(relocated(scene(), path)));
   path_ = path;
-  saved_revision_ = revision_;
+  saved_id_ = history_.current_id();
+  history_.end_merge();  // a drag after saving is a new, unsaved state
 }
 
 void EditorDocument::adopt_recovered(Scene scene, const std::string& original_path) {
   replace(std::move(scene));
   path_ = original_path;
-  saved_revision_ = -1;  // not saved where it belongs
+  saved_id_ = ~std::uint64_t{0};  // not saved where it belongs
 }
 
 void EditorDocument::edit(const Scene& changed, const std::string& label,

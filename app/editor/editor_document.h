@@ -24,7 +24,7 @@ class EditorDocument {
   // Where Save writes ("" for a scene never saved). The scene in memory keeps the folder its
   // relative paths are resolved from (scene().path); saving elsewhere rewrites them.
   const std::string& path() const { return path_; }
-  bool dirty() const { return revision_ != saved_revision_; }
+  bool dirty() const { return history_.current_id() != saved_id_; }
   // Counts every change of the scene (edits, undo, redo, open): observers compare it.
   int revision() const { return revision_; }
   std::string title() const;  // "golf_lwr4.json*"
@@ -59,7 +59,7 @@ class EditorDocument {
   std::string path_;
   bool has_scene_ = false;
   int revision_ = 0;
-  int saved_revision_ = 0;
+  std::uint64_t saved_id_ = 0;  // the history state the file holds
 };
 
 }  // namespace isoemp::editor

@@ -20,10 +20,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// ImGui's context and OpenGL backend for one platform's lifetime.
-class ImGuiSession {
+// ImGui's context, for longer than the platform that feeds it.
+class ImGuiContextScope {
  public:
-  ImGuiSession() {
+  ImGuiContextScope() {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
@@ -34,17 +34,14 @@ class ImGuiSession {
     style.FrameRounding = 3.0f;
     style.Colors[ImGuiCol_WindowBg].w = 0.94f;
   }
-  void start_backend() {
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-    backend_ = true;
-  }
-  ~ImGuiSession() {
-    if (backend_) ImGui_ImplOpenGL3_Shutdown();
-    ImGui::DestroyContext();
-  }
+  ~ImGuiContextScope() { ImGui::DestroyContext(); }
+};
 
- private:
-  bool backend_ = false;
+// ImGui's OpenGL backend, for shorter than the GL context it draws with.
+class ImGuiGlBackendScope {
+ public:
+  ImGuiGlBackendScope() { ImGui_ImplOpenGL3_Init("#version 330 core"); }
+  ~ImGuiGlBackendScope() { ImGui_ImplOpenGL3_Shutdown(); }
 };
 
 // One frame of the whole editor; returns its wall time [s] (GL finished for headless).
@@ -85,9 +82,9 @@ bool shows_updates(EditorApp& app, int updates) {
 }  // namespace
 
 void run_editor(const EditorLaunch& launch) {
-  ImGuiSession imgui;
+  ImGuiContextScope imgui;
   auto platform = make_platform(launch.headless, launch.width, launch.height);
-  imgui.start_backend();
+  ImGuiGlBackendScope backend;
   Renderer renderer;
   EditorApp app(launch.options, UserFiles());
   const bool script = !launch.png.empty();
@@ -123,9 +120,9 @@ void run_editor(const EditorLaunch& launch) {
 
 EditorBenchResult bench_editor(const std::string& scene, int width, int height, int frames,
                                int threads) {
-  ImGuiSession imgui;
+  ImGuiContextScope imgui;
   HeadlessPlatform platform(width, height);
-  imgui.start_backend();
+  ImGuiGlBackendScope backend;
   Renderer renderer;
   EditorOptions options;
   options.scene = scene;

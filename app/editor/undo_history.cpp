@@ -3,7 +3,7 @@
 namespace isoemp::editor {
 
 UndoHistory::UndoHistory(Scene initial, std::size_t limit) : limit_(limit < 2 ? 2 : limit) {
-  states_.push_back({std::move(initial), "", ""});
+  states_.push_back({std::move(initial), "", "", 0});
 }
 
 void UndoHistory::record(const Scene& scene, const std::string& label,
@@ -11,9 +11,10 @@ void UndoHistory::record(const Scene& scene, const std::string& label,
   states_.resize(current_ + 1);  // a new edit drops what could have been redone
   if (merging_ && current_ > 0 && !merge_key.empty() && states_[current_].merge_key == merge_key) {
     states_[current_].scene = scene;
+    states_[current_].id = next_id_++;
     return;
   }
-  states_.push_back({scene, label, merge_key});
+  states_.push_back({scene, label, merge_key, next_id_++});
   if (states_.size() > limit_) states_.erase(states_.begin());
   current_ = states_.size() - 1;
   merging_ = true;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -28,13 +29,17 @@ class UndoHistory {
   const Scene& undo();
   const Scene& redo();
   const Scene& current() const { return states_[current_].scene; }
+  // Names the current state: equal ids, equal scenes (a merged edit gets a new id).
+  std::uint64_t current_id() const { return states_[current_].id; }
 
  private:
   struct State {
     Scene scene;
     std::string label;  // the edit that led here
     std::string merge_key;
+    std::uint64_t id = 0;
   };
+  std::uint64_t next_id_ = 1;
   std::vector<State> states_;
   std::size_t current_ = 0;
   std::size_t limit_;

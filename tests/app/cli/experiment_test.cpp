@@ -47,16 +47,21 @@ TEST(ExperimentCommand, LetterAComparesIsoempWithStomp) {
       {"report.md", "results.json", "costs.csv", "cost.png", "isoemp_final.png", "stomp_final.png"},
       &table);
   EXPECT_NE(table.find("STOMP"), std::string::npos) << table;
-  for (const char* key : {"isoemp_final_mean", "stomp_final_mean", "isoemp_mean", "isoemp_std",
-                          "stomp_mean", "stomp_std"}) {
+  for (const char* key :
+       {"isoemp_final_mean", "stomp_final_mean", "isoemp_mean", "isoemp_std", "stomp_mean",
+        "stomp_std", "stomp_v1_mean", "stomp_v1_final_mean", "stomp_episodic_mean"}) {
     EXPECT_TRUE(r.contains(key)) << key;
   }
   ASSERT_EQ(r["isoemp_mean"].size(), r["updates"].get<size_t>() + 1);
-  // Robust even in a few updates: ISOEMP starts higher (w = 100 against v1 = 1 on the same
-  // distance), and both methods lower their mean cost.
-  EXPECT_GT(r["isoemp_mean"][0].get<double>(), r["stomp_mean"][0].get<double>());
+  ASSERT_EQ(r["stomp_v1_mean"].size(), r["updates"].get<size_t>() + 1);
+  // Robust even in a few updates: ISOEMP and STOMP lower their mean cost (STOMP by clearing
+  // the collision), and STOMP weighing its distance v1 only starts below ISOEMP, which pays
+  // w = 100 for the same distance as its IK residual.
   EXPECT_LT(r["isoemp_final_mean"].get<double>(), r["isoemp_mean"][0].get<double>());
-  EXPECT_LE(r["stomp_final_mean"].get<double>(), r["stomp_mean"][0].get<double>());
+  EXPECT_LT(r["stomp_final_mean"].get<double>(), r["stomp_mean"][0].get<double>());
+  EXPECT_LT(r["stomp_final_collision_mean"].get<double>(),
+            r["stomp_initial_collision_mean"].get<double>());
+  EXPECT_LT(r["stomp_v1_mean"][0].get<double>(), r["isoemp_mean"][0].get<double>());
 }
 
 TEST(ExperimentCommand, GolfScaleTradesReachForShape) {
@@ -88,7 +93,11 @@ TEST(ExperimentCommand, SpeedsReportsOffsetAndSpeeds) {
   ASSERT_EQ(r["speed_target"].size(), 2u);
   ASSERT_EQ(r["speed_reached"].size(), 2u);
   ASSERT_EQ(r["mean_ik_error_m"].size(), 2u);
+  ASSERT_EQ(r["speed_commanded"].size(), 2u);
+  ASSERT_EQ(r["via_miss_cm"].size(), 2u);
   EXPECT_LT(r["speed_target"][0].get<double>(), r["speed_target"][1].get<double>());
+  // Even in a few updates the local shape noise at the ball separates the two speeds.
+  EXPECT_LT(r["speed_reached"][0].get<double>(), r["speed_reached"][1].get<double>());
 }
 
 TEST(ExperimentCommand, UnknownNameIsOneLineAndStatus2) {
