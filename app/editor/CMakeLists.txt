@@ -37,9 +37,10 @@ add_library(libisoemp_editor STATIC
   editor_app.cpp
   glfw_platform.cpp
   headless_platform.cpp
+  editor_host.cpp
   editor_loop.cpp
 )
 target_include_directories(libisoemp_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_editor
-  PUBLIC libisoemp_editor_model
-  PRIVATE isoemp_imgui_opengl3 isoemp_glad PkgConfig::IMGUI PkgConfig::GLFW)
+  PUBLIC libisoemp_editor_model PkgConfig::IMGUI  # tests drive ImGui's input
+  PRIVATE isoemp_imgui_opengl3 isoemp_glad PkgConfig::GLFW)

@@ -46,6 +46,8 @@ class EditorApp {
   EditorDocument& document() { return document_; }
   OptimizationSession& session() { return session_; }
   Playback& playback() { return playback_; }
+  const OrbitCamera& camera() const { return scene_view_.camera; }
+  const ViewRect& view_rect() const { return view_rect_; }
   // The last view taken from the search reflects the document as it is now.
   bool caught_up() const;
 

@@ -1,75 +1,17 @@
 #include "editor_loop.h"
 
-#include <glad/gl.h>
-
 #include <algorithm>
 #include <chrono>
 #include <thread>
 
-#include <imgui.h>
-#include <imgui_impl_opengl3.h>
-
 #include "common/error.h"
-#include "glfw_platform.h"
-#include "headless_platform.h"
+#include "editor_host.h"
 #include "render/png_image.h"
-#include "render/renderer.h"
 
 namespace isoemp::editor {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// ImGui's context, for longer than the platform that feeds it.
-class ImGuiContextScope {
- public:
-  ImGuiContextScope() {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
-    ImGui::StyleColorsDark();
-    ImGuiStyle& style = ImGui::GetStyle();
-    style.WindowRounding = 0.0f;
-    style.FrameRounding = 3.0f;
-    style.Colors[ImGuiCol_WindowBg].w = 0.94f;
-  }
-  ~ImGuiContextScope() { ImGui::DestroyContext(); }
-};
-
-// ImGui's OpenGL backend, for shorter than the GL context it draws with.
-class ImGuiGlBackendScope {
- public:
-  ImGuiGlBackendScope() { ImGui_ImplOpenGL3_Init("#version 330 core"); }
-  ~ImGuiGlBackendScope() { ImGui_ImplOpenGL3_Shutdown(); }
-};
-
-// One frame of the whole editor; returns its wall time [s] (GL finished for headless).
-void frame(EditorPlatform& platform, EditorApp& app, Renderer& renderer, double dt) {
-  platform.begin_frame();
-  if (platform.close_requested()) {
-    app.request_quit();
-    platform.cancel_close();
-  }
-  const auto dropped = platform.take_dropped_files();
-  if (!dropped.empty()) app.drop_files(dropped);
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui::NewFrame();
-  app.build_ui(dt);
-  ImGui::Render();
-  GlContext& gl = platform.context();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, gl.width(), gl.height());
-  glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  app.draw_view(renderer, gl.width(), gl.height());
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-}
-
-std::unique_ptr<EditorPlatform> make_platform(bool headless, int width, int height) {
-  if (headless) return std::make_unique<HeadlessPlatform>(width, height);
-  return std::make_unique<GlfwPlatform>(width, height);
-}
 
 bool shows_updates(EditorApp& app, int updates) {
   if (!app.caught_up()) return false;
@@ -82,11 +24,8 @@ bool shows_updates(EditorApp& app, int updates) {
 }  // namespace
 
 void run_editor(const EditorLaunch& launch) {
-  ImGuiContextScope imgui;
-  auto platform = make_platform(launch.headless, launch.width, launch.height);
-  ImGuiGlBackendScope backend;
-  Renderer renderer;
-  EditorApp app(launch.options, UserFiles());
+  EditorHost host(launch.options, launch.headless, launch.width, launch.height);
+  EditorApp& app = host.app();
   const bool script = !launch.png.empty();
   enum class Stage { kLoading, kSearching, kSettling } stage = Stage::kLoading;
   int settle = 0;
@@ -96,7 +35,7 @@ void run_editor(const EditorLaunch& launch) {
     const double dt =
         launch.headless ? 1.0 / 60.0 : std::chrono::duration<double>(now - last).count();
     last = now;
-    frame(*platform, app, renderer, std::max(dt, 1e-4));
+    host.frame(std::max(dt, 1e-4));
     if (script) {
       if (stage == Stage::kLoading && (app.caught_up() || !app.document().has_scene())) {
         if (launch.updates > 0) app.session().step(launch.updates);
@@ -108,27 +47,23 @@ void run_editor(const EditorLaunch& launch) {
         stage = Stage::kSettling;
         settle = 3;  // ImGui sizes auto-sized windows over two frames
       } else if (stage == Stage::kSettling && --settle == 0) {
-        GlContext& gl = platform->context();
-        write_png(launch.png, read_framebuffer(0, 0, gl.width(), gl.height()));
+        write_png(launch.png, host.screenshot());
         return;
       }
     }
-    platform->context().present();
-    platform->set_title(app.title());
+    host.present();
+    host.platform().set_title(app.title());
   }
 }
 
 EditorBenchResult bench_editor(const std::string& scene, int width, int height, int frames,
                                int threads) {
-  ImGuiContextScope imgui;
-  HeadlessPlatform platform(width, height);
-  ImGuiGlBackendScope backend;
-  Renderer renderer;
   EditorOptions options;
   options.scene = scene;
   options.threads = threads;
   options.interactive = false;
-  EditorApp app(options, UserFiles());
+  EditorHost host(options, true, width, height);
+  EditorApp& app = host.app();
   app.playback() = {true, 0.0, 1.0, false};  // the robot plays, as in a session
   // Long enough that the search runs through every measured frame.
   Scene long_search = app.document().scene();
@@ -136,14 +71,14 @@ EditorBenchResult bench_editor(const std::string& scene, int width, int height, 
   app.document().edit(long_search, "bench");
 
   EditorBenchResult result;
-  result.renderer = platform.context().description();
+  result.renderer = host.platform().context().description();
   result.frames = frames;
   const auto measure = [&](double& median, double& p90) {
     std::vector<double> ms;
     for (int i = 0; i < frames; ++i) {
       const auto start = Clock::now();
-      frame(platform, app, renderer, 1.0 / 60.0);
-      platform.context().present();  // glFinish: the frame is drawn
+      host.frame(1.0 / 60.0);
+      host.present();  // glFinish: the frame is drawn
       ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     }
     std::sort(ms.begin(), ms.end());
@@ -151,7 +86,7 @@ EditorBenchResult bench_editor(const std::string& scene, int width, int height, 
     p90 = ms[std::min(ms.size() - 1, ms.size() * 9 / 10)];
   };
   for (int i = 0; i < 3 && !app.caught_up(); ++i) {
-    frame(platform, app, renderer, 1.0 / 60.0);
+    host.frame(1.0 / 60.0);
     app.session().wait_idle();
   }
   measure(result.idle_median_ms, result.idle_p90_ms);
