@@ -323,21 +323,25 @@ void EditorApp::status_bar(float y, float height, double frame_seconds) {
   if (view_ && !view_->message.empty()) text = view_->message;
   if (view_ && view_->running) text = "searching...";
   ImGui::TextUnformatted(text.c_str());
-  if (options_.interactive) {
-    frame_times_.push_back(frame_seconds);
-    if (frame_times_.size() > 60) frame_times_.erase(frame_times_.begin());
-    std::vector<double> sorted = frame_times_;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    char timing[96];
-    std::snprintf(timing, sizeof timing, "frame %.1f ms (%.0f fps)  |  %.1f updates/s",
-                  1000.0 * sorted[sorted.size() / 2],
-                  sorted[sorted.size() / 2] > 0 ? 1.0 / sorted[sorted.size() / 2] : 0.0,
-                  view_ ? view_->updates_per_second : 0.0);
-    ImGui::SameLine(io.DisplaySize.x - ImGui::CalcTextSize(timing).x - 12);
-    ImGui::TextUnformatted(timing);
-  }
   ImGui::End();
   ImGui::PopStyleVar();
+  if (!options_.interactive) return;  // screenshots do not depend on the machine's speed
+
+  // The frame time overlay, in the view's top-right corner.
+  frame_times_.push_back(frame_seconds);
+  if (frame_times_.size() > 60) frame_times_.erase(frame_times_.begin());
+  std::vector<double> sorted = frame_times_;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  ImGui::SetNextWindowPos(ImVec2(view_rect_.x + view_rect_.width - 8, view_rect_.y + 8),
+                          ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowBgAlpha(0.55f);
+  ImGui::Begin("##timing", nullptr,
+               kPanel | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::Text("%.1f ms  %.0f fps", 1000.0 * median, median > 0 ? 1.0 / median : 0.0);
+  if (view_ && view_->running) ImGui::Text("%.1f updates/s", view_->updates_per_second);
+  ImGui::End();
 }
 
 void EditorApp::modals() {

@@ -1,5 +1,9 @@
 #include "optimization_session.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <deque>
 
@@ -126,6 +130,10 @@ void OptimizationSession::Worker::publish() {
 }
 
 void OptimizationSession::Worker::loop() {
+  // Below the interface in the scheduler's eyes: on a busy machine the UI (and the software
+  // renderer's threads) keep their frame rate and the search takes what is left. Linux threads
+  // made from here (the search's worker pool) inherit it.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
   for (;;) {
     std::unique_lock<std::mutex> lock(mutex);
     wake.wait(lock, [&] {
