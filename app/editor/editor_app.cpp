@@ -162,6 +162,16 @@ void EditorApp::file_chosen(const std::string& path) {
   }
 }
 
+void EditorApp::choose_export(const RunRequests& run) {
+  const std::string name = document_.scene().name;
+  if (run.export_results)
+    file_dialog_.open("Export results (a folder)", "results", {}, "results/" + name, true);
+  if (run.export_screenshot)
+    file_dialog_.open("Export screenshot", "screenshot", {".png"}, name + ".png", true);
+  if (run.export_frames)
+    file_dialog_.open("Export frames (a folder)", "frames", {}, "frames/" + name, true);
+}
+
 void EditorApp::shortcuts() {
   ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput) return;
@@ -218,15 +228,11 @@ void EditorApp::menu_bar() {
                         document_.scene().resolve(document_.scene().demonstration.file), false);
     ImGui::Separator();
     const bool result = view_ && view_->latest();
-    if (ImGui::MenuItem("Export results...", nullptr, false, result))
-      file_dialog_.open("Export results (a folder)", "results", {},
-                        "results/" + document_.scene().name, true);
-    if (ImGui::MenuItem("Export screenshot...", nullptr, false, result))
-      file_dialog_.open("Export screenshot", "screenshot", {".png"},
-                        document_.scene().name + ".png", true);
-    if (ImGui::MenuItem("Export frames...", nullptr, false, result))
-      file_dialog_.open("Export frames (a folder)", "frames", {},
-                        "frames/" + document_.scene().name, true);
+    RunRequests run;
+    run.export_results = ImGui::MenuItem("Export results...", nullptr, false, result);
+    run.export_screenshot = ImGui::MenuItem("Export screenshot...", nullptr, false, result);
+    run.export_frames = ImGui::MenuItem("Export frames...", nullptr, false, result);
+    choose_export(run);
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit();
     ImGui::EndMenu();
@@ -495,13 +501,7 @@ void EditorApp::build_ui(double frame_seconds) {
     RunRequests run;
     draw_run_panel(session_, view, playback_, run);
     ImGui::End();
-    const std::string name = document_.scene().name;
-    if (run.export_results)
-      file_dialog_.open("Export results (a folder)", "results", {}, "results/" + name, true);
-    if (run.export_screenshot)
-      file_dialog_.open("Export screenshot", "screenshot", {".png"}, name + ".png", true);
-    if (run.export_frames)
-      file_dialog_.open("Export frames (a folder)", "frames", {}, "frames/" + name, true);
+    choose_export(run);
 
     if (!view.error.empty() && view.scene_revision == document_.revision()) {
       ImGui::SetNextWindowPos(ImVec2(view_rect_.x + 10, view_rect_.y + 10));

@@ -62,6 +62,7 @@ class EditorApp {
   void status_bar(float y, float height, double frame_seconds);
   void modals();
   void file_chosen(const std::string& path);
+  void choose_export(const RunRequests& run);
   void autosave();
   ViewRect layout(float& menu_height, float& status_height) const;
 
