@@ -122,8 +122,7 @@ void EditorApp::drop_files(const std::vector<std::string>& paths) {
   }
 }
 
-void EditorApp::file_chosen(const std::string& path) {
-  const std::string purpose = file_dialog_.purpose();
+void EditorApp::use_path(const std::string& purpose, const std::string& path) {
   try {
     if (purpose == "open") {
       guard_unsaved([this, path] { open_scene(path); });
@@ -351,7 +350,7 @@ void EditorApp::status_bar(float y, float height, double frame_seconds) {
 }
 
 void EditorApp::modals() {
-  if (auto chosen = file_dialog_.draw()) file_chosen(*chosen);
+  if (auto chosen = file_dialog_.draw()) use_path(file_dialog_.purpose(), *chosen);
 
   if (confirm_open_) {
     ImGui::OpenPopup("Unsaved changes");

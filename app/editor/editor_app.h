@@ -38,6 +38,9 @@ class EditorApp {
   void build_ui(double frame_seconds);
   void draw_view(Renderer& renderer, int framebuffer_width, int framebuffer_height);
   void drop_files(const std::vector<std::string>& paths);
+  // What a file chosen in a dialog is for: "open", "save", "demonstration", "urdf", "mesh",
+  // "results", "screenshot" or "frames" (the last two are written by the next draw_view).
+  void use_path(const std::string& purpose, const std::string& path);
   // The window's close button: asks first when there are unsaved changes.
   void request_quit();
   bool quit() const { return quit_; }
@@ -61,7 +64,6 @@ class EditorApp {
   void welcome(const ViewRect& rect);
   void status_bar(float y, float height, double frame_seconds);
   void modals();
-  void file_chosen(const std::string& path);
   void choose_export(const RunRequests& run);
   void autosave();
   ViewRect layout(float& menu_height, float& status_height) const;

@@ -20,6 +20,7 @@ std::string restart_key(const Scene& scene) {
   s.location.locked = {};
   s.shape.sigma = Scene::Shape{}.sigma;
   s.shape.clipped = true;
+  s.shape.speed_sigma = Scene::Shape{}.speed_sigma;
   s.weights = CostWeights{};
   s.collision = Scene::Collision{};
   s.obstacles.clear();

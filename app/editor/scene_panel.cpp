@@ -109,6 +109,9 @@ void scene_tab(PropertyEditor& p, SceneRequests& requests) {
              "Width of each basis function relative to their spacing.");
     p.number("sigma_S", s.shape.sigma, 0.001, 0.0, 1.0, "%.3f m",
              "Exploration std-dev of the shape weights; 0 freezes the shape (placement only).");
+    p.number("speed sigma", s.shape.speed_sigma, 0.001, 0.0, 1.0, "%.3f m",
+             "Extra independent noise on the weights around each via-point with a speed: the "
+             "smooth noise alone cannot stretch the path there. 0: none.");
     p.check("clipped", s.shape.clipped,
             "Clipped smooth noise (paper Fig. 3): the ends may move. Off: start and goal are "
             "pinned.");

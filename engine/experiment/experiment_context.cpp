@@ -1,9 +1,9 @@
 #include "experiment/experiment_context.h"
 
 #include <algorithm>
-
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "optim/isoemp_optimizer.h"
 #include "render/headless_picture.h"
@@ -37,8 +37,12 @@ void ExperimentContext::picture(const Problem& problem, const Snapshot& snapshot
 }
 
 IsoempRun run_isoemp(const Scene& scene, int threads) {
+  return run_isoemp(build_problem(scene), threads);
+}
+
+IsoempRun run_isoemp(std::shared_ptr<Problem> problem, int threads) {
   IsoempRun run;
-  run.problem = build_problem(scene);
+  run.problem = std::move(problem);
   IsoempOptimizer optimizer(run.problem, threads);
   optimizer.run();
   run.history = optimizer.history();

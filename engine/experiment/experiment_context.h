@@ -33,6 +33,8 @@ struct IsoempRun {
   std::vector<std::shared_ptr<const Snapshot>> history;
 };
 IsoempRun run_isoemp(const Scene& scene, int threads);
+// The same for a problem an experiment has adjusted after building it from a scene.
+IsoempRun run_isoemp(std::shared_ptr<Problem> problem, int threads);
 
 // What the paper's Figs. 8 and 9 compare over a series of runs: the final IK cost (and it
 // normalized to the largest), the mean deviation from the demonstration, the mean IK error.

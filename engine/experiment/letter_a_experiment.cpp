@@ -11,6 +11,31 @@
 #include "scene/problem_builder.h"
 
 namespace isoemp {
+namespace {
+
+// One method's clean total cost per update over the placements, and its deformation.
+struct Series {
+  std::vector<std::vector<double>> cost;                // [update][placement]
+  std::vector<double> deviation;                        // [placement], m
+  std::vector<double> collision_first, collision_last;  // [placement]
+  explicit Series(int K) : cost(K + 1) {}
+  void add(const Problem& problem, const std::vector<std::shared_ptr<const Snapshot>>& h) {
+    // A converged search ends early: its last cost stands for the rest.
+    for (size_t u = 0; u < cost.size(); ++u) {
+      cost[u].push_back(h[std::min(u, h.size() - 1)]->cost.total);
+    }
+    deviation.push_back(mean_deviation(problem, *h.back()));
+    collision_first.push_back(h.front()->cost.collision);
+    collision_last.push_back(h.back()->cost.collision);
+  }
+  double mean(int u) const { return mean_of(cost[u]); }
+  double stdev(int u) const { return std_of(cost[u]); }
+  double first() const { return mean(0); }
+  double last() const { return mean(static_cast<int>(cost.size()) - 1); }
+  double deviation_cm() const { return 100 * mean_of(deviation); }
+};
+
+}  // namespace
 
 std::string run_letter_a_experiment(const ExperimentContext& cx) {
   const bool quick = cx.options.quick;
@@ -21,18 +46,21 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
     base.optimizer.rollouts = 8;
   }
   const int K = base.optimizer.updates;
-  // Main baseline: the FK-to-demonstration distance weighted as the dissimilarity (v1); the
-  // variant weighs it as ISOEMP weighs the IK residual (w).
+  // The baseline: STOMP's per-step update, its FK path tracking the demonstration placed in W
+  // weighted w (ISOEMP's IK term: both pay w for not following what they are to follow) and
+  // the dissimilarity v1 on that same path. Variants: the distance weighted v1 only (STOMP may
+  // then deform the letter as cheaply as ISOEMP), and one weight per roll-out (ISOEMP's update).
   StompSettings stomp;
   stomp.sigma = 0.01;  // rad: a tip motion of about ISOEMP's shape noise
-  StompSettings stomp_w = stomp;
-  stomp_w.distance_weight = base.weights.w;
+  StompSettings stomp_v1 = stomp;
+  stomp_v1.tracking_weight = 0.0;
+  StompSettings stomp_episodic = stomp;
+  stomp_episodic.per_step = false;
 
   // Placements around the scene's: the letter stays partly out of reach and near the circle.
   std::mt19937_64 rng(cx.options.seed);
   std::uniform_real_distribution<double> shift(-0.05, 0.05), turn(-0.2, 0.2);
-  std::vector<std::vector<double>> iso(K + 1), sto(K + 1), stw(K + 1);
-  std::vector<double> iso_dev, sto_dev, stw_dev;
+  Series iso(K), sto(K), stv(K), ste(K);
   for (int k = 0; k < placements; ++k) {
     Scene s = base;
     s.location.xyz.x() += shift(rng);
@@ -40,55 +68,61 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
     s.location.rpy.z() += turn(rng);
     s.optimizer.seed = cx.options.seed * 1000 + k;
     const IsoempRun a = run_isoemp(s, cx.options.threads);
-    StompOptimizer b(build_problem(s), stomp, cx.options.threads);
+    iso.add(*a.problem, a.history);
+    const std::shared_ptr<const Problem> problem = build_problem(s);
+    StompOptimizer b(problem, stomp, cx.options.threads);
     b.run();
-    StompOptimizer c(build_problem(s), stomp_w, cx.options.threads);
+    sto.add(*problem, b.history());
+    StompOptimizer c(problem, stomp_v1, cx.options.threads);
     c.run();
-    for (int u = 0; u <= K; ++u) {
-      // A converged search ends early: its last cost stands for the rest.
-      iso[u].push_back(a.history[std::min<size_t>(u, a.history.size() - 1)]->cost.total);
-      sto[u].push_back(b.history()[std::min<size_t>(u, b.history().size() - 1)]->cost.total);
-      stw[u].push_back(c.history()[std::min<size_t>(u, c.history().size() - 1)]->cost.total);
-    }
-    iso_dev.push_back(mean_deviation(*a.problem, *a.history.back()));
-    sto_dev.push_back(mean_deviation(b.problem(), *b.history().back()));
-    stw_dev.push_back(mean_deviation(c.problem(), *c.history().back()));
+    stv.add(*problem, c.history());
+    StompOptimizer d(problem, stomp_episodic, cx.options.threads);
+    d.run();
+    ste.add(*problem, d.history());
     if (k == 0) {
       // Nearly from above: the letter is planar.
       cx.picture(*a.problem, *a.history.back(), "isoemp_final", 1.3);
-      cx.picture(b.problem(), *b.history().back(), "stomp_final", 1.3);
+      cx.picture(*problem, *b.history().back(), "stomp_final", 1.3);
     }
   }
 
   nlohmann::json r;
   std::ostringstream csv, dat;
-  csv << "update,isoemp_mean,isoemp_std,stomp_mean,stomp_std,stomp_w_mean,stomp_w_std\n";
+  csv << "update,isoemp_mean,isoemp_std,stomp_mean,stomp_std,stomp_v1_mean,stomp_v1_std,"
+         "stomp_episodic_mean,stomp_episodic_std\n";
   int crossover = -1;
   for (int u = 0; u <= K; ++u) {
-    const double im = mean_of(iso[u]), is = std_of(iso[u]);
-    const double sm = mean_of(sto[u]), ss = std_of(sto[u]);
-    r["isoemp_mean"].push_back(im);
-    r["isoemp_std"].push_back(is);
-    r["stomp_mean"].push_back(sm);
-    r["stomp_std"].push_back(ss);
-    r["stomp_w_mean"].push_back(mean_of(stw[u]));
-    r["stomp_w_std"].push_back(std_of(stw[u]));
-    if (crossover < 0 && im < sm) crossover = u;
-    csv << u << "," << im << "," << is << "," << sm << "," << ss << "," << mean_of(stw[u]) << ","
-        << std_of(stw[u]) << "\n";
-    dat << u << " " << im << " " << is << " " << sm << " " << ss << " " << mean_of(stw[u]) << "\n";
+    r["isoemp_mean"].push_back(iso.mean(u));
+    r["isoemp_std"].push_back(iso.stdev(u));
+    r["stomp_mean"].push_back(sto.mean(u));
+    r["stomp_std"].push_back(sto.stdev(u));
+    r["stomp_v1_mean"].push_back(stv.mean(u));
+    r["stomp_v1_std"].push_back(stv.stdev(u));
+    r["stomp_episodic_mean"].push_back(ste.mean(u));
+    r["stomp_episodic_std"].push_back(ste.stdev(u));
+    if (crossover < 0 && iso.mean(u) < sto.mean(u)) crossover = u;
+    csv << u << "," << iso.mean(u) << "," << iso.stdev(u) << "," << sto.mean(u) << ","
+        << sto.stdev(u) << "," << stv.mean(u) << "," << stv.stdev(u) << "," << ste.mean(u) << ","
+        << ste.stdev(u) << "\n";
+    dat << u << " " << iso.mean(u) << " " << iso.stdev(u) << " " << sto.mean(u) << " "
+        << sto.stdev(u) << " " << stv.mean(u) << " " << ste.mean(u) << "\n";
   }
-  const double iso_final = mean_of(iso[K]), sto_final = mean_of(sto[K]);
-  r["isoemp_final_mean"] = iso_final;
-  r["stomp_final_mean"] = sto_final;
-  r["isoemp_final_std"] = std_of(iso[K]);
-  r["stomp_final_std"] = std_of(sto[K]);
-  r["stomp_w_final_mean"] = mean_of(stw[K]);
-  r["stomp_w_deviation_cm"] = 100 * mean_of(stw_dev);
+  r["isoemp_final_mean"] = iso.last();
+  r["stomp_final_mean"] = sto.last();
+  r["isoemp_final_std"] = iso.stdev(K);
+  r["stomp_final_std"] = sto.stdev(K);
+  r["stomp_v1_final_mean"] = stv.last();
+  r["stomp_episodic_final_mean"] = ste.last();
   r["stomp_sigma_rad"] = stomp.sigma;
+  r["stomp_tracking_weight"] = base.weights.w;
   r["first_update_isoemp_below"] = crossover;
-  r["isoemp_deviation_cm"] = 100 * mean_of(iso_dev);
-  r["stomp_deviation_cm"] = 100 * mean_of(sto_dev);
+  r["isoemp_deviation_cm"] = iso.deviation_cm();
+  r["stomp_deviation_cm"] = sto.deviation_cm();
+  r["stomp_v1_deviation_cm"] = stv.deviation_cm();
+  r["stomp_episodic_deviation_cm"] = ste.deviation_cm();
+  r["isoemp_final_collision_mean"] = mean_of(iso.collision_last);
+  r["stomp_initial_collision_mean"] = mean_of(sto.collision_first);
+  r["stomp_final_collision_mean"] = mean_of(sto.collision_last);
   r["placements"] = placements;
   r["updates"] = K;
   r["rollouts"] = base.optimizer.rollouts;
@@ -102,53 +136,77 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
                "plot 'c.dat' u 1:(($2-$3)>0?$2-$3:0):($2+$3) w filledcurves lc rgb "
                "'#1f4e9c' notitle, '' u 1:2 w l lw 2 lc rgb '#1f4e9c' t 'ISOEMP', "
                "'' u 1:(($4-$5)>0?$4-$5:0):($4+$5) w filledcurves lc rgb '#c0392b' notitle, "
-               "'' u 1:4 w l lw 2 lc rgb '#c0392b' t 'STOMP (distance x v1)', "
-               "'' u 1:6 w l lw 2 dt 2 lc rgb '#c0392b' t 'STOMP (distance x w), mean'",
+               "'' u 1:4 w l lw 2 lc rgb '#c0392b' t 'STOMP', "
+               "'' u 1:6 w l lw 2 dt 2 lc rgb '#c0392b' t 'STOMP, distance x v1 only, mean', "
+               "'' u 1:7 w l lw 1 dt 3 lc rgb '#7f7f7f' t 'STOMP, one weight per roll-out, mean'",
            {{"c.dat", dat.str()}});
 
-  const double stw_final = mean_of(stw[K]);
+  const auto order = [](double a, double b) { return a > b ? "higher" : "lower"; };
+  const auto size = [](double a, double b) { return a > b ? "larger" : "smaller"; };
   std::ostringstream md;
   md << "# letter-a: ISOEMP against STOMP (paper Fig. 4-5)\n\n"
      << "Planar 3R, the letter \"a\" from " << placements << " random initial placements (x, y "
      << "+-5 cm, yaw +-0.2 rad around the scene's), " << K << " updates of "
      << base.optimizer.rollouts << " roll-outs each for every method" << (quick ? " (--quick)" : "")
      << ".\n\n![cost](cost.png)\n\n"
-     << "| | ISOEMP | STOMP (distance x v1) | STOMP (distance x w) | paper |\n"
-     << "| --- | --- | --- | --- | --- |\n"
-     << "| initial mean cost | " << fmt(mean_of(iso[0]), 1) << " | " << fmt(mean_of(sto[0]), 1)
-     << " | " << fmt(mean_of(stw[0]), 1) << " | ISOEMP higher |\n"
-     << "| final mean cost | " << fmt(iso_final, 1) << " | " << fmt(sto_final, 1) << " | "
-     << fmt(stw_final, 1) << " | ISOEMP lower |\n"
-     << "| first update with ISOEMP below STOMP (v1) | " << crossover << " | | | about 10 |\n"
-     << "| mean deformation of the letter [cm] | " << fmt(100 * mean_of(iso_dev), 2) << " | "
-     << fmt(100 * mean_of(sto_dev), 2) << " | " << fmt(100 * mean_of(stw_dev), 2)
-     << " | ISOEMP less |\n\n"
-     << "STOMP optimizes q_1:T directly (smooth clipped noise per joint over all T steps, sigma "
-     << stomp.sigma << " rad, joints saturated at the limits), starting from the IK tracking of "
-     << "the initial placement. Its cost is the scene's collision term on the FK path plus the "
-     << "distance between the FK path and the demonstration placed in W (the deformation above; "
-     << "for ISOEMP the deformation is mean ||X_H - X_D||), with no IK term. The paper does not "
-     << "state that distance's weight, so both are run: weighted like ISOEMP's dissimilarity "
-     << "(v1 = " << base.weights.v1 << ", the baseline in results.json) STOMP starts far lower, "
-     << "since ISOEMP pays w = " << base.weights.w << " for the same IK residual, but it also "
-     << "ends lower here, the paper's crossover does not appear; weighted like ISOEMP's IK term "
-     << "(w) both start alike (they differ only by where collision is measured) and STOMP, which "
-     << "cannot move the letter into reach, stays high while ISOEMP ends far lower, as in the "
-     << "paper. Absolute numbers depend on our letter, arm and noise scales, not the paper's.\n\n"
-     << "ISOEMP solution (placement 0): ![isoemp](isoemp_final.png) STOMP (v1) solution: "
+     << "| | ISOEMP | STOMP | STOMP, distance x v1 only | STOMP, one weight per roll-out | "
+        "paper |\n| --- | --- | --- | --- | --- | --- |\n"
+     << "| initial mean cost | " << fmt(iso.first(), 1) << " | " << fmt(sto.first(), 1) << " | "
+     << fmt(stv.first(), 1) << " | " << fmt(ste.first(), 1) << " | ISOEMP higher |\n"
+     << "| final mean cost | " << fmt(iso.last(), 1) << " | " << fmt(sto.last(), 1) << " | "
+     << fmt(stv.last(), 1) << " | " << fmt(ste.last(), 1) << " | ISOEMP lower |\n"
+     << "| first update with ISOEMP below STOMP | " << crossover << " | | | | about 10 |\n"
+     << "| mean deformation of the letter [cm] | " << fmt(iso.deviation_cm(), 2) << " | "
+     << fmt(sto.deviation_cm(), 2) << " | " << fmt(stv.deviation_cm(), 2) << " | "
+     << fmt(ste.deviation_cm(), 2) << " | ISOEMP less |\n\n"
+     << "STOMP optimizes q_1:T directly: smooth clipped noise per joint over all T steps (sigma "
+     << stomp.sigma << " rad, joints saturated at the limits), started from the IK tracking of "
+     << "the initial placement, with STOMP's own update: every time step weighs the roll-outs "
+     << "by its own cost (the same REPS weighting as ISOEMP, per step). Its cost is the "
+     << "scene's C_MP on the FK path plus the distance between the FK path and the "
+     << "demonstration placed in W, weighted w = " << base.weights.w << ". That distance is "
+     << "what STOMP fails to follow, as the IK residual is what ISOEMP fails to follow, so both "
+     << "pay w for it; the dissimilarity v1 = " << base.weights.v1 << " measures the same "
+     << "distance for STOMP (its path in D against X_H; the deformation above, for ISOEMP mean "
+     << "||X_H - X_D||). Both methods start from the same trajectory, so their first costs "
+     << "differ only by the basis's fit of the demonstration (STOMP follows X_H itself), "
+     << "STOMP's v1 term and where the collision is "
+     << "measured (X_W or the FK path): ISOEMP starts " << order(iso.first(), sto.first())
+     << " here, the paper has it higher. STOMP's collision cost goes from "
+     << fmt(mean_of(sto.collision_first), 1) << " to " << fmt(mean_of(sto.collision_last), 1)
+     << " (ISOEMP's to " << fmt(mean_of(iso.collision_last), 1) << "), but STOMP cannot move "
+     << "the letter into reach; ISOEMP ends " << order(iso.last(), sto.last())
+     << " (the paper: lower), with a deformation " << size(iso.deviation_cm(), sto.deviation_cm())
+     << " than STOMP's (the paper: smaller).\n\n"
+     << "Variants. With the distance weighted v1 only (no w), STOMP deforms the letter at "
+     << "ISOEMP's price for a deformation without ever paying for not following the "
+     << "demonstration; it starts " << order(stv.first(), iso.first()) << " than ISOEMP and ends "
+     << order(stv.last(), iso.last()) << ". With one weight per roll-out from its total cost "
+     << "(ISOEMP's update) STOMP goes from " << fmt(ste.first(), 1) << " to " << fmt(ste.last(), 1)
+     << (ste.last() > ste.first() ? ", up" : "")
+     << ": its start already minimizes the distance step by step, and a weighted mean of smooth "
+        "noise over the whole motion cannot clear the collision's few steps without moving all "
+        "the others. STOMP's projection of the update through M (StompSettings::smooth_update) "
+        "is off: built on the clipped covariance, M spans the whole motion, so it spreads a "
+        "local update over all of it and shrinks it by its share of T. Absolute numbers depend on "
+        "our letter, arm and noise scales, not "
+        "the paper's.\n\n"
+     << "ISOEMP solution (placement 0): ![isoemp](isoemp_final.png) STOMP solution: "
      << "![stomp](stomp_final.png)\n";
   cx.write("report.md", md.str());
   cx.write("results.json", r.dump(2) + "\n");
 
   std::ostringstream table;
-  table << "letter-a            initial    final  deform[cm]\n"
-        << "ISOEMP              " << fmt(mean_of(iso[0]), 1) << "  " << fmt(iso_final, 1) << "  "
-        << fmt(100 * mean_of(iso_dev), 2) << "\n"
-        << "STOMP (dist x v1)   " << fmt(mean_of(sto[0]), 1) << "  " << fmt(sto_final, 1) << "  "
-        << fmt(100 * mean_of(sto_dev), 2) << "\n"
-        << "STOMP (dist x w)    " << fmt(mean_of(stw[0]), 1) << "  " << fmt(stw_final, 1) << "  "
-        << fmt(100 * mean_of(stw_dev), 2) << "\n"
-        << "paper: ISOEMP starts higher, below STOMP after ~10 updates (here vs v1: " << crossover
+  table << "letter-a                 initial    final  deform[cm]\n"
+        << "ISOEMP                   " << fmt(iso.first(), 1) << "  " << fmt(iso.last(), 1) << "  "
+        << fmt(iso.deviation_cm(), 2) << "\n"
+        << "STOMP                    " << fmt(sto.first(), 1) << "  " << fmt(sto.last(), 1) << "  "
+        << fmt(sto.deviation_cm(), 2) << "\n"
+        << "STOMP (dist x v1 only)   " << fmt(stv.first(), 1) << "  " << fmt(stv.last(), 1) << "  "
+        << fmt(stv.deviation_cm(), 2) << "\n"
+        << "STOMP (episodic update)  " << fmt(ste.first(), 1) << "  " << fmt(ste.last(), 1) << "  "
+        << fmt(ste.deviation_cm(), 2) << "\n"
+        << "paper: ISOEMP starts higher, below STOMP after ~10 updates (here: " << crossover
         << "), ends lower\n";
   return table.str();
 }

@@ -1,5 +1,7 @@
 // speeds (paper Fig. 11): the LWR4 with yaw locked; (a) location only, (b, c) a via-point at
 // the ball asking for 50 % less and 50 % more horizontal speed than the demonstration.
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -8,9 +10,21 @@
 #include "experiment/gnuplot.h"
 #include "kinematics/forward_kinematics.h"
 #include "policy/location_transform.h"
+#include "scene/problem_builder.h"
 
 namespace isoemp {
 namespace {
+
+// (b, c): the path is time-indexed, so a speed at the ball means stretching or compressing
+// the path around it, the weights there moving apart. Eq. 8's smooth noise moves
+// neighbouring weights together (its speed at the ball varies by about 0.004 m/s per sample
+// whatever N), so these cases add independent noise on the weights around the via time,
+// and a finer basis keeps the stretch short (20 functions need about 30 cm of it).
+constexpr int kSpeedBasis = 40;
+constexpr double kSpeedSigma = 0.05;  // m, the weight at the via time
+// Twice the weights and a speed to reach: the cost still falls steeply after the scene's 100
+// updates, with IK error left at the top of the backswing.
+constexpr int kSpeedUpdateFactor = 2;
 
 Eigen::MatrixXd fk_path(const Problem& p, const Snapshot& s) {
   Eigen::MatrixXd X(s.q.rows(), 3);
@@ -55,14 +69,22 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
   std::ostringstream profile;
   profile << "# t demo slower faster\n";
   std::vector<Eigen::MatrixXd> paths;
+  std::vector<double> commanded, via_miss;
   for (size_t i = 0; i < cases.size(); ++i) {
     Scene s = base;
+    s.shape.basis = kSpeedBasis;
+    s.optimizer.updates = kSpeedUpdateFactor * K;
     s.via_points[0].speed = factors[i] * demo_speed;
-    const IsoempRun run = run_isoemp(s, cx.options.threads);
+    s.shape.speed_sigma = kSpeedSigma;  // build_problem adds the local noise at the via time
+    const std::shared_ptr<Problem> problem = build_problem(s);
+    const IsoempRun run = run_isoemp(problem, cx.options.threads);
     const Snapshot& last = *run.history.back();
     paths.push_back(fk_path(*run.problem, last));
     target.push_back(factors[i] * demo_speed);
     reached.push_back(run.problem->cost.horizontal_speed(paths.back(), t_via));
+    commanded.push_back(run.problem->cost.horizontal_speed(last.X_W, t_via));
+    via_miss.push_back(100 *
+                       (paths.back().row(t_via).transpose() - s.via_points[0].position).norm());
     err.push_back(last.e.mean());
     cx.picture(*run.problem, last, cases[i]);
   }
@@ -79,16 +101,22 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
   r["demo_speed"] = demo_speed;
   r["speed_target"] = target;
   r["speed_reached"] = reached;
+  r["speed_commanded"] = commanded;
+  r["via_miss_cm"] = via_miss;
+  r["speed_basis"] = kSpeedBasis;
+  r["speed_local_sigma_m"] = kSpeedSigma;
   r["mean_ik_error_m"] = err;
   r["paper_offset_cm"] = {68.8, -0.3, 47.0};
   r["updates"] = K;
+  r["speed_updates"] = kSpeedUpdateFactor * K;
   r["rollouts"] = base.optimizer.rollouts;
   r["seed"] = cx.options.seed;
   r["quick"] = cx.options.quick;
   std::ostringstream csv;
-  csv << "case,speed_target,speed_reached,mean_ik_error_m\n";
+  csv << "case,speed_target,speed_reached,speed_commanded,via_miss_cm,mean_ik_error_m\n";
   for (size_t i = 0; i < cases.size(); ++i) {
-    csv << cases[i] << "," << target[i] << "," << reached[i] << "," << err[i] << "\n";
+    csv << cases[i] << "," << target[i] << "," << reached[i] << "," << commanded[i] << ","
+        << via_miss[i] << "," << err[i] << "\n";
   }
   cx.write("speeds.csv", csv.str());
   cx.write("speed_profile.csv", profile.str());
@@ -115,22 +143,34 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
         "error "
      << fmt(a_err, 4) << " m.\n\n"
      << "(b, c) the demonstration passes the ball at " << fmt(demo_speed, 2)
-     << " m/s horizontally; a via-point asks for 50 % less and more:\n\n"
-     << "| case | target [m/s] | reached [m/s] | mean IK error [m] |\n| --- | --- | --- | --- |\n";
+     << " m/s horizontally; a via-point asks for 50 % less and more. These two cases run "
+     << kSpeedUpdateFactor * K << " updates with " << kSpeedBasis
+     << " basis functions and, on top of eq. 8's smooth noise, independent noise "
+     << "on the weights around the via time (std-dev " << kSpeedSigma << " m at its centre, "
+     << "a window of 1.5 centre spacings): the path is time-indexed, so a "
+     << "speed means stretching it there, and the smooth noise alone moves neighbouring weights "
+     << "together (with it the speed hardly left the demonstration's). Reached is measured on "
+     << "the robot's FK path, commanded on the adapted trajectory X_W (which the cost sees):\n\n"
+     << "| case | target [m/s] | reached [m/s] | commanded [m/s] | ball missed by [cm] | mean IK "
+        "error [m] |\n| --- | --- | --- | --- | --- | --- |\n";
   table << "speeds  offset cm [" << fmt(offset.x(), 1) << ", " << fmt(offset.y(), 1) << ", "
         << fmt(offset.z(), 1) << "] (paper [68.8, -0.3, 47.0])\n"
         << "        demo " << fmt(demo_speed, 2) << " m/s\n";
+  double worst = 0.0;
   for (size_t i = 0; i < cases.size(); ++i) {
     md << "| " << cases[i] << " | " << fmt(target[i], 2) << " | " << fmt(reached[i], 2) << " | "
-       << fmt(err[i], 4) << " |\n";
+       << fmt(commanded[i], 2) << " | " << fmt(via_miss[i], 1) << " | " << fmt(err[i], 4) << " |\n";
     table << "        " << cases[i] << " target " << fmt(target[i], 2) << " reached "
           << fmt(reached[i], 2) << " m/s, IK error " << fmt(err[i], 4) << " m\n";
+    worst = std::max(worst, std::abs(reached[i] - target[i]) / target[i]);
   }
+  const bool ordered = reached[0] < demo_speed && demo_speed < reached[1];
   md << "\n![speed](speed_profile.png)\n\nThe paper reaches both speeds with small IK errors. "
-        "Ours does not move the speed much (compare reached with the demonstration's): the speed "
-        "term v3 |speed - target| at one step is a small share of the cost, and the smooth shape "
-        "noise (eq. 8, 20 basis functions) rarely changes the speed locally without moving the "
-        "whole swing. The IK error is small in both cases, as in the paper.\n\n"
+     << "Here the reached speeds are " << (ordered ? "" : "not ")
+     << "ordered slower < demonstration < faster, the farther one " << fmt(100 * worst, 1)
+     << " % off its target, with a mean IK error of at most " << fmt(std::max(err[0], err[1]), 4)
+     << " m. The ball's position is a via-point too, weighted like the speed (v3 per m and per "
+        "m/s); the swing passes it by the distance in the table.\n\n"
         "Solutions: ![a](location_only.png) ![b](slower.png) ![c](faster.png)\n";
   cx.write("report.md", md.str());
   cx.write("results.json", r.dump(2) + "\n");

@@ -1,5 +1,7 @@
 #include "optim/exploration_noise.h"
 
+#include <cmath>
+
 #include <Eigen/Cholesky>
 
 namespace isoemp {
@@ -24,6 +26,13 @@ ExplorationNoise::ExplorationNoise(int N, const ExplorationSettings& settings)
     : settings_(settings) {
   shape_covariance_ = settings.sigma_S * settings.sigma_S * smooth_covariance(N, settings.clipped);
   if (settings.sigma_S > 0.0) {
+    for (const LocalShapeNoise& local : settings.local) {
+      const double centre = local.at * (N - 1);
+      for (int n = 0; n < N; ++n) {
+        const double u = (n - centre) / local.width;
+        shape_covariance_(n, n) += std::pow(local.sigma * std::exp(-0.5 * u * u), 2);
+      }
+    }
     shape_factor_ = shape_covariance_.llt().matrixL();
   } else {
     shape_factor_ = Eigen::MatrixXd::Zero(N, N);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <random>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -9,11 +10,22 @@
 
 namespace isoemp {
 
+// Extra noise on the shape weights around one moment of the motion, independent per weight
+// and on top of the smooth noise. The smooth noise moves neighbouring weights together, so
+// it hardly changes the local speed; a temporal via-point (a speed at the ball) needs the
+// weights around it to move apart, stretching or compressing the path there.
+struct LocalShapeNoise {
+  double at = 0.0;     // where, as a fraction of the motion: 0 the start, 1 the end
+  double sigma = 0.0;  // std-dev of the weight centred there [m]
+  double width = 1.0;  // std-dev of its Gaussian window over the weights [centre spacings]
+};
+
 struct ExplorationSettings {
   LocationParameters sigma_L = LocationParameters::Zero();  // std-dev per theta_L component
   std::array<bool, 6> locked{};                             // locked components never move
   double sigma_S = 0.0;  // std-dev of the most variable shape weight [m]; 0 freezes the shape
   bool clipped = true;   // paper Fig. 3: the ends keep their variance
+  std::vector<LocalShapeNoise> local;  // none by default: eq. 8 alone
 };
 
 // STOMP-style smooth exploration (paper eq. 8). Shape noise eps_S (N x D) has, in every
@@ -22,8 +34,10 @@ struct ExplorationSettings {
 // A the M x M second-difference matrix [1 -2 1] with zero boundary values. Unclipped, M = N:
 // the variance vanishes towards both ends, pinning start and goal. Clipped (the default),
 // the matrix is built on M = N + 2P points with P = N padding points on each side and the
-// central N x N block kept: the ends still move (about 40 % of the peak standard deviation
-// for any N), so the whole trajectory may float. Location noise is diagonal, sigma_L^2.
+// central N x N block kept: the ends keep about 90 % of the peak standard deviation, so the
+// whole trajectory may float. Each LocalShapeNoise adds the diagonal
+// (sigma exp(-(n - at (N - 1))^2 / (2 width^2)))^2 for weight n. Location noise is diagonal,
+// sigma_L^2.
 class ExplorationNoise {
  public:
   ExplorationNoise(int N, const ExplorationSettings& settings);
@@ -32,7 +46,8 @@ class ExplorationNoise {
   static Eigen::MatrixXd smooth_covariance(int N, bool clipped);
 
   const ExplorationSettings& settings() const { return settings_; }
-  const Eigen::MatrixXd& shape_covariance() const { return shape_covariance_; }  // sigma_S^2 Sigma
+  // sigma_S^2 Sigma plus the local diagonals (zero when sigma_S is 0: the shape is frozen).
+  const Eigen::MatrixXd& shape_covariance() const { return shape_covariance_; }
 
   // Draws eps_L (zero for locked components) and eps_S (N x eps_S.cols()).
   void sample(std::mt19937_64& rng, LocationParameters& eps_L, Eigen::MatrixXd& eps_S) const;

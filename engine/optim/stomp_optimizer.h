@@ -17,22 +17,33 @@ class WorkerPool;
 struct StompSettings {
   // Std-dev of the smooth joint noise at its peak [rad; m for prismatic joints].
   double sigma = 0.03;
-  // Weight of the distance between the FK path and the demonstration placed in W, which takes
-  // the dissimilarity term's place; < 0: the problem's v1.
-  double distance_weight = -1.0;
+  // Weight of the IK term's analogue, sum_t ||FK_t - T_WD0 X_H,t||: STOMP has no X_W to
+  // track, so its FK path tracks the demonstration placed in W. < 0: the problem's w, as
+  // ISOEMP weighs its IK residual; 0 leaves the distance to the dissimilarity term (v1).
+  double tracking_weight = -1.0;
+  // STOMP's own update (Kalakrishnan et al. 2011): every time step weighs the samples by the
+  // cost at that step, so a local problem (a collision) gets a local answer. false: one
+  // weight per sample from its total cost, as ISOEMP updates theta; from the IK start, which
+  // already minimizes the tracking distance step by step, that mean of smooth whole-motion
+  // noise drifts away and the cost rises.
+  bool per_step = true;
+  // Also STOMP's projection of the per-step update through M (Sigma, each column scaled to a
+  // maximum of 1/T). Off: the clipped Sigma spans the whole motion, so M spreads a local
+  // update over all of it and shrinks it by its share of T (the letter's collision stays);
+  // the samples are smooth already, and so is their per-step mean.
+  bool smooth_update = false;
 };
 
 // The baseline of the paper's Fig. 5: STOMP on the joint trajectory q_1:T itself. Each joint
 // gets the clipped smooth noise of ExplorationNoise::smooth_covariance(T, true) (start and goal
 // float), samples are saturated at the joint limits, and a sample's cost is the problem's
-// CostModel evaluated on the FK path: the dissimilarity term becomes the distance between
-// the FK path and the demonstration placed in W at theta_L0 (distance_weight sum_t ||FK_t -
-// T_WD0 X_H,t||), collision and via-points act on the FK path, and C_IK is zero (there is no
-// IK). The start
-// q_1:T is the IK tracking of the initial placement (ISOEMP's first clean roll-out). Same
-// updaters, roll-out and update counts, and per-(seed, update, roll-out) seeds as
-// IsoempOptimizer; Snapshots carry X_W = FK path, X_D = T_WD0^-1 FK path and as e_t that
-// distance ||FK_t - T_WD0 X_H,t|| (so pictures colour the path by it).
+// CostModel evaluated on the FK path, with X_D = T_WD0^-1 FK (so the dissimilarity is v1 times
+// the distance between the FK path and the demonstration placed in W at theta_L0), collision
+// and via-points on the FK path, plus tracking_weight times that same distance in place of
+// C_IK (CostBreakdown::ik). The start q_1:T is the IK tracking of the initial placement
+// (ISOEMP's first clean roll-out). Same updater (per time step or per sample), roll-out and
+// update counts, and per-(seed, update, roll-out) seeds as IsoempOptimizer; Snapshots carry
+// X_W = FK path, X_D = T_WD0^-1 FK path and as e_t that distance (pictures colour by it).
 class StompOptimizer {
  public:
   StompOptimizer(std::shared_ptr<const Problem> problem, const StompSettings& settings = {},
@@ -44,9 +55,14 @@ class StompOptimizer {
   std::shared_ptr<const Snapshot> run();
 
   const Problem& problem() const { return *problem_; }
+  const StompSettings& settings() const { return settings_; }
   bool done() const { return done_; }
   const std::vector<std::shared_ptr<const Snapshot>>& history() const { return history_; }
   const Eigen::MatrixXd& q() const { return q_; }
+
+  // The cost of q_1:T term by term, and step by step (`local`, T): the steps' costs sum to
+  // the total; a via-point counts at its step, a joint acceleration at its middle step.
+  CostBreakdown evaluate(const Eigen::MatrixXd& q, Eigen::VectorXd* local = nullptr) const;
 
  private:
   struct Evaluation;
@@ -56,9 +72,14 @@ class StompOptimizer {
   StompSettings settings_;
   std::unique_ptr<WorkerPool> pool_;
   std::unique_ptr<PolicyUpdater> updater_;
-  std::unique_ptr<CostModel> cost_;  // the problem's, v1 replaced by the distance weight
-  Eigen::MatrixXd factor_;           // lower Cholesky factor of sigma^2 Sigma (T x T)
-  Eigen::MatrixXd X_H_W;             // the demonstration placed in W at theta_L0
+  double tracking_weight_ = 0.0;
+  std::unique_ptr<CostModel> step_cost_;               // dissimilarity and collision
+  std::unique_ptr<CostModel> acceleration_cost_;       // joint acceleration only
+  std::vector<std::unique_ptr<CostModel>> via_costs_;  // one via-point each
+  std::vector<int> via_steps_;
+  Eigen::MatrixXd factor_;     // lower Cholesky factor of sigma^2 Sigma (T x T)
+  Eigen::MatrixXd smoothing_;  // STOMP's M: Sigma, each column scaled to a maximum of 1/T
+  Eigen::MatrixXd X_H_W;       // the demonstration placed in W at theta_L0
   Eigen::Isometry3d T_WD0_;
   std::vector<OptimizationObserver*> observers_;
   std::vector<std::shared_ptr<const Snapshot>> history_;

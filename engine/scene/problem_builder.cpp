@@ -54,6 +54,12 @@ std::shared_ptr<Problem> build_problem(const Scene& scene) {
   problem->exploration.locked = scene.location.locked;
   problem->exploration.sigma_S = scene.shape.sigma;
   problem->exploration.clipped = scene.shape.clipped;
+  for (const ViaPoint& via : scene.via_points) {
+    if (!via.speed || scene.shape.speed_sigma <= 0.0 || T < 2) continue;
+    const int t = problem->cost.step_at(via.time, T);
+    problem->exploration.local.push_back(
+        {static_cast<double>(t) / (T - 1), scene.shape.speed_sigma, 1.5});  // ~0.1 s a side
+  }
   problem->ik_method = scene.ik.method;
   problem->ik.mode = scene.ik.mode;
   problem->ik.max_iterations = scene.ik.max_iterations;

@@ -383,11 +383,12 @@ Scene load_scene(const std::string& file) {
   }
   if (top.has("shape")) {
     const Node n = top.at("shape");
-    n.expect_object({"basis", "width", "sigma", "clipped"});
+    n.expect_object({"basis", "width", "sigma", "clipped", "speed_sigma"});
     s.shape.basis = n.integer("basis", s.shape.basis, 1, 10000);
     s.shape.width = n.number("width", s.shape.width, 1e-6);
     s.shape.sigma = n.number("sigma", s.shape.sigma, 0.0);
     s.shape.clipped = n.boolean("clipped", s.shape.clipped);
+    s.shape.speed_sigma = n.number("speed_sigma", s.shape.speed_sigma, 0.0);
   }
   if (top.has("ik")) {
     const Node n = top.at("ik");
@@ -531,7 +532,8 @@ std::string scene_to_json(const Scene& s) {
   j["shape"] = {{"basis", s.shape.basis},
                 {"width", s.shape.width},
                 {"sigma", s.shape.sigma},
-                {"clipped", s.shape.clipped}};
+                {"clipped", s.shape.clipped},
+                {"speed_sigma", s.shape.speed_sigma}};
   j["ik"] = {{"mode", s.ik.mode == IkMode::kPose ? "pose" : "position"},
              {"method", ik_method_name(s.ik.method)},
              {"max_iterations", s.ik.max_iterations},

@@ -49,6 +49,9 @@ struct Scene {
     double width = 1.0;
     double sigma = 0.02;
     bool clipped = true;
+    // Independent noise on the weights around each via-point that asks for a speed [m]: the
+    // smooth noise alone cannot stretch the path there (0: none).
+    double speed_sigma = 0.05;
   } shape;
 
   struct Ik {

@@ -2,11 +2,13 @@
 // keyboard: dragging a handle moves frame D along one axis, Ctrl+Z takes it back, dragging
 // empty space turns the camera, a click picks an obstacle.
 #include <cstdlib>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 #include <imgui.h>
 
 #include "editor_host.h"
+#include "render/png_image.h"
 #include "support/test_paths.h"
 #include "view_ray.h"
 
@@ -108,6 +110,31 @@ TEST_F(EditorInteraction, DraggingEmptySpaceOrbitsAndAClickPicksAnObstacle) {
   mouse(at, false);
   EXPECT_EQ(doc.selection.kind, Selection::Kind::kObstacle);
   EXPECT_EQ(doc.selection.index, static_cast<int>(doc.scene().obstacles.size()) - 1);
+}
+
+}  // namespace
+}  // namespace isoemp::editor
+
+namespace isoemp::editor {
+namespace {
+
+TEST_F(EditorInteraction, ExportsResultsAScreenshotAndFrames) {
+  namespace fs = std::filesystem;
+  host->app().session().step(2);
+  host->app().session().wait_idle();
+  host->frame(1.0 / 60.0);
+  const std::string out = test::temp_path("editor_export");
+  fs::remove_all(out);
+  host->app().use_path("results", out + "/results");
+  host->app().use_path("screenshot", out + "/view.png");
+  host->app().use_path("frames", out + "/frames");
+  host->frame(1.0 / 60.0);  // pictures are drawn with the view
+  for (const char* f : {"summary.json", "joints.csv", "trajectory.csv", "costs.csv", "scene.json"})
+    EXPECT_TRUE(fs::exists(out + "/results/" + f)) << f;
+  const Image view = read_png(out + "/view.png");
+  EXPECT_EQ(view.width, static_cast<int>(host->app().view_rect().width));
+  EXPECT_TRUE(fs::exists(out + "/frames/frame_0000.png"));
+  EXPECT_TRUE(fs::exists(out + "/frames/frame_0059.png"));
 }
 
 }  // namespace

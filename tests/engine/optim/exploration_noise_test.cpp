@@ -1,6 +1,10 @@
 #include "optim/exploration_noise.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
+
+#include "policy/gaussian_basis.h"
 
 namespace isoemp {
 namespace {
@@ -58,6 +62,32 @@ TEST(ExplorationNoise, LockedComponentsAndZeroShapeSigmaNeverMove) {
     EXPECT_EQ(eps_S.cwiseAbs().maxCoeff(), 0.0);
     EXPECT_NE(eps_L[0], 0.0);
   }
+}
+
+TEST(ExplorationNoise, LocalNoiseLetsTheSpeedChangeAroundItsMoment) {
+  const int T = 361, N = 41, at_step = 243;  // on weight 27
+  ExplorationSettings smooth;
+  smooth.sigma_S = 0.02;
+  ExplorationSettings local = smooth;
+  local.local.push_back({at_step / (T - 1.0), 0.05, 1.5});
+  const ExplorationNoise a(N, smooth), b(N, local);
+  // Independent variance added on the diagonal only, centred on its weight.
+  const Eigen::MatrixXd added = b.shape_covariance() - a.shape_covariance();
+  const int centre = static_cast<int>(std::lround(at_step / (T - 1.0) * (N - 1)));
+  EXPECT_NEAR(added.diagonal().maxCoeff(), added(centre, centre), 1e-15);
+  EXPECT_NEAR(added(centre, centre), 0.05 * 0.05, 1e-15);
+  EXPECT_LT(added(0, 0), 1e-12);
+  EXPECT_EQ((added - Eigen::MatrixXd(added.diagonal().asDiagonal())).cwiseAbs().maxCoeff(), 0.0);
+  // The shape's velocity at that step (per unit time step) varies many times more.
+  const GaussianBasis basis(T, N);
+  const Eigen::RowVectorXd d = basis.Phi().row(at_step + 1) - basis.Phi().row(at_step - 1);
+  const double sd_smooth = std::sqrt(d * a.shape_covariance() * d.transpose());
+  const double sd_local = std::sqrt(d * b.shape_covariance() * d.transpose());
+  EXPECT_GT(sd_local, 10 * sd_smooth);
+  // Frozen stays frozen.
+  local.sigma_S = 0.0;
+  const ExplorationNoise frozen(N, local);
+  EXPECT_EQ(frozen.shape_covariance().cwiseAbs().maxCoeff(), 0.0);
 }
 
 }  // namespace
