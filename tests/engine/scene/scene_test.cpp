@@ -34,6 +34,21 @@ TEST(Scene, JsonRoundTripKeepsEveryInput) {
   EXPECT_EQ(b.via_points.size(), a.via_points.size());
 }
 
+TEST(Scene, ASpeedViaPointGetsLocalShapeNoiseAtItsTime) {
+  Scene scene = load_scene(test::asset("scenes/golf_lwr4.json"));
+  ASSERT_FALSE(scene.via_points.empty());
+  scene.via_points[0].speed.reset();
+  EXPECT_TRUE(build_problem(scene)->exploration.local.empty());
+  scene.via_points[0].speed = 3.0;
+  const auto problem = build_problem(scene);
+  ASSERT_EQ(problem->exploration.local.size(), 1u);
+  const double duration = problem->dt * (problem->X_H.rows() - 1);
+  EXPECT_NEAR(problem->exploration.local[0].at, scene.via_points[0].time / duration, 0.01);
+  EXPECT_EQ(problem->exploration.local[0].sigma, scene.shape.speed_sigma);
+  scene.shape.speed_sigma = 0.0;
+  EXPECT_TRUE(build_problem(scene)->exploration.local.empty());
+}
+
 struct BadScene {
   std::string json;
   std::string message;
