@@ -16,6 +16,7 @@ add_library(libisoemp
   optim/policy_updater.cpp
   geometry/triangle_mesh.cpp
   geometry/mesh_file.cpp
+  collision/closed_form_distance.cpp
   collision/collision_world.cpp
   cost/cost_model.cpp
   demonstration/csv_demonstration_reader.cpp

@@ -25,7 +25,7 @@ isoemp_test(ik_test
 isoemp_test(policy_test
   engine/policy/gaussian_basis_test.cpp
   engine/policy/location_transform_test.cpp)
-isoemp_test(collision_test engine/collision/collision_world_test.cpp engine/collision/arm_collision_test.cpp)
+isoemp_test(collision_test engine/collision/collision_world_test.cpp engine/collision/arm_collision_test.cpp engine/collision/closed_form_distance_test.cpp)
 isoemp_test(geometry_test engine/geometry/triangle_mesh_test.cpp)
 isoemp_test(cost_test engine/cost/cost_model_test.cpp)
 isoemp_test(demonstration_test

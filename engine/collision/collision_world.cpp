@@ -1,5 +1,8 @@
 #include "collision/collision_world.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCapsuleShape.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
@@ -10,9 +13,9 @@
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
+#include "collision/closed_form_distance.h"
 #include "common/error.h"
 #include "geometry/mesh_file.h"
-#include "kinematics/forward_kinematics.h"
 
 namespace isoemp {
 namespace {
@@ -33,17 +36,24 @@ Eigen::Vector3d to_eigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y
 // A convex solid: a Bullet core shape inflated by `radius` (spheres: a point; capsules: a
 // segment; everything else: itself with radius 0), placed at `local` in its owner's frame.
 struct Convex {
+  // Which closed forms apply (closed_form_distance.h); kOther always goes through Bullet.
+  enum class Kind { kPoint, kSegment, kBox, kOther };
   std::shared_ptr<btConvexShape> core;
+  Kind kind = Kind::kOther;
   double radius = 0.0;
+  double half_length = 0.0;  // kSegment: along local z
+  // kBox: Bullet's box is this smaller one rounded by kMargin; the closed forms use the same.
+  Eigen::Vector3d half_size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
   Eigen::Vector3d half_extent = Eigen::Vector3d::Zero();  // of the local bounding box
   Eigen::Vector3d box_centre = Eigen::Vector3d::Zero();   // in the shape's own frame
 };
 
 Convex make_convex(std::shared_ptr<btConvexShape> core, double radius,
-                   const Eigen::Isometry3d& local) {
+                   const Eigen::Isometry3d& local, Convex::Kind kind = Convex::Kind::kOther) {
   Convex c;
   c.core = std::move(core);
+  c.kind = kind;
   c.radius = radius;
   c.local = local;
   btTransform identity;
@@ -56,16 +66,21 @@ Convex make_convex(std::shared_ptr<btConvexShape> core, double radius,
 }
 
 Convex sphere(double r, const Eigen::Isometry3d& local) {
-  return make_convex(std::make_shared<btSphereShape>(0.0), r, local);
+  return make_convex(std::make_shared<btSphereShape>(0.0), r, local, Convex::Kind::kPoint);
 }
 Convex capsule(double r, double length, const Eigen::Isometry3d& local) {
-  return make_convex(std::make_shared<btCapsuleShapeZ>(0.0, length), r, local);
+  Convex c =
+      make_convex(std::make_shared<btCapsuleShapeZ>(0.0, length), r, local, Convex::Kind::kSegment);
+  c.half_length = 0.5 * length;
+  return c;
 }
 Convex box(const Eigen::Vector3d& size, const Eigen::Isometry3d& local) {
   auto shape =
       std::make_shared<btBoxShape>(btVector3(0.5 * size.x(), 0.5 * size.y(), 0.5 * size.z()));
   shape->setMargin(kMargin);
-  return make_convex(shape, 0.0, local);
+  Convex c = make_convex(shape, 0.0, local, Convex::Kind::kBox);
+  c.half_size = 0.5 * size - Eigen::Vector3d::Constant(kMargin);
+  return c;
 }
 Convex cylinder(double r, double length, const Eigen::Isometry3d& local) {
   auto shape = std::make_shared<btCylinderShapeZ>(btVector3(r, r, 0.5 * length));
@@ -128,14 +143,91 @@ Pair plane_distance(const Convex& a, const Eigen::Isometry3d& pa, const Obstacle
   return {d, lowest - d * n};
 }
 
+// A convex placed in W: its pose, the ends of its core (a point: a == b) and, only when a
+// Bullet query needs it, its world bounding box.
+struct Placed {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+  Eigen::AlignedBox3d box;
+  bool boxed = false;
+};
+
+// x * y, composed by hand: Eigen's Isometry3d product multiplies full 4x4 matrices.
+Eigen::Isometry3d compose(const Eigen::Isometry3d& x, const Eigen::Isometry3d& y) {
+  Eigen::Isometry3d xy;
+  xy.linear().noalias() = x.linear() * y.linear();
+  xy.translation().noalias() = x.linear() * y.translation() + x.translation();
+  xy.makeAffine();
+  return xy;
+}
+
+void place(const Convex& c, const Eigen::Isometry3d& owner, Placed& out) {
+  out.pose = compose(owner, c.local);
+  out.a = out.b = out.pose.translation();
+  if (c.kind == Convex::Kind::kSegment) {
+    const Eigen::Vector3d axis = c.half_length * out.pose.linear().col(2);
+    out.a -= axis;
+    out.b += axis;
+  }
+  out.boxed = false;
+}
+
+const Eigen::AlignedBox3d& box_of(const Convex& c, Placed& at) {
+  if (!at.boxed) {
+    at.box = world_box(c, at.pose);
+    at.boxed = true;
+  }
+  return at.box;
+}
+
+bool rounded(const Convex& c) {
+  return c.kind == Convex::Kind::kPoint || c.kind == Convex::Kind::kSegment;
+}
+
+// The signed distance of two placed convexes by closed forms, or NaN where none applies
+// (shapes other than points, segments and boxes; two rounded cores that touch, whose depth
+// needs EPA). Inflating both shapes by radii shifts their signed distance by the radii.
+double closed_form(const Convex& a, const Placed& pa, const Convex& b, const Placed& pb) {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  if (rounded(a) && rounded(b)) {
+    const double core = segment_segment_distance(pa.a, pa.b, pb.a, pb.b);
+    return core > 0.0 ? core - a.radius - b.radius : kNone;
+  }
+  const bool a_in_box = rounded(a) && b.kind == Convex::Kind::kBox;
+  if (!a_in_box && !(rounded(b) && a.kind == Convex::Kind::kBox)) return kNone;
+  const Convex& r = a_in_box ? a : b;
+  const Placed& pr = a_in_box ? pa : pb;
+  const Convex& box = a_in_box ? b : a;
+  const Placed& pbox = a_in_box ? pb : pa;
+  const Eigen::Matrix3d& R = pbox.pose.linear();
+  const Eigen::Vector3d from = R.transpose() * (pr.a - pbox.pose.translation());
+  if (r.kind == Convex::Kind::kPoint)
+    return point_box_distance(from, box.half_size) - kMargin - r.radius;
+  const Eigen::Vector3d to = R.transpose() * (pr.b - pbox.pose.translation());
+  const double core = segment_box_distance(from, to, box.half_size);
+  const double signed_core = core > 0.0 ? core : -segment_box_depth(from, to, box.half_size);
+  return signed_core - kMargin - r.radius;
+}
+
 }  // namespace
+
+// A robot link's shapes and a sphere around them all, in the frame the link rides on: one
+// test against each obstacle rules it out for the whole link before any shape is placed.
+struct LinkGeometry {
+  std::vector<Convex> shapes;  // in the frame of the link's joint (or the base)
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  size_t first = 0;  // index of its first shape in the per-query scratch
+};
 
 struct CollisionWorld::Impl {
   std::vector<Obstacle> obstacles;
   std::vector<Convex> shapes;  // one per obstacle (planes: unused)
+  std::vector<Placed> placed;  // the same in W (planes: unused)
   std::vector<Eigen::AlignedBox3d> boxes;
   std::shared_ptr<const RobotModel> robot;
-  std::vector<std::vector<Convex>> links;  // per ChainLink
+  std::vector<LinkGeometry> links;  // per ChainLink
+  size_t link_shape_count = 0;
   bool self_collision = false;
   Convex point = sphere(0.0, Eigen::Isometry3d::Identity());
 
@@ -151,6 +243,43 @@ struct CollisionWorld::Impl {
       return std::max(0.0, n.dot(centre) - half.dot(n.cwiseAbs()) - obstacles[i].offset);
     }
     return box_gap(box, boxes[i]);
+  }
+
+  // A lower bound on the signed distance from p to obstacle i; exact but for meshes.
+  double point_bound(size_t i, const Eigen::Vector3d& p) const {
+    const Obstacle& o = obstacles[i];
+    switch (o.type) {
+      case Obstacle::Type::kPlane:
+        return o.normal.dot(p) - o.offset;
+      case Obstacle::Type::kSphere:
+        return (p - placed[i].a).norm() - shapes[i].radius;
+      case Obstacle::Type::kCapsule:
+        return point_segment_distance(p, placed[i].a, placed[i].b) - shapes[i].radius;
+      case Obstacle::Type::kBox:
+        return point_box_distance(o.pose.linear().transpose() * (p - o.pose.translation()),
+                                  shapes[i].half_size) -
+               kMargin;
+      case Obstacle::Type::kMesh:
+        break;
+    }
+    // Inside the hull's box nothing bounds the depth.
+    const double gap = box_gap(Eigen::AlignedBox3d(p, p), boxes[i]);
+    return gap > 0.0 ? gap : -std::numeric_limits<double>::infinity();
+  }
+
+  // The signed distance of a placed link shape to obstacle i, or infinity when its bounding
+  // box shows it farther than `cutoff` or not nearer than `best`.
+  double shape_distance(size_t i, const Convex& c, Placed& at, double cutoff, double best) const {
+    const Obstacle& o = obstacles[i];
+    if (o.type == Obstacle::Type::kPlane) {
+      if (rounded(c)) return std::min(o.normal.dot(at.a), o.normal.dot(at.b)) - o.offset - c.radius;
+      return plane_distance(c, at.pose, o).distance;
+    }
+    const double exact = closed_form(c, at, shapes[i], placed[i]);
+    if (!std::isnan(exact)) return exact;
+    const double gap = box_gap(box_of(c, at), boxes[i]);
+    if (gap > cutoff || gap >= best) return std::numeric_limits<double>::infinity();
+    return convex_distance(c, at.pose, shapes[i], o.pose).distance;
   }
 };
 
@@ -189,6 +318,9 @@ int CollisionWorld::add(const Obstacle& o) {
   if (o.type == Obstacle::Type::kPlane) stored.normal.normalize();
   impl_->boxes.push_back(o.type == Obstacle::Type::kPlane ? Eigen::AlignedBox3d()
                                                           : world_box(shape, o.pose));
+  Placed placed;
+  if (o.type != Obstacle::Type::kPlane) place(shape, o.pose, placed);
+  impl_->placed.push_back(placed);
   impl_->shapes.push_back(std::move(shape));
   impl_->obstacles.push_back(stored);
   return static_cast<int>(impl_->obstacles.size()) - 1;
@@ -199,26 +331,44 @@ const std::vector<Obstacle>& CollisionWorld::obstacles() const { return impl_->o
 void CollisionWorld::set_robot(std::shared_ptr<const RobotModel> robot, bool capsules,
                                bool self_collision) {
   impl_->links.clear();
+  impl_->link_shape_count = 0;
   for (const ChainLink& link : robot->links()) {
-    std::vector<Convex> shapes;
+    LinkGeometry g;
     for (const LinkShape& s : link.collisions) {
+      // Placed in the frame the link rides on (its joint's, or the base's): one product less
+      // per link and query.
+      const Eigen::Isometry3d origin = compose(link.offset, s.origin);
       switch (s.type) {
         case LinkShape::Type::kBox:
-          shapes.push_back(box(s.size, s.origin));
+          g.shapes.push_back(box(s.size, origin));
           break;
         case LinkShape::Type::kCylinder:
-          shapes.push_back(capsules ? capsule(s.radius, s.length, s.origin)
-                                    : cylinder(s.radius, s.length, s.origin));
+          g.shapes.push_back(capsules ? capsule(s.radius, s.length, origin)
+                                      : cylinder(s.radius, s.length, origin));
           break;
         case LinkShape::Type::kSphere:
-          shapes.push_back(sphere(s.radius, s.origin));
+          g.shapes.push_back(sphere(s.radius, origin));
           break;
         case LinkShape::Type::kMesh:
-          shapes.push_back(hull(s.mesh, s.scale, s.origin));
+          g.shapes.push_back(hull(s.mesh, s.scale, origin));
           break;
       }
     }
-    impl_->links.push_back(std::move(shapes));
+    // The bounding sphere: centred on the shapes' joint box, reaching each shape's far end.
+    Eigen::AlignedBox3d all;
+    for (const Convex& c : g.shapes) all.extend(world_box(c, c.local));
+    if (!g.shapes.empty()) g.centre = all.center();
+    for (const Convex& c : g.shapes) {
+      Placed at;
+      place(c, Eigen::Isometry3d::Identity(), at);
+      const double reach =
+          rounded(c) ? std::max((at.a - g.centre).norm(), (at.b - g.centre).norm()) + c.radius
+                     : (c.local * c.box_centre - g.centre).norm() + c.half_extent.norm();
+      g.radius = std::max(g.radius, reach);
+    }
+    g.first = impl_->link_shape_count;
+    impl_->link_shape_count += g.shapes.size();
+    impl_->links.push_back(std::move(g));
   }
   impl_->robot = std::move(robot);
   impl_->self_collision = self_collision;
@@ -243,48 +393,77 @@ CollisionWorld::Distance CollisionWorld::point_distance(const Eigen::Vector3d& p
 
 void CollisionWorld::link_clearances(const KinematicsWorkspace& ws, double cutoff,
                                      std::vector<LinkClearance>& out) const {
-  const auto& links = impl_->robot->links();
-  const size_t L = impl_->links.size();
+  const Impl& w = *impl_;
+  const auto& links = w.robot->links();
+  const size_t L = w.links.size(), O = w.obstacles.size();
   out.assign(L, LinkClearance{});
-  // World poses and boxes of every shape, once; the scratch is per thread so that this hot
-  // path (every step of every roll-out) does not allocate.
-  thread_local std::vector<std::vector<std::pair<Eigen::Isometry3d, Eigen::AlignedBox3d>>> placed;
-  placed.resize(L);
+  // Per-thread scratch, so that this hot path (every step of every roll-out) does not
+  // allocate: the placed shapes, each link's bounding-sphere centre in W and its lower bound
+  // on the distance to each obstacle.
+  struct Scratch {
+    std::vector<Placed> placed;
+    std::vector<Eigen::Vector3d> centres;
+    std::vector<char> is_placed;
+    std::vector<double> near;
+  };
+  thread_local Scratch scratch;
+  Scratch& s = scratch;
+  s.placed.resize(w.link_shape_count);
+  s.centres.resize(L);
+  s.is_placed.assign(L, 0);
+  s.near.resize(L * O);
+  static const Eigen::Isometry3d kBase = Eigen::Isometry3d::Identity();
   for (size_t l = 0; l < L; ++l) {
-    placed[l].clear();
-    if (links[l].joint < 0 && !impl_->self_collision) continue;  // never checked
-    const Eigen::Isometry3d T = link_pose(ws, links[l]);
-    for (const Convex& c : impl_->links[l]) {
-      // Composed by hand: Eigen's Isometry3d product multiplies full 4x4 matrices.
-      Eigen::Isometry3d pose;
-      pose.linear().noalias() = T.linear() * c.local.linear();
-      pose.translation().noalias() = T.linear() * c.local.translation() + T.translation();
-      pose.makeAffine();
-      placed[l].push_back({pose, world_box(c, pose)});
+    const LinkGeometry& g = w.links[l];
+    const bool moves = links[l].joint >= 0;
+    if (g.shapes.empty() || (!moves && !w.self_collision)) continue;  // never checked
+    const Eigen::Isometry3d& T = moves ? ws.joint_frames[links[l].joint] : kBase;
+    Eigen::Vector3d& centre = s.centres[l];
+    centre.noalias() = T.linear() * g.centre + T.translation();
+    bool needed = w.self_collision;
+    if (moves) {
+      double* near = s.near.data() + l * O;
+      for (size_t i = 0; i < O; ++i) {
+        near[i] = w.point_bound(i, centre) - g.radius;  // <= each shape's distance
+        needed = needed || near[i] <= cutoff;
+      }
     }
+    if (!needed) continue;
+    for (size_t k = 0; k < g.shapes.size(); ++k) place(g.shapes[k], T, s.placed[g.first + k]);
+    s.is_placed[l] = 1;
   }
+  // Pairs in a fixed order (shape by shape, obstacles then other links). A link's first
+  // penetration found ends its search: bounds cannot rank penetrations.
   for (size_t l = 0; l < L; ++l) {
     // Links fixed to the base cannot move: their contact with a table or a mount is by design.
-    if (links[l].joint < 0) continue;
-    for (size_t k = 0; k < impl_->links[l].size(); ++k) {
-      const auto& [pose, box] = placed[l][k];
-      for (size_t i = 0; i < impl_->obstacles.size(); ++i) {
-        const double bound = impl_->bound(i, box);
-        if (bound > cutoff || bound >= out[l].distance) continue;
-        const Pair d = impl_->obstacle_distance(i, impl_->links[l][k], pose);
-        if (d.distance < out[l].distance) out[l] = {d.distance, static_cast<int>(i), -1};
+    if (links[l].joint < 0 || !s.is_placed[l]) continue;
+    const LinkGeometry& g = w.links[l];
+    for (size_t k = 0; k < g.shapes.size(); ++k) {
+      Placed& at = s.placed[g.first + k];
+      const double* near = s.near.data() + l * O;
+      for (size_t i = 0; i < O && !(out[l].distance < 0.0); ++i) {
+        if (near[i] > cutoff || near[i] >= out[l].distance) continue;
+        const double d = w.shape_distance(i, g.shapes[k], at, cutoff, out[l].distance);
+        if (d < out[l].distance) out[l] = {d, static_cast<int>(i), -1};
       }
-      if (!impl_->self_collision) continue;
+      if (!w.self_collision) continue;
       for (size_t m = l + 1; m < L; ++m) {
         // Links riding on the same or neighbouring joints touch by design.
-        if (std::abs(links[l].joint - links[m].joint) <= 1) continue;
-        for (size_t j = 0; j < impl_->links[m].size(); ++j) {
-          const auto& [other_pose, other_box] = placed[m][j];
-          const double bound = box_gap(box, other_box);
-          if (bound > cutoff || (bound >= out[l].distance && bound >= out[m].distance)) continue;
-          const Pair d = convex_distance(impl_->links[l][k], pose, impl_->links[m][j], other_pose);
-          if (d.distance < out[l].distance) out[l] = {d.distance, -1, static_cast<int>(m)};
-          if (d.distance < out[m].distance) out[m] = {d.distance, -1, static_cast<int>(l)};
+        if (!s.is_placed[m] || std::abs(links[l].joint - links[m].joint) <= 1) continue;
+        if (out[l].distance < 0.0 && out[m].distance < 0.0) continue;
+        const LinkGeometry& h = w.links[m];
+        const double apart = (s.centres[l] - s.centres[m]).norm() - g.radius - h.radius;
+        if (apart > cutoff || (apart >= out[l].distance && apart >= out[m].distance)) continue;
+        for (size_t j = 0; j < h.shapes.size(); ++j) {
+          Placed& other = s.placed[h.first + j];
+          double d = closed_form(g.shapes[k], at, h.shapes[j], other);
+          if (std::isnan(d)) {
+            const double gap = box_gap(box_of(g.shapes[k], at), box_of(h.shapes[j], other));
+            if (gap > cutoff || (gap >= out[l].distance && gap >= out[m].distance)) continue;
+            d = convex_distance(g.shapes[k], at.pose, h.shapes[j], other.pose).distance;
+          }
+          if (d < out[l].distance) out[l] = {d, -1, static_cast<int>(m)};
+          if (d < out[m].distance) out[m] = {d, -1, static_cast<int>(l)};
         }
       }
     }

@@ -13,9 +13,10 @@
 namespace isoemp {
 
 // Obstacles and (optionally) the robot's link collision shapes as Bullet convex shapes (kept
-// inside the .cpp), with exact signed-distance queries: GJK for separated shapes, EPA for
-// penetrating ones, spheres and capsules through their cores (a point, a segment) plus the
-// radius, and planes through support points. Queries are const and thread-safe.
+// inside the .cpp), with exact signed-distance queries: spheres and capsules through their
+// cores (a point, a segment) plus the radius; closed forms between those cores, boxes and
+// planes (closed_form_distance.h), Bullet's GJK and EPA for cylinders and meshes. Boxes have
+// their edges rounded by 0.1 um, as Bullet's. Queries are const and thread-safe.
 class CollisionWorld {
  public:
   struct Distance {
@@ -53,8 +54,10 @@ class CollisionWorld {
                           double cutoff = std::numeric_limits<double>::infinity()) const;
 
   // For each link of the robot (ChainLink order) at the kinematics in ws, its clearance to
-  // the obstacles (and other links with self-collision); pairs whose bounding boxes are
-  // farther apart than `cutoff` are skipped, and links fixed to the base (which no motion
+  // the obstacles (and other links with self-collision). Exact below `cutoff`; above it a
+  // link may report infinity (its bounding sphere or its shapes' boxes farther than
+  // `cutoff`) or an exact distance. The first penetration found (shapes in URDF order,
+  // obstacles in scene order) ends a link's search. Links fixed to the base (which no motion
   // can move) are not checked.
   void link_clearances(const KinematicsWorkspace& ws, double cutoff,
                        std::vector<LinkClearance>& out) const;

@@ -44,8 +44,10 @@ CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
     if (collision_.mode == CollisionSettings::Mode::kArm) {
       KinematicsWorkspace ws(*model_);
       std::vector<CollisionWorld::LinkClearance> clearances;
+      Eigen::VectorXd q_t(x.q.cols());  // a row of q is strided: copied, not allocated per step
       for (int t = 0; t < T; ++t) {
-        forward_kinematics(*model_, x.q.row(t).transpose(), ws);
+        q_t = x.q.row(t).transpose();
+        forward_kinematics(*model_, q_t, ws);
         world_->link_clearances(ws, margin, clearances);
         for (const auto& link : clearances) {
           if (link.distance < margin) penalty += margin - link.distance;

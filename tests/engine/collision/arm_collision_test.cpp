@@ -1,9 +1,11 @@
 // Whole-arm collision: link shapes against obstacles, planes, meshes and each other.
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include <gtest/gtest.h>
 
+#include "collision/closed_form_distance.h"
 #include "collision/collision_world.h"
 #include "kinematics/forward_kinematics.h"
 #include "optim/isoemp_optimizer.h"
@@ -13,11 +15,11 @@
 namespace isoemp {
 namespace {
 
-// One link "probe" on a prismatic x joint, carrying `collision` at its origin.
-std::shared_ptr<RobotModel> probe(const std::string& collision) {
+// One link "probe" on a prismatic x joint, carrying `collision` at its origin (turned by rpy).
+std::shared_ptr<RobotModel> probe(const std::string& collision, const std::string& rpy = "0 0 0") {
   const std::string urdf = R"(<robot name="probe"><link name="base"/>
-    <link name="probe"><collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry>)" +
-                           collision + R"(</geometry></collision></link>
+    <link name="probe"><collision><origin xyz="0 0 0" rpy=")" +
+                           rpy + R"("/><geometry>)" + collision + R"(</geometry></collision></link>
     <joint name="slide" type="prismatic"><parent link="base"/><child link="probe"/><axis xyz="1 0 0"/>
       <limit lower="-5" upper="5" velocity="1" effort="1"/></joint></robot>)";
   return std::make_shared<RobotModel>(RobotModel::from_urdf_string(urdf, "probe.urdf"));
@@ -107,6 +109,117 @@ TEST(ArmCollision, TablePlaneAndMeshObstacles) {
   EXPECT_NEAR(clearance_at(meshes, *robot, 0.0), 1.0 - 0.2 - 0.1, 1e-6);
   EXPECT_LT(clearance_at(meshes, *robot, 0.8), 0.0);  // it collides
   EXPECT_NEAR(meshes.point_distance({1, 0, 0.5}).distance, 0.3, 1e-6);
+}
+
+// Spheres and capsules against boxes have closed forms; a box given as a mesh goes through
+// Bullet's GJK/EPA. Both must agree, apart and penetrating, at any orientation.
+TEST(ArmCollision, ClosedFormsAgreeWithGjkAndEpa) {
+  const std::string obj = test::temp_path("unit_cube.obj");
+  std::ofstream(obj) << "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
+                        "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
+                        "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
+                        "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  Obstacle box;
+  box.type = Obstacle::Type::kBox;
+  box.size << 0.3, 0.2, 0.4;
+  box.pose.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
+  box.pose.translation() << 0.5, 0.05, 0.02;
+  Obstacle mesh = box;
+  mesh.type = Obstacle::Type::kMesh;
+  mesh.mesh = obj;
+  mesh.scale = box.size;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), x(-0.2, 1.2);
+  int penetrating = 0;
+  for (const std::string shape :
+       {R"(<cylinder radius="0.05" length="0.3"/>)", R"(<sphere radius="0.08"/>)"}) {
+    for (int trial = 0; trial < 40; ++trial) {
+      const std::string rpy = std::to_string(angle(rng)) + " " + std::to_string(angle(rng)) + " " +
+                              std::to_string(angle(rng));
+      const auto robot = probe(shape, rpy);
+      CollisionWorld closed, bullet;
+      closed.add(box);
+      bullet.add(mesh);
+      closed.set_robot(robot, /*capsules=*/true);
+      bullet.set_robot(robot, /*capsules=*/true);
+      const double at = x(rng);
+      const double d = clearance_at(closed, *robot, at);
+      EXPECT_NEAR(d, clearance_at(bullet, *robot, at), 1e-6) << shape << " rpy " << rpy;
+      penetrating += d < 0.0;
+    }
+  }
+  EXPECT_GT(penetrating, 10);
+}
+
+// The golf arm scene's pairs one by one, nothing culled: each link's capsules and spheres
+// against the table plane, the fixture box and the head sphere.
+double unculled_clearance(const Scene& scene, const KinematicsWorkspace& ws,
+                          const ChainLink& link) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const LinkShape& s : link.collisions) {
+    const Eigen::Isometry3d pose = link_pose(ws, link) * s.origin;
+    const double half = s.type == LinkShape::Type::kCylinder ? 0.5 * s.length : 0.0;
+    const Eigen::Vector3d a = pose * Eigen::Vector3d(0, 0, -half);
+    const Eigen::Vector3d b = pose * Eigen::Vector3d(0, 0, half);
+    for (const Obstacle& o : scene.obstacles) {
+      double d = 0.0;
+      if (o.type == Obstacle::Type::kPlane) {
+        d = std::min(o.normal.dot(a), o.normal.dot(b)) - o.offset;
+      } else if (o.type == Obstacle::Type::kSphere) {
+        d = point_segment_distance(o.pose.translation(), a, b) - o.radius;
+      } else {
+        const Eigen::Vector3d la = o.pose.inverse() * a, lb = o.pose.inverse() * b;
+        d = segment_box_distance(la, lb, 0.5 * o.size);
+        if (d == 0.0) d = -segment_box_depth(la, lb, 0.5 * o.size);
+      }
+      best = std::min(best, d - s.radius);
+    }
+  }
+  return best;
+}
+
+// The bounding-sphere and bounding-box culls may only drop what lies beyond the cutoff: every
+// clearance below it is the one an uncut query finds, and the nearest pair is never lost.
+TEST(ArmCollision, CullingKeepsEveryClearanceBelowTheCutoff) {
+  const Scene scene = load_scene(test::asset("scenes/golf_lwr4_arm.json"));
+  const auto problem = build_problem(scene);
+  const CollisionWorld& world = problem->cost.world();
+  const RobotModel& robot = *problem->model;
+  const double cutoff = problem->cost.collision().margin;
+  std::mt19937 rng(3);
+  KinematicsWorkspace ws(robot);
+  std::vector<CollisionWorld::LinkClearance> culled, all;
+  int below = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Eigen::VectorXd q(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i) {
+      q[i] = std::uniform_real_distribution<double>(robot.joints()[i].lower,
+                                                    robot.joints()[i].upper)(rng);
+    }
+    forward_kinematics(robot, q, ws);
+    world.link_clearances(ws, cutoff, culled);
+    world.link_clearances(ws, std::numeric_limits<double>::infinity(), all);
+    ASSERT_EQ(culled.size(), all.size());
+    for (size_t l = 0; l < all.size(); ++l) {
+      if (robot.links()[l].joint >= 0) {
+        // A link's first penetration found ends its search, so only the sign is compared then.
+        const double oracle = unculled_clearance(scene, ws, robot.links()[l]);
+        if (oracle > 0.0) {
+          // 1e-6: the world's boxes have edges rounded by 0.1 um, as Bullet's.
+          EXPECT_NEAR(all[l].distance, oracle, 1e-6) << "link " << l;
+        }
+        EXPECT_EQ(all[l].distance < 0.0, oracle < 0.0) << "link " << l;
+      }
+      if (all[l].distance < cutoff) {
+        ++below;
+        EXPECT_EQ(culled[l].distance, all[l].distance) << "link " << l;
+        EXPECT_EQ(culled[l].obstacle, all[l].obstacle) << "link " << l;
+      } else {
+        EXPECT_FALSE(culled[l].distance < cutoff) << "link " << l;
+      }
+    }
+  }
+  EXPECT_GT(below, 50);
 }
 
 TEST(ArmCollision, SelfCollisionOfNonAdjacentLinksIsOptional) {
