@@ -33,6 +33,18 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
+// Roll, pitch, yaw about fixed x, y, z (URDF's convention), and back.
+Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Vector3d rpy_of(const Eigen::Matrix3d& rotation) {
+  return rotation.eulerAngles(2, 1, 0).reverse();
+}
+
 int index_of(const char* const items[], int count, const std::string& value) {
   for (int i = 0; i < count; ++i) {
     if (value == items[i]) return i;
@@ -131,13 +143,10 @@ void obstacle_fields(PropertyEditor& p, Obstacle& o, SceneRequests& requests) {
   Eigen::Vector3d xyz = o.pose.translation();
   if (p.vector3("position", xyz, 0.005, "%.3f m", "The centre in W; drag the handles in the view."))
     o.pose.translation() = xyz;
-  Eigen::Vector3d rpy = o.pose.rotation().eulerAngles(2, 1, 0).reverse();
+  Eigen::Vector3d rpy = rpy_of(o.pose.rotation());
   if (o.type != Obstacle::Type::kSphere &&
       p.angles3("rpy", rpy, "Orientation: roll, pitch, yaw in W.")) {
-    o.pose.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                       Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                       Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                          .toRotationMatrix();
+    o.pose.linear() = rotation_from_rpy(rpy);
   }
   switch (o.type) {
     case Obstacle::Type::kSphere:
@@ -233,12 +242,9 @@ void objects_tab(PropertyEditor& p, EditorDocument& document, double duration,
       v.orientation = has_orientation ? std::optional<Eigen::Matrix3d>(Eigen::Matrix3d::Identity())
                                       : std::nullopt;
     if (v.orientation) {
-      Eigen::Vector3d rpy = v.orientation->eulerAngles(2, 1, 0).reverse();
+      Eigen::Vector3d rpy = rpy_of(*v.orientation);
       if (p.angles3("rpy", rpy, "The end frame's roll, pitch, yaw in W."))
-        v.orientation = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                         Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                         Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                            .toRotationMatrix();
+        v.orientation = rotation_from_rpy(rpy);
     }
     if (ImGui::Button("Delete via-point")) remove = true;
     ImGui::PopID();
