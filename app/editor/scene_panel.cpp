@@ -7,6 +7,7 @@
 
 #include "editor_document.h"
 #include "optimization_session.h"
+#include "policy/location_transform.h"
 #include "property_widgets.h"
 
 namespace isoemp::editor {
@@ -42,7 +43,9 @@ Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy) {
 }
 
 Eigen::Vector3d rpy_of(const Eigen::Matrix3d& rotation) {
-  return rotation.eulerAngles(2, 1, 0).reverse();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = rotation;
+  return transform_to_location(T).tail<3>();  // yaw in (-pi, pi], as the user typed it
 }
 
 int index_of(const char* const items[], int count, const std::string& value) {
