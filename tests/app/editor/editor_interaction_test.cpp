@@ -139,3 +139,50 @@ TEST_F(EditorInteraction, ExportsResultsAScreenshotAndFrames) {
 
 }  // namespace
 }  // namespace isoemp::editor
+
+namespace isoemp::editor {
+namespace {
+
+TEST(EditorAutosave, UnsavedChangesReachTheRecoveryFileAndSavingClearsIt) {
+  namespace fs = std::filesystem;
+  const std::string config = test::temp_path("editor_autosave_config");
+  fs::remove_all(config);
+  setenv("ISOEMP_CONFIG_DIR", config.c_str(), 1);
+  const std::string scene = test::temp_path("editor_autosave/letter.json");
+  {
+    EditorDocument source;
+    source.open(test::asset("scenes/letter_a_planar3r.json"));
+    source.save_as(scene);
+  }
+  EditorOptions options;
+  options.scene = scene;
+  options.threads = 1;
+  EditorHost host(options, true, 800, 600);  // interactive: autosave on
+  host.frame(1.0 / 60.0);
+  EditorDocument& doc = host.app().document();
+  doc.add_obstacle(Obstacle::Type::kSphere, Eigen::Vector3d(0.5, 0.5, 0.1));
+  host.frame(1.0);  // not yet: autosave waits 5 s
+  EXPECT_FALSE(fs::exists(config + "/recovery.json"));
+  host.frame(5.0);
+  ASSERT_TRUE(fs::exists(config + "/recovery.json"));
+  const auto recovery = UserFiles(config).read_recovery();
+  ASSERT_TRUE(recovery);
+  EXPECT_EQ(recovery->original_path, scene);
+  EXPECT_EQ(recovery->scene.obstacles.size(), doc.scene().obstacles.size());
+
+  host.frame(1.0 / 60.0, [] {  // Ctrl+S
+    ImGui::GetIO().KeyCtrl = true;
+    ImGui::GetIO().KeysDown['S'] = true;
+  });
+  host.frame(1.0 / 60.0, [] {
+    ImGui::GetIO().KeyCtrl = false;
+    ImGui::GetIO().KeysDown['S'] = false;
+  });
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_FALSE(fs::exists(config + "/recovery.json"));
+  EXPECT_EQ(load_scene(scene).obstacles.size(), doc.scene().obstacles.size());
+  EXPECT_EQ(UserFiles(config).recent().front(), fs::absolute(scene).lexically_normal().string());
+}
+
+}  // namespace
+}  // namespace isoemp::editor
