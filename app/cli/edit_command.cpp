@@ -52,7 +52,12 @@ void add_edit_command(CLI::App& app) {
       if (!launch.options.interactive) load_scene(opt->scene);
       launch.options.scene = opt->scene;
     }
-    editor::run_editor(launch);
+    try {
+      editor::run_editor(launch);
+    } catch (const Error& e) {
+      if (launch.headless || std::string(e.what()).rfind("cannot open a window", 0) != 0) throw;
+      throw Error(std::string(e.what()) + " (without a display: --headless --png OUT.png)");
+    }
   });
 }
 
