@@ -249,7 +249,7 @@ std::string Scene::resolve(const std::string& relative) const {
 
 Scene relocated(const Scene& scene, const std::string& new_path) {
   namespace fs = std::filesystem;
-  const fs::path to = fs::absolute(fs::path(new_path)).parent_path();
+  const fs::path to = fs::absolute(fs::path(new_path)).lexically_normal().parent_path();
   const auto move = [&](std::string& file) {
     if (file.empty() || file[0] == '/') return;
     file = fs::absolute(scene.resolve(file)).lexically_normal().lexically_relative(to).string();
