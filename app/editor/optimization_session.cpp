@@ -74,6 +74,7 @@ void OptimizationSession::Worker::apply(const Scene& next, int next_revision) {
   revision = next_revision;
   scene = std::make_shared<const Scene>(next);
   const std::string next_key = restart_key(next);
+  const bool had_progress = optimizer && optimizer->update() > 0;
   try {
     problem = build_problem(next);
     error.clear();
@@ -91,7 +92,6 @@ void OptimizationSession::Worker::apply(const Scene& next, int next_revision) {
         return;
       }
     }
-    const bool had_progress = optimizer && optimizer->update() > 0;
     key = next_key;
     restart();
     message = had_progress ? "search restarted: the robot, demonstration, basis, IK, initial "
