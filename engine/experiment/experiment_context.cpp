@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <utility>
 
+#include "experiment/gnuplot.h"
 #include "optim/isoemp_optimizer.h"
 #include "render/headless_picture.h"
 #include "report/atomic_file.h"
@@ -85,6 +87,40 @@ std::vector<double> IkDeviationSeries::ik_normalized() const {
   std::vector<double> out;
   for (double c : ik) out.push_back(top > 0 ? c / top : 0.0);
   return out;
+}
+
+PaperComparison compare_with_paper(const ExperimentContext& cx, const IkDeviationSeries& series,
+                                   const std::vector<std::string>& labels,
+                                   const std::vector<std::string>& bar_labels,
+                                   const std::vector<double>& paper_ik,
+                                   const std::vector<double>& paper_dev,
+                                   const std::string& csv_name, const std::string& label_column,
+                                   const std::string& key_position) {
+  const std::vector<double>& ik = series.ik;
+  const std::vector<double>& dev = series.deviation_cm;
+  const std::vector<double>& err = series.mean_ik_error_m;
+  const std::vector<double> ikn = series.ik_normalized();
+  std::ostringstream csv, bars, md;
+  csv << label_column
+      << ",ik_cost,ik_normalized,deviation_cm,mean_ik_error_m,paper_ik_normalized,"
+         "paper_deviation_cm\n";
+  for (size_t i = 0; i < labels.size(); ++i) {
+    csv << labels[i] << "," << ik[i] << "," << ikn[i] << "," << dev[i] << "," << err[i] << ","
+        << paper_ik[i] << "," << paper_dev[i] << "\n";
+    bars << bar_labels[i] << " " << ikn[i] << " " << paper_ik[i] << " " << dev[i] << " "
+         << paper_dev[i] << "\n";
+    md << "| " << labels[i] << " | " << fmt(ikn[i], 2) << " | " << fmt(paper_ik[i], 2) << " | "
+       << fmt(dev[i], 1) << " | " << fmt(paper_dev[i], 0) << " | " << fmt(err[i], 4) << " |\n";
+  }
+  cx.write(csv_name, csv.str());
+  plot_paper_bars(cx.options.out, bars.str(), key_position);
+  return {md.str(),
+          {{"ik_normalized", ikn},
+           {"deviation_cm", dev},
+           {"ik_cost", ik},
+           {"mean_ik_error_m", err},
+           {"paper_ik_normalized", paper_ik},
+           {"paper_deviation_cm", paper_dev}}};
 }
 
 }  // namespace isoemp

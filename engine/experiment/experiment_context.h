@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -43,6 +44,22 @@ struct IkDeviationSeries {
   void add(const IsoempRun& run);
   std::vector<double> ik_normalized() const;
 };
+
+// What golf-scale (Fig. 8) and robots (Fig. 9) both report beside the paper's figures, one
+// case per label. compare_with_paper writes out/CSV_NAME (first column `label_column`) and
+// the two bar charts (plot_paper_bars, bars under `bar_labels`).
+struct PaperComparison {
+  std::string markdown_rows;  // "| label | IK normalized | paper | deviation [cm] | paper | ..."
+  // results.json keys: ik_normalized, deviation_cm, ik_cost, mean_ik_error_m, paper_*.
+  std::vector<std::pair<std::string, std::vector<double>>> results;
+};
+PaperComparison compare_with_paper(const ExperimentContext& cx, const IkDeviationSeries& series,
+                                   const std::vector<std::string>& labels,
+                                   const std::vector<std::string>& bar_labels,
+                                   const std::vector<double>& paper_ik,
+                                   const std::vector<double>& paper_dev,
+                                   const std::string& csv_name, const std::string& label_column,
+                                   const std::string& key_position);
 
 // Mean ||X_H,t - X_D,t|| (ISOEMP's deformation of the demonstration) [m].
 double mean_deviation(const Problem& problem, const Snapshot& snapshot);

@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/experiment_list.h"
-#include "experiment/gnuplot.h"
 
 namespace isoemp {
 
@@ -33,34 +32,23 @@ std::string run_golf_scale_experiment(const ExperimentContext& cx) {
     series.add(run);
     cx.picture(*run.problem, last, "v1_" + fmt(v1, 0));
   }
-  const std::vector<double>& ik = series.ik;
-  const std::vector<double>& dev = series.deviation_cm;
-  const std::vector<double>& err = series.mean_ik_error_m;
+  std::vector<std::string> labels, bar_labels;
+  for (double v1 : v1s) {
+    labels.push_back(fmt(v1, 0));
+    bar_labels.push_back("\"v1=" + fmt(v1, 0) + "\"");
+  }
+  const PaperComparison paper = compare_with_paper(cx, series, labels, bar_labels, paper_ik,
+                                                   paper_dev, "golf_scale.csv", "v1", "top left");
   const std::vector<double> ikn = series.ik_normalized();
+  const std::vector<double>& dev = series.deviation_cm;
 
   nlohmann::json r;
   r["v1"] = v1s;
-  r["ik_normalized"] = ikn;
-  r["deviation_cm"] = dev;
-  r["ik_cost"] = ik;
-  r["mean_ik_error_m"] = err;
-  r["paper_ik_normalized"] = paper_ik;
-  r["paper_deviation_cm"] = paper_dev;
+  for (const auto& [key, values] : paper.results) r[key] = values;
   r["updates"] = base.optimizer.updates;
   r["rollouts"] = base.optimizer.rollouts;
   r["seed"] = cx.options.seed;
   r["quick"] = cx.options.quick;
-  std::ostringstream csv, dat;
-  csv << "v1,ik_cost,ik_normalized,deviation_cm,mean_ik_error_m,paper_ik_normalized,"
-         "paper_deviation_cm\n";
-  for (size_t i = 0; i < v1s.size(); ++i) {
-    csv << v1s[i] << "," << ik[i] << "," << ikn[i] << "," << dev[i] << "," << err[i] << ","
-        << paper_ik[i] << "," << paper_dev[i] << "\n";
-    dat << "\"v1=" << v1s[i] << "\" " << ikn[i] << " " << paper_ik[i] << " " << dev[i] << " "
-        << paper_dev[i] << "\n";
-  }
-  cx.write("golf_scale.csv", csv.str());
-  plot_paper_bars(cx.options.out, dat.str(), "top left");
 
   std::ostringstream md, table;
   md << "# golf-scale: weighing reach against shape (paper Fig. 8)\n\n"
@@ -70,11 +58,10 @@ std::string run_golf_scale_experiment(const ExperimentContext& cx) {
      << base.optimizer.updates << " updates of " << base.optimizer.rollouts << " roll-outs"
      << (cx.options.quick ? " (--quick)" : "") << ".\n\n"
      << "| v1 | IK normalized | paper | deviation [cm] | paper | mean IK error [m] |\n"
-     << "| --- | --- | --- | --- | --- | --- |\n";
+     << "| --- | --- | --- | --- | --- | --- |\n"
+     << paper.markdown_rows;
   table << "golf-scale   v1   IK norm (paper)   deviation cm (paper)\n";
   for (size_t i = 0; i < v1s.size(); ++i) {
-    md << "| " << v1s[i] << " | " << fmt(ikn[i], 2) << " | " << fmt(paper_ik[i], 2) << " | "
-       << fmt(dev[i], 1) << " | " << fmt(paper_dev[i], 0) << " | " << fmt(err[i], 4) << " |\n";
     table << "           " << fmt(v1s[i], 0) << "   " << fmt(ikn[i], 2) << " ("
           << fmt(paper_ik[i], 2) << ")        " << fmt(dev[i], 1) << " (" << fmt(paper_dev[i], 0)
           << ")\n";

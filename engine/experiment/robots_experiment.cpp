@@ -5,7 +5,6 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/experiment_list.h"
-#include "experiment/gnuplot.h"
 
 namespace isoemp {
 
@@ -34,26 +33,19 @@ std::string run_robots_experiment(const ExperimentContext& cx) {
     series.add(run);
     cx.picture(*run.problem, last, robot);
   }
-  const std::vector<double>& ik = series.ik;
-  const std::vector<double>& dev = series.deviation_cm;
-  const std::vector<double>& err = series.mean_ik_error_m;
+  const PaperComparison paper = compare_with_paper(cx, series, robots, robots, paper_ik, paper_dev,
+                                                   "robots.csv", "robot", "top right");
   const std::vector<double> ikn = series.ik_normalized();
+  const std::vector<double>& dev = series.deviation_cm;
 
   nlohmann::json r;
   r["robots"] = robots;
-  r["ik_normalized"] = ikn;
-  r["deviation_cm"] = dev;
-  r["ik_cost"] = ik;
-  r["mean_ik_error_m"] = err;
-  r["paper_ik_normalized"] = paper_ik;
-  r["paper_deviation_cm"] = paper_dev;
+  for (const auto& [key, values] : paper.results) r[key] = values;
   r["updates"] = updates;
   r["rollouts"] = rollouts;
   r["seed"] = cx.options.seed;
   r["quick"] = cx.options.quick;
-  std::ostringstream csv, dat, md, table;
-  csv << "robot,ik_cost,ik_normalized,deviation_cm,mean_ik_error_m,paper_ik_normalized,"
-         "paper_deviation_cm\n";
+  std::ostringstream md, table;
   md << "# robots: one swing, three arms (paper Fig. 9)\n\n"
      << "The golf swing at scale (1.2, 1.2, 0.4) as in golf-scale, w = 100, v1 = 10, no "
         "obstacles or via-point, "
@@ -61,21 +53,14 @@ std::string run_robots_experiment(const ExperimentContext& cx) {
      << (cx.options.quick ? " (--quick)" : "")
      << "; each arm starts from its shipped scene's placement and q0.\n\n"
      << "| robot | IK normalized | paper | deviation [cm] | paper | mean IK error [m] |\n"
-     << "| --- | --- | --- | --- | --- | --- |\n";
+     << "| --- | --- | --- | --- | --- | --- |\n"
+     << paper.markdown_rows;
   table << "robots     IK norm (paper)   deviation cm (paper)\n";
   for (size_t i = 0; i < robots.size(); ++i) {
-    csv << robots[i] << "," << ik[i] << "," << ikn[i] << "," << dev[i] << "," << err[i] << ","
-        << paper_ik[i] << "," << paper_dev[i] << "\n";
-    dat << robots[i] << " " << ikn[i] << " " << paper_ik[i] << " " << dev[i] << " " << paper_dev[i]
-        << "\n";
-    md << "| " << robots[i] << " | " << fmt(ikn[i], 2) << " | " << fmt(paper_ik[i], 2) << " | "
-       << fmt(dev[i], 1) << " | " << fmt(paper_dev[i], 0) << " | " << fmt(err[i], 4) << " |\n";
     table << robots[i] << std::string(11 - robots[i].size(), ' ') << fmt(ikn[i], 2) << " ("
           << fmt(paper_ik[i], 2) << ")       " << fmt(dev[i], 1) << " (" << fmt(paper_dev[i], 0)
           << ")\n";
   }
-  cx.write("robots.csv", csv.str());
-  plot_paper_bars(cx.options.out, dat.str(), "top right");
   md << "\n![IK](ik_normalized.png) ![deviation](deviation.png)\n\n"
      << "The paper finds the SCARA worst on both counts and the LWR4 deforming the swing least. "
         "Our arms are this project's URDFs and our swing is not the paper's, so only the order "
