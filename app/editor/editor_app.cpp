@@ -51,6 +51,14 @@ EditorApp::EditorApp(const EditorOptions& options, UserFiles files)
       status_ = std::string("the recovery file could not be read: ") + e.what();
     }
   }
+  // Read once: the welcome screen and the menu draw them every frame.
+  recent_ = files_.recent();
+  std::error_code ec;
+  const std::string dir = options_.assets_dir + "/scenes";
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->path().extension() == ".json") shipped_.push_back(it->path().string());
+  }
+  std::sort(shipped_.begin(), shipped_.end());
   if (!options_.scene.empty()) open_scene(options_.scene);
   if (!options_.interactive) playback_ = {false, 0.0, 1.0, true};
 }
@@ -58,6 +66,11 @@ EditorApp::EditorApp(const EditorOptions& options, UserFiles files)
 EditorApp::~EditorApp() = default;
 
 bool EditorApp::caught_up() const { return view_ && view_->scene_revision == document_.revision(); }
+
+void EditorApp::remember(const std::string& scene_path) {
+  files_.add_recent(scene_path);
+  recent_ = files_.recent();
+}
 
 void EditorApp::show_error(const std::string& message) {
   error_ = message;
@@ -68,7 +81,7 @@ void EditorApp::show_error(const std::string& message) {
 void EditorApp::open_scene(const std::string& path) {
   try {
     document_.open(path);
-    if (options_.interactive) files_.add_recent(path);
+    if (options_.interactive) remember(path);
     status_ = "opened " + fs::path(path).filename().string();
     framed_for_revision_ = -1;
   } catch (const std::exception& e) {
@@ -93,7 +106,7 @@ void EditorApp::save(bool choose_path) {
   }
   try {
     document_.save();
-    files_.add_recent(document_.path());
+    remember(document_.path());
     files_.clear_recovery();
     status_ = "saved " + document_.path();
   } catch (const std::exception& e) {
@@ -128,7 +141,7 @@ void EditorApp::use_path(const std::string& purpose, const std::string& path) {
       guard_unsaved([this, path] { open_scene(path); });
     } else if (purpose == "save") {
       document_.save_as(path);
-      files_.add_recent(path);
+      remember(path);
       files_.clear_recovery();
       status_ = "saved " + path;
     } else if (purpose == "demonstration") {
@@ -212,9 +225,8 @@ void EditorApp::menu_bar() {
     if (ImGui::MenuItem("Open scene...", "Ctrl+O"))
       file_dialog_.open("Open scene", "open", {".json"}, document_.path(), false);
     if (ImGui::BeginMenu("Open recent")) {
-      const auto recent = files_.recent();
-      if (recent.empty()) ImGui::TextDisabled("(none yet)");
-      for (const std::string& p : recent) {
+      if (recent_.empty()) ImGui::TextDisabled("(none yet)");
+      for (const std::string& p : recent_) {
         if (ImGui::MenuItem(p.c_str())) guard_unsaved([this, p] { open_scene(p); });
       }
       ImGui::EndMenu();
@@ -298,20 +310,12 @@ void EditorApp::welcome(const ViewRect& rect) {
       "Open a scene: File > Open, drop a .json file on this window,\nor pick one below. Then "
       "drop a demonstration (.csv, .trc, .c3d, .bvh)\nonto it, place frame D, and press Run.");
   ImGui::Separator();
-  const auto recent = files_.recent();
-  if (!recent.empty()) ImGui::TextDisabled("Recent");
-  for (const std::string& p : recent) {
+  if (!recent_.empty()) ImGui::TextDisabled("Recent");
+  for (const std::string& p : recent_) {
     if (ImGui::Selectable(p.c_str())) open_scene(p);
   }
-  std::vector<std::string> shipped;
-  std::error_code ec;
-  const std::string dir = options_.assets_dir + "/scenes";
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    if (it->path().extension() == ".json") shipped.push_back(it->path().string());
-  }
-  std::sort(shipped.begin(), shipped.end());
-  if (!shipped.empty()) ImGui::TextDisabled("Shipped scenes");
-  for (const std::string& p : shipped) {
+  if (!shipped_.empty()) ImGui::TextDisabled("Shipped scenes");
+  for (const std::string& p : shipped_) {
     if (ImGui::Selectable(fs::path(p).filename().string().c_str())) open_scene(p);
   }
   ImGui::End();

@@ -59,6 +59,7 @@ class EditorApp {
   void guard_unsaved(std::function<void()> then);
   void save(bool choose_path);
   void show_error(const std::string& message);
+  void remember(const std::string& scene_path);  // in the recent files
   void shortcuts();
   void menu_bar();
   void welcome(const ViewRect& rect);
@@ -79,6 +80,7 @@ class EditorApp {
   ViewRect view_rect_;
   Playback playback_;
   FileDialog file_dialog_;
+  std::vector<std::string> recent_, shipped_;
 
   std::function<void()> after_confirm_;
   bool confirm_open_ = false;

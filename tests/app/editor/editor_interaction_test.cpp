@@ -15,6 +15,17 @@
 namespace isoemp::editor {
 namespace {
 
+// Ctrl + a letter, pressed for one frame and let go in the next.
+void press_ctrl(EditorHost& host, char key) {
+  for (bool down : {true, false}) {
+    host.frame(1.0 / 60.0, [&] {
+      ImGuiIO& io = ImGui::GetIO();
+      io.KeyCtrl = down;
+      io.KeysDown[static_cast<int>(key)] = down;
+    });
+  }
+}
+
 class EditorInteraction : public ::testing::Test {
  protected:
   EditorInteraction() {
@@ -80,16 +91,7 @@ TEST_F(EditorInteraction, DraggingTheXHandleMovesFrameDAlongXOnlyAndUndoRestores
   EXPECT_EQ(moved.z(), start.z());
   EXPECT_TRUE(doc.dirty());
 
-  host->frame(1.0 / 60.0, [] {
-    ImGuiIO& io = ImGui::GetIO();
-    io.KeyCtrl = true;
-    io.KeysDown['Z'] = true;
-  });
-  host->frame(1.0 / 60.0, [] {
-    ImGuiIO& io = ImGui::GetIO();
-    io.KeyCtrl = false;
-    io.KeysDown['Z'] = false;
-  });
+  press_ctrl(*host, 'Z');
   EXPECT_EQ(doc.scene().location.xyz, start);  // the whole drag was one step
   EXPECT_FALSE(doc.dirty());
 }
@@ -112,12 +114,6 @@ TEST_F(EditorInteraction, DraggingEmptySpaceOrbitsAndAClickPicksAnObstacle) {
   EXPECT_EQ(doc.selection.index, static_cast<int>(doc.scene().obstacles.size()) - 1);
 }
 
-}  // namespace
-}  // namespace isoemp::editor
-
-namespace isoemp::editor {
-namespace {
-
 TEST_F(EditorInteraction, ExportsResultsAScreenshotAndFrames) {
   namespace fs = std::filesystem;
   host->app().session().step(2);
@@ -136,12 +132,6 @@ TEST_F(EditorInteraction, ExportsResultsAScreenshotAndFrames) {
   EXPECT_TRUE(fs::exists(out + "/frames/frame_0000.png"));
   EXPECT_TRUE(fs::exists(out + "/frames/frame_0059.png"));
 }
-
-}  // namespace
-}  // namespace isoemp::editor
-
-namespace isoemp::editor {
-namespace {
 
 TEST(EditorAutosave, UnsavedChangesReachTheRecoveryFileAndSavingClearsIt) {
   namespace fs = std::filesystem;
@@ -170,14 +160,7 @@ TEST(EditorAutosave, UnsavedChangesReachTheRecoveryFileAndSavingClearsIt) {
   EXPECT_EQ(recovery->original_path, scene);
   EXPECT_EQ(recovery->scene.obstacles.size(), doc.scene().obstacles.size());
 
-  host.frame(1.0 / 60.0, [] {  // Ctrl+S
-    ImGui::GetIO().KeyCtrl = true;
-    ImGui::GetIO().KeysDown['S'] = true;
-  });
-  host.frame(1.0 / 60.0, [] {
-    ImGui::GetIO().KeyCtrl = false;
-    ImGui::GetIO().KeysDown['S'] = false;
-  });
+  press_ctrl(host, 'S');
   EXPECT_FALSE(doc.dirty());
   EXPECT_FALSE(fs::exists(config + "/recovery.json"));
   EXPECT_EQ(load_scene(scene).obstacles.size(), doc.scene().obstacles.size());
