@@ -43,4 +43,4 @@ add_library(libisoemp_editor STATIC
 target_include_directories(libisoemp_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_editor
   PUBLIC libisoemp_editor_model PkgConfig::IMGUI  # tests drive ImGui's input
-  PRIVATE isoemp_imgui_opengl3 isoemp_glad PkgConfig::GLFW)
+  PRIVATE isoemp_imgui_opengl3 PkgConfig::GLFW)

@@ -1,6 +1,3 @@
-// glad first: the ImGui OpenGL backend and GLFW must not bring their own GL declarations.
-#include <glad/gl.h>
-
 #include "editor_host.h"
 
 #include <imgui.h>
@@ -79,10 +76,7 @@ void EditorHost::frame(double dt, const std::function<void()>& input) {
   app.build_ui(dt);
   ImGui::Render();
   GlContext& gl = platform.context();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, gl.width(), gl.height());
-  glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  begin_window_frame(gl.width(), gl.height(), Eigen::Vector3f(0.16f, 0.17f, 0.19f));
   app.draw_view(impl_->renderer, gl.width(), gl.height());
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
@@ -91,8 +85,7 @@ void EditorHost::present() { impl_->platform->context().present(); }
 
 Image EditorHost::screenshot() {
   GlContext& gl = impl_->platform->context();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  return read_framebuffer(0, 0, gl.width(), gl.height());
+  return read_window(gl.width(), gl.height());
 }
 
 }  // namespace isoemp::editor

@@ -435,6 +435,18 @@ Image Renderer::render_image(const RenderFrame& frame, const OrbitCamera& camera
   return image;
 }
 
+void begin_window_frame(int width, int height, const Eigen::Vector3f& rgb) {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, width, height);
+  glClearColor(rgb.x(), rgb.y(), rgb.z(), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+Image read_window(int width, int height) {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return read_framebuffer(0, 0, width, height);
+}
+
 Image read_framebuffer(int x, int y, int width, int height) {
   Image image{width, height, std::vector<std::uint8_t>(static_cast<size_t>(width) * height * 4)};
   std::vector<std::uint8_t> rows(image.rgba.size());

@@ -2,6 +2,8 @@
 
 #include <memory>
 
+#include <Eigen/Core>
+
 #include "render/orbit_camera.h"
 #include "render/png_image.h"
 #include "render/render_frame.h"
@@ -35,6 +37,12 @@ class Renderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Starts a frame of a whole window (or OSMesa buffer): its own framebuffer bound, the full
+// viewport, cleared to `rgb`. Front-ends draw panels over it without touching GL themselves.
+void begin_window_frame(int width, int height, const Eigen::Vector3f& rgb);
+// The whole window's framebuffer as drawn so far (a screenshot of the editor).
+Image read_window(int width, int height);
 
 // The pixels of a rectangle of the bound framebuffer (GL coordinates: from the bottom left),
 // as an opaque image with rows top to bottom.
