@@ -14,6 +14,7 @@ add_library(libisoemp
   policy/location_transform.cpp
   optim/exploration_noise.cpp
   optim/policy_updater.cpp
+  optim/search_distribution.cpp
   geometry/triangle_mesh.cpp
   geometry/mesh_file.cpp
   collision/closed_form_distance.cpp
@@ -96,6 +97,7 @@ add_library(libisoemp_experiment
   experiment/golf_scale_experiment.cpp
   experiment/robots_experiment.cpp
   experiment/speeds_experiment.cpp
+  experiment/updaters_experiment.cpp
 )
 target_include_directories(libisoemp_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_experiment

@@ -39,6 +39,7 @@ isoemp_test(demonstration_test
 isoemp_test(optim_test
   engine/optim/exploration_noise_test.cpp
   engine/optim/policy_updater_test.cpp
+  engine/optim/search_distribution_test.cpp
   engine/optim/isoemp_optimizer_test.cpp
   engine/optim/stomp_optimizer_test.cpp)
 isoemp_test(scene_test engine/scene/scene_test.cpp)

@@ -8,11 +8,12 @@ namespace isoemp::cli {
 
 void add_experiment_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "experiment", "Run one of the paper's experiments: letter-a, golf-scale, robots, speeds");
+      "experiment",
+      "Run an experiment: the paper's letter-a, golf-scale, robots, speeds, or updaters");
   auto opt = std::make_shared<ExperimentOptions>();
   auto name = std::make_shared<std::string>();
   opt->assets = ISOEMP_ASSETS_DIR;
-  cmd->add_option("name", *name, "letter-a | golf-scale | robots | speeds")->required();
+  cmd->add_option("name", *name, "letter-a | golf-scale | robots | speeds | updaters")->required();
   cmd->add_option("--out", opt->out, "results folder (default: results/experiment_<name>/)");
   cmd->add_option("--seed", opt->seed, "random seed (default 1)");
   cmd->add_flag("--quick", opt->quick, "few updates and placements (a smoke test)");

@@ -18,6 +18,15 @@ namespace {
 // A bar on a terminal, plain lines (every tenth of the run) otherwise.
 class ProgressPrinter : public OptimizationObserver {
  public:
+  // Why the search ended before its budget.
+  static void print_stop(const Snapshot& s) {
+    if (!s.converged) return;
+    if (s.success) {
+      std::fprintf(stderr, "success at update %d: cost below optimizer.min_total_cost\n", s.update);
+    } else {
+      std::fprintf(stderr, "converged at update %d: the best cost stopped improving\n", s.update);
+    }
+  }
   ProgressPrinter(int updates, bool quiet) : updates_(updates), quiet_(quiet), tty_(isatty(2)) {}
   void on_snapshot(const std::shared_ptr<const Snapshot>& s) override {
     if (quiet_) return;
@@ -38,6 +47,7 @@ class ProgressPrinter : public OptimizationObserver {
           "update %d/%d cost %.6g ik %.6g dissimilarity %.6g collision %.6g via_point %.6g\n",
           s->update, updates_, c.total, c.ik, c.dissimilarity, c.collision, c.via_point);
     }
+    print_stop(*s);
   }
 
  private:
@@ -95,21 +105,20 @@ void add_run_command(CLI::App& app) {
     optimizer.run();
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_results(out, {scene, *problem, optimizer.history(), seconds});
-    if (opt->png || opt->frames > 0) {
-      if (opt->png)
-        write_picture(*problem, *optimizer.history().back(), pictures, out + "/final.png");
-      if (opt->frames > 0)
-        write_frames(*problem, *optimizer.history().back(), pictures, opt->frames, out);
-    }
+    const Snapshot& result = *optimizer.result();
+    write_results(out, {scene, *problem, optimizer.history(), result, seconds});
+    if (opt->png) write_picture(*problem, result, pictures, out + "/final.png");
+    if (opt->frames > 0) write_frames(*problem, result, pictures, opt->frames, out);
     const Snapshot& first = *optimizer.history().front();
     const Snapshot& last = *optimizer.history().back();
     if (!opt->quiet) {
       std::printf(
-          "%s: cost %.6g -> %.6g after %d updates in %.2f s (%d threads); mean IK error %.4g m; "
-          "results in %s/\n",
-          scene.name.c_str(), first.cost.total, last.cost.total, last.update, seconds,
-          optimizer.threads(), last.e.mean(), out.c_str());
+          "%s: cost %.6g -> %.6g (%s of %d updates) in %.2f s (%d threads); mean IK error "
+          "%.4g m; results in %s/\n",
+          scene.name.c_str(), first.cost.total, result.cost.total,
+          result.update == last.update ? "the last"
+                                       : ("update " + std::to_string(result.update)).c_str(),
+          last.update, seconds, optimizer.threads(), result.e.mean(), out.c_str());
     }
   });
 }

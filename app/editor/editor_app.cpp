@@ -160,9 +160,9 @@ void EditorApp::use_path(const std::string& purpose, const std::string& path) {
       }
       document_.edit(s, "choose " + purpose);
     } else if (purpose == "results") {
-      if (!view_ || !view_->problem || view_->history.empty()) throw Error("nothing to export yet");
-      write_results(
-          path, {*view_->scene, *view_->problem, view_->history, view_->history.back()->seconds});
+      if (!view_ || !view_->problem || !view_->result) throw Error("nothing to export yet");
+      write_results(path, {*view_->scene, *view_->problem, view_->history, *view_->result,
+                           view_->history.back()->seconds});
       status_ = "results written to " + path + "/";
     } else if (purpose == "screenshot") {
       pending_screenshot_ = path;
@@ -571,9 +571,9 @@ void EditorApp::draw_view(Renderer& renderer, int framebuffer_width, int framebu
       write_png(*pending_screenshot_, renderer.render_image(frame, scene_view_.camera, w, h));
       status_ = "screenshot written to " + *pending_screenshot_;
     }
-    if (pending_frames_ && view_->problem && view_->latest()) {
-      view_smooth_ = false;
-      write_frames(renderer, *view_->problem, *view_->latest(), scene_view_.camera, w, h,
+    if (pending_frames_ && view_->problem && view_->result) {
+      view_smooth_ = false;  // the frames show the delivered result, as Export results does
+      write_frames(renderer, *view_->problem, *view_->result, scene_view_.camera, w, h,
                    FrameOptions{}, 60, *pending_frames_);
       status_ = "60 frames written to " + *pending_frames_ + "/";
     }

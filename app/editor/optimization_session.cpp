@@ -50,6 +50,7 @@ struct OptimizationSession::Worker {
   bool pending_reset = false;
   int pending_steps = 0;
   bool want_run = false;
+  bool pending_resume = false;
   bool quit = false;
   bool busy = false;
   bool can_step = false;
@@ -116,6 +117,7 @@ void OptimizationSession::Worker::publish() {
   v->message = message;
   if (optimizer) {
     v->history = optimizer->history();
+    v->result = optimizer->result();
     v->done = optimizer->done();
   }
   if (recent_updates.size() >= 2) {
@@ -138,13 +140,16 @@ void OptimizationSession::Worker::loop() {
   for (;;) {
     std::unique_lock<std::mutex> lock(mutex);
     wake.wait(lock, [&] {
-      return quit || pending_scene || pending_reset || (can_step && (want_run || pending_steps));
+      return quit || pending_scene || pending_reset || pending_resume ||
+             (can_step && (want_run || pending_steps));
     });
     if (quit) return;
     std::optional<std::pair<Scene, int>> next;
     next.swap(pending_scene);
     const bool reset = pending_reset;
     pending_reset = false;
+    const bool resume = pending_resume;
+    pending_resume = false;
     bool stepping = can_step && (want_run || pending_steps > 0);
     if (stepping && !want_run) --pending_steps;
     busy = true;
@@ -154,6 +159,12 @@ void OptimizationSession::Worker::loop() {
     if (reset && problem) {
       restart();
       message = "search reset to the initial guess";
+    }
+    if (resume && optimizer && optimizer->done() && !reset) {
+      optimizer->resume(problem->optimizer.updates);
+      message = optimizer->done() ? "" : "search resumed from the current parameters";
+      std::lock_guard<std::mutex> guard(mutex);
+      can_step = !optimizer->done();
     }
     stepping = stepping && optimizer && !optimizer->done() && !reset;
     if (stepping) {
@@ -167,7 +178,7 @@ void OptimizationSession::Worker::loop() {
         want_run = false;
       }
     }
-    if (next || reset || stepping) publish();
+    if (next || reset || resume || stepping) publish();
 
     lock.lock();
     busy = false;
@@ -202,6 +213,7 @@ void OptimizationSession::run() {
   {
     std::lock_guard<std::mutex> lock(worker_->mutex);
     worker_->want_run = true;
+    worker_->pending_resume = !worker_->can_step;
   }
   worker_->wake.notify_all();
 }
@@ -240,7 +252,7 @@ void OptimizationSession::wait_idle() {
   std::unique_lock<std::mutex> lock(worker_->mutex);
   worker_->idle.wait(lock, [&] {
     const Worker& w = *worker_;
-    return !w.busy && !w.pending_scene && !w.pending_reset &&
+    return !w.busy && !w.pending_scene && !w.pending_reset && !w.pending_resume &&
            !(w.can_step && (w.want_run || w.pending_steps > 0));
   });
 }

@@ -20,6 +20,7 @@ struct SessionView {
   std::shared_ptr<const Scene> scene;  // what the problem was built from
   std::shared_ptr<const Problem> problem;
   std::vector<std::shared_ptr<const Snapshot>> history;  // clean roll-out per update
+  std::shared_ptr<const Snapshot> result;  // what the search delivers (its best, by default)
   int scene_revision = -1;                               // the document revision it reflects
   std::string error;    // the scene cannot be searched (a bad file or field)
   std::string message;  // the last thing that happened, for the status bar
@@ -43,6 +44,8 @@ class OptimizationSession {
   OptimizationSession& operator=(const OptimizationSession&) = delete;
 
   void set_scene(const Scene& scene, int revision);
+  // Runs the search; once it is done (budget or convergence), resumes it from the current
+  // theta for another optimizer.updates.
   void run();
   void pause();
   void step(int updates = 1);

@@ -18,12 +18,14 @@ constexpr unsigned kCollision = IM_COL32(240, 90, 80, 255);
 constexpr unsigned kVia = IM_COL32(250, 180, 60, 255);
 constexpr unsigned kAcceleration = IM_COL32(200, 120, 230, 255);
 
-void cost_row(const char* name, double value, unsigned color) {
+void cost_row(const char* name, double latest, double result, unsigned color) {
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
   ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(color), "%s", name);
   ImGui::TableNextColumn();
-  ImGui::Text("%.5g", value);
+  ImGui::Text("%.5g", latest);
+  ImGui::TableNextColumn();
+  ImGui::Text("%.5g", result);
 }
 
 }  // namespace
@@ -36,11 +38,14 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
   if (view.running) {
     if (ImGui::Button("Pause", ImVec2(70, 0))) session.pause();
   } else {
-    ImGui::BeginDisabled(view.done);
-    if (ImGui::Button("Run", ImVec2(70, 0))) session.run();
+    const bool success = latest && latest->success;
+    ImGui::BeginDisabled(success);
+    if (ImGui::Button(view.done ? "Continue" : "Run", ImVec2(70, 0))) session.run();
     ImGui::EndDisabled();
   }
-  help_tooltip("Runs the search on a worker thread (Space); the view follows every update.");
+  help_tooltip(
+      "Runs the search on a worker thread (Space); the view follows every update. Once done, "
+      "continues from the current parameters for another optimizer.updates.");
   ImGui::SameLine();
   ImGui::BeginDisabled(view.done);
   if (ImGui::Button("Step")) session.step();
@@ -56,16 +61,31 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
     ImGui::SameLine();
     ImGui::ProgressBar(K > 0 ? static_cast<float>(latest->update) / K : 1.0f, ImVec2(-1, 0),
                        (std::to_string(latest->update) + " / " + std::to_string(K)).c_str());
-    if (ImGui::BeginTable("costs", 2, ImGuiTableFlags_SizingStretchSame)) {
-      cost_row("total", latest->cost.total, kTotal);
-      cost_row("IK (w)", latest->cost.ik, kIk);
-      cost_row("dissimilarity (v1)", latest->cost.dissimilarity, kDissimilarity);
-      cost_row("collision (v2)", latest->cost.collision, kCollision);
-      cost_row("via-points (v3)", latest->cost.via_point, kVia);
-      cost_row("joint acceleration", latest->cost.joint_acceleration, kAcceleration);
+    // The latest clean roll-out (what the view shows) beside the result the search delivers.
+    const Snapshot& result = view.result ? *view.result : *latest;
+    if (ImGui::BeginTable("costs", 3, ImGuiTableFlags_SizingStretchSame)) {
+      ImGui::TableSetupColumn("term");
+      ImGui::TableSetupColumn(("latest (" + std::to_string(latest->update) + ")").c_str());
+      ImGui::TableSetupColumn(("result (" + std::to_string(result.update) + ")").c_str());
+      ImGui::TableHeadersRow();
+      const CostBreakdown& a = latest->cost;
+      const CostBreakdown& b = result.cost;
+      cost_row("total", a.total, b.total, kTotal);
+      cost_row("IK (w)", a.ik, b.ik, kIk);
+      cost_row("dissimilarity (v1)", a.dissimilarity, b.dissimilarity, kDissimilarity);
+      cost_row("collision (v2)", a.collision, b.collision, kCollision);
+      cost_row("via-points (v3)", a.via_point, b.via_point, kVia);
+      cost_row("joint acceleration", a.joint_acceleration, b.joint_acceleration, kAcceleration);
       ImGui::EndTable();
     }
-    ImGui::Text("mean IK error %.4g m, max %.4g m", latest->e.mean(), latest->e.maxCoeff());
+    help_tooltip(
+        "latest: the clean roll-out of the last update, drawn in the view; result: what export "
+        "writes (optimizer.deliver: the best clean roll-out, or the last).");
+    ImGui::Text("mean IK error %.4g m, max %.4g m (latest)", latest->e.mean(),
+                latest->e.maxCoeff());
+    if (latest->converged && !latest->success) {
+      ImGui::TextDisabled("converged at update %d", latest->update);
+    }
   }
 
   if (ImGui::CollapsingHeader("Cost per update", ImGuiTreeNodeFlags_DefaultOpen)) {

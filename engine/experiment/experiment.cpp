@@ -8,7 +8,7 @@
 namespace isoemp {
 
 std::vector<std::string> experiment_names() {
-  return {"letter-a", "golf-scale", "robots", "speeds"};
+  return {"letter-a", "golf-scale", "robots", "speeds", "updaters"};
 }
 
 std::string run_experiment(const std::string& name, const ExperimentOptions& options) {
@@ -20,6 +20,7 @@ std::string run_experiment(const std::string& name, const ExperimentOptions& opt
   if (name == "golf-scale") run = run_golf_scale_experiment;
   if (name == "robots") run = run_robots_experiment;
   if (name == "speeds") run = run_speeds_experiment;
+  if (name == "updaters") run = run_updaters_experiment;
   if (!run) {
     std::string known;
     for (const std::string& n : experiment_names()) known += (known.empty() ? "" : ", ") + n;

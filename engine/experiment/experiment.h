@@ -15,7 +15,7 @@ struct ExperimentOptions {
   int threads = 0;       // <= 0: one per core
 };
 
-// The paper's experiments by name: letter-a, golf-scale, robots, speeds.
+// The experiments by name: the paper's letter-a, golf-scale, robots, speeds, and updaters.
 std::vector<std::string> experiment_names();
 
 // Runs one experiment, writes its files into options.out and returns the short table it

@@ -14,9 +14,24 @@
 
 namespace isoemp {
 
+const char* const kPaperSearchNote =
+    "Search: the paper's Algorithm 2 verbatim (REPS, fixed exploration covariance: "
+    "optimizer.decay 1, covariance \"fixed\", deliver \"last\", no convergence test), so that "
+    "the trends compare with the paper's figures; `isoemp run` defaults differ (README, "
+    "\"The search\").";
+
+void paper_search(OptimizerSettings& o) {
+  o.method = UpdaterMethod::kReps;
+  o.decay = 1.0;
+  o.covariance = CovarianceUpdate::kFixed;
+  o.deliver = Delivery::kLast;
+  o.tolerance = 0.0;
+}
+
 Scene ExperimentContext::scene(const std::string& file) const {
   Scene s = load_scene(options.assets + "/scenes/" + file);
   s.optimizer.seed = options.seed;
+  paper_search(s.optimizer);
   return s;
 }
 
@@ -48,6 +63,7 @@ IsoempRun run_isoemp(std::shared_ptr<Problem> problem, int threads) {
   IsoempOptimizer optimizer(run.problem, threads);
   optimizer.run();
   run.history = optimizer.history();
+  run.result = optimizer.result();
   return run;
 }
 
@@ -76,7 +92,7 @@ std::string fmt(double value, int digits) {
 }
 
 void IkDeviationSeries::add(const IsoempRun& run) {
-  const Snapshot& last = *run.history.back();
+  const Snapshot& last = *run.result;
   ik.push_back(last.cost.ik);
   deviation_cm.push_back(100 * mean_deviation(*run.problem, last));
   mean_ik_error_m.push_back(last.e.mean());

@@ -18,7 +18,8 @@ namespace isoemp {
 struct ExperimentContext {
   ExperimentOptions options;
 
-  // A shipped scene (assets/scenes/FILE) with the experiment's seed.
+  // A shipped scene (assets/scenes/FILE) with the experiment's seed, searched as the paper's
+  // Algorithm 2 verbatim (paper_search): the paper's experiments compare with its figures.
   Scene scene(const std::string& file) const;
   // Writes out/NAME atomically.
   void write(const std::string& name, const std::string& content) const;
@@ -29,9 +30,16 @@ struct ExperimentContext {
   std::string path(const std::string& name) const { return options.out + "/" + name; }
 };
 
+// The paper's search: REPS over a fixed exploration covariance (no decay, no adaptation),
+// delivering the last clean roll-out, for the full update budget.
+void paper_search(OptimizerSettings& settings);
+// One line for report.md saying so.
+extern const char* const kPaperSearchNote;
+
 struct IsoempRun {
   std::shared_ptr<Problem> problem;
   std::vector<std::shared_ptr<const Snapshot>> history;
+  std::shared_ptr<const Snapshot> result;  // what the search delivered
 };
 IsoempRun run_isoemp(const Scene& scene, int threads);
 // The same for a problem an experiment has adjusted after building it from a scene.

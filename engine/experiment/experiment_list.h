@@ -12,5 +12,6 @@ std::string run_letter_a_experiment(const ExperimentContext& context);
 std::string run_golf_scale_experiment(const ExperimentContext& context);
 std::string run_robots_experiment(const ExperimentContext& context);
 std::string run_speeds_experiment(const ExperimentContext& context);
+std::string run_updaters_experiment(const ExperimentContext& context);
 
 }  // namespace isoemp

@@ -28,7 +28,7 @@ std::string run_golf_scale_experiment(const ExperimentContext& cx) {
     Scene s = base;
     s.weights.v1 = v1;
     const IsoempRun run = run_isoemp(s, cx.options.threads);
-    const Snapshot& last = *run.history.back();
+    const Snapshot& last = *run.result;
     series.add(run);
     cx.picture(*run.problem, last, "v1_" + fmt(v1, 0));
   }
@@ -52,6 +52,7 @@ std::string run_golf_scale_experiment(const ExperimentContext& cx) {
 
   std::ostringstream md, table;
   md << "# golf-scale: weighing reach against shape (paper Fig. 8)\n\n"
+     << kPaperSearchNote << "\n\n"
      << "IRB 140, the golf swing at scale (1.2, 1.2, 0.4) (our raw swing is 2 m across; 0.4 "
         "makes it the size the arm can follow, then 3x in X and Y), w = 100, no obstacles and "
         "no via-point, shape noise 0.05 m, "

@@ -81,7 +81,7 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
     ste.add(*problem, d.history());
     if (k == 0) {
       // Nearly from above: the letter is planar.
-      cx.picture(*a.problem, *a.history.back(), "isoemp_final", 1.3);
+      cx.picture(*a.problem, *a.result, "isoemp_final", 1.3);
       cx.picture(*problem, *b.history().back(), "stomp_final", 1.3);
     }
   }
@@ -145,6 +145,7 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
   const auto size = [](double a, double b) { return a > b ? "larger" : "smaller"; };
   std::ostringstream md;
   md << "# letter-a: ISOEMP against STOMP (paper Fig. 4-5)\n\n"
+     << kPaperSearchNote << "\n\n"
      << "Planar 3R, the letter \"a\" from " << placements << " random initial placements (x, y "
      << "+-5 cm, yaw +-0.2 rad around the scene's), " << K << " updates of "
      << base.optimizer.rollouts << " roll-outs each for every method" << (quick ? " (--quick)" : "")

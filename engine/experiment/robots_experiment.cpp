@@ -29,7 +29,7 @@ std::string run_robots_experiment(const ExperimentContext& cx) {
     updates = s.optimizer.updates;
     rollouts = s.optimizer.rollouts;
     const IsoempRun run = run_isoemp(s, cx.options.threads);
-    const Snapshot& last = *run.history.back();
+    const Snapshot& last = *run.result;
     series.add(run);
     cx.picture(*run.problem, last, robot);
   }
@@ -47,6 +47,7 @@ std::string run_robots_experiment(const ExperimentContext& cx) {
   r["quick"] = cx.options.quick;
   std::ostringstream md, table;
   md << "# robots: one swing, three arms (paper Fig. 9)\n\n"
+     << kPaperSearchNote << "\n\n"
      << "The golf swing at scale (1.2, 1.2, 0.4) as in golf-scale, w = 100, v1 = 10, no "
         "obstacles or via-point, "
      << updates << " updates of " << rollouts << " roll-outs"

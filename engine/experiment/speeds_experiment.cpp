@@ -50,9 +50,9 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
   a.shape.sigma = 0.0;
   const IsoempRun ra = run_isoemp(a, cx.options.threads);
   const Eigen::Vector3d offset =
-      100 * (ra.history.back()->T_WD.translation() - ra.history.front()->T_WD.translation());
-  const double a_err = ra.history.back()->e.mean();
-  cx.picture(*ra.problem, *ra.history.back(), "location_only");
+      100 * (ra.result->T_WD.translation() - ra.history.front()->T_WD.translation());
+  const double a_err = ra.result->e.mean();
+  cx.picture(*ra.problem, *ra.result, "location_only");
 
   // (b, c) the demonstration's horizontal speed at the ball, placed in W as the initial guess.
   const Problem& p0 = *ra.problem;
@@ -78,7 +78,7 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
     s.shape.speed_sigma = kSpeedSigma;  // build_problem adds the local noise at the via time
     const std::shared_ptr<Problem> problem = build_problem(s);
     const IsoempRun run = run_isoemp(problem, cx.options.threads);
-    const Snapshot& last = *run.history.back();
+    const Snapshot& last = *run.result;
     paths.push_back(fk_path(*run.problem, last));
     target.push_back(factors[i] * demo_speed);
     reached.push_back(run.problem->cost.horizontal_speed(paths.back(), t_via));
@@ -133,6 +133,7 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
 
   std::ostringstream md, table;
   md << "# speeds: where and how fast (paper Fig. 11)\n\n"
+     << kPaperSearchNote << "\n\n"
      << "LWR4 (golf_lwr4 scene: table, column, via-point at the ball) with yaw locked, " << K
      << " updates of " << base.optimizer.rollouts << " roll-outs"
      << (cx.options.quick ? " (--quick)" : "") << ".\n\n"

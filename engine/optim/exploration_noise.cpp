@@ -23,7 +23,7 @@ Eigen::MatrixXd ExplorationNoise::smooth_covariance(int N, bool clipped) {
 }
 
 ExplorationNoise::ExplorationNoise(int N, const ExplorationSettings& settings)
-    : settings_(settings) {
+    : N_(N), settings_(settings) {
   shape_covariance_ = settings.sigma_S * settings.sigma_S * smooth_covariance(N, settings.clipped);
   if (settings.sigma_S > 0.0) {
     for (const LocalShapeNoise& local : settings.local) {
@@ -39,18 +39,36 @@ ExplorationNoise::ExplorationNoise(int N, const ExplorationSettings& settings)
   }
 }
 
+void ExplorationNoise::draw_standard(std::mt19937_64& rng, Eigen::VectorXd& z) const {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  // Location first, then the shape column by column: the stream stays the same whatever is
+  // locked or frozen.
+  for (Eigen::Index i = 0; i < z.size(); ++i) z[i] = normal(rng);
+}
+
+void ExplorationNoise::map(const Eigen::VectorXd& y, LocationParameters& eps_L,
+                           Eigen::MatrixXd& eps_S) const {
+  for (int i = 0; i < 6; ++i) eps_L[i] = settings_.locked[i] ? 0.0 : settings_.sigma_L[i] * y[i];
+  const Eigen::Index D = (y.size() - 6) / N_;
+  eps_S.noalias() = shape_factor_ * Eigen::Map<const Eigen::MatrixXd>(y.data() + 6, N_, D);
+}
+
+std::vector<int> ExplorationNoise::active_dimensions(int D) const {
+  std::vector<int> active;
+  for (int i = 0; i < 6; ++i) {
+    if (!settings_.locked[i] && settings_.sigma_L[i] > 0.0) active.push_back(i);
+  }
+  if (settings_.sigma_S > 0.0) {
+    for (int i = 6; i < dimension(D); ++i) active.push_back(i);
+  }
+  return active;
+}
+
 void ExplorationNoise::sample(std::mt19937_64& rng, LocationParameters& eps_L,
                               Eigen::MatrixXd& eps_S) const {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  for (int i = 0; i < 6; ++i) {
-    const double z = normal(rng);  // drawn even when locked: the stream stays the same
-    eps_L[i] = settings_.locked[i] ? 0.0 : settings_.sigma_L[i] * z;
-  }
-  Eigen::MatrixXd z(shape_factor_.rows(), eps_S.cols());
-  for (int c = 0; c < z.cols(); ++c) {
-    for (int r = 0; r < z.rows(); ++r) z(r, c) = normal(rng);
-  }
-  eps_S = shape_factor_ * z;
+  Eigen::VectorXd z(dimension(static_cast<int>(eps_S.cols())));
+  draw_standard(rng, z);
+  map(z, eps_L, eps_S);
 }
 
 }  // namespace isoemp

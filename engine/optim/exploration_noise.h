@@ -52,7 +52,19 @@ class ExplorationNoise {
   // Draws eps_L (zero for locked components) and eps_S (N x eps_S.cols()).
   void sample(std::mt19937_64& rng, LocationParameters& eps_L, Eigen::MatrixXd& eps_S) const;
 
+  // Whitened coordinates: a vector y of 6 + N D standard units (theta_L's six, then the shape
+  // weights column by column) maps to eps_L = sigma_L y (zero where locked) and, per
+  // Cartesian column, eps_S = L y with L the factor of shape_covariance(). sample() is
+  // map(draw_standard()).
+  int dimension(int D) const { return 6 + N_ * D; }
+  void draw_standard(std::mt19937_64& rng, Eigen::VectorXd& z) const;  // z sized dimension(D)
+  void map(const Eigen::VectorXd& y, LocationParameters& eps_L, Eigen::MatrixXd& eps_S) const;
+  // The whitened coordinates that move anything: unlocked location components with a
+  // std-dev, and the shape weights unless the shape is frozen.
+  std::vector<int> active_dimensions(int D) const;
+
  private:
+  int N_;
   ExplorationSettings settings_;
   Eigen::MatrixXd shape_covariance_;
   Eigen::MatrixXd shape_factor_;  // lower Cholesky factor of shape_covariance_

@@ -1,8 +1,12 @@
 #include "optim/isoemp_optimizer.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "common/error.h"
 #include "optim/exploration_noise.h"
 #include "optim/rollout.h"
+#include "optim/search_distribution.h"
 #include "optim/worker_pool.h"
 
 namespace isoemp {
@@ -24,20 +28,43 @@ void IsoempOptimizer::adopt(std::shared_ptr<const Problem> problem) {
   const OptimizerSettings& o = problem_->optimizer;
   if (o.method == UpdaterMethod::kPi2) {
     updater_ = std::make_unique<Pi2Updater>(o.h);
+  } else if (o.method == UpdaterMethod::kCmaes) {
+    updater_ = std::make_unique<CmaesUpdater>();
   } else {
     updater_ = std::make_unique<RepsUpdater>(o.epsilon);
   }
+  // A new distribution starts at the scene's sigmas; a swapped-in problem whose exploration
+  // keeps its structure keeps the step size the search has reached.
+  const int D = static_cast<int>(problem_->theta0.theta_S.cols());
+  const std::vector<int> active = noise_->active_dimensions(D);
+  if (!distribution_ || !distribution_->same_structure(noise_->dimension(D), active, o)) {
+    distribution_ = std::make_unique<SearchDistribution>(noise_->dimension(D), active, o);
+  } else {
+    distribution_->set_settings(o);
+  }
 }
+
+std::shared_ptr<const Snapshot> IsoempOptimizer::result() const {
+  if (problem_->optimizer.deliver == Delivery::kLast || !best_) {
+    return history_.empty() ? nullptr : history_.back();
+  }
+  return best_;
+}
+
+double IsoempOptimizer::exploration_scale() const { return distribution_->scale(); }
 
 void IsoempOptimizer::set_problem(std::shared_ptr<const Problem> problem) {
   if (problem->model->dof() != problem_->model->dof() ||
-      problem->X_H.rows() != problem_->X_H.rows() ||
-      problem->basis.N() != problem_->basis.N()) {
+      problem->X_H.rows() != problem_->X_H.rows() || problem->basis.N() != problem_->basis.N()) {
     throw Error("the new problem has another robot, length or basis count: restart the search");
   }
   adopt(std::move(problem));
   done_ = false;
   evaluated_ = false;
+  // Costs under the old problem do not compare with the new: the best starts anew.
+  epoch_update_ = update_;
+  best_so_far_.clear();
+  best_.reset();
 }
 
 IsoempOptimizer::~IsoempOptimizer() = default;
@@ -55,11 +82,26 @@ std::shared_ptr<const Snapshot> IsoempOptimizer::evaluate() {
   run_rollout(p, theta_, derive_seed(p.optimizer.seed, update_, ~0ull), *workspaces_[0], clean);
   auto snapshot = std::make_shared<Snapshot>(to_snapshot(std::move(clean)));
   snapshot->update = update_;
-  snapshot->converged = snapshot->cost.total < p.optimizer.min_total_cost;
+  snapshot->success = snapshot->cost.total < p.optimizer.min_total_cost;
   snapshot->seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  done_ = snapshot->converged || update_ >= p.optimizer.updates;
   if (!history_.empty() && history_.back()->update == update_) history_.pop_back();  // re-priced
+
+  // The best so far, and whether it has stopped improving.
+  const size_t index = static_cast<size_t>(update_ - epoch_update_);
+  best_so_far_.resize(std::min(best_so_far_.size(), index));
+  const bool better =
+      best_so_far_.empty() || snapshot->cost.total < best_so_far_.back()->cost.total;
+  best_so_far_.push_back(better ? snapshot : best_so_far_.back());
+  best_ = best_so_far_.back();
+  bool stalled = false;
+  const int patience = p.optimizer.patience;
+  if (p.optimizer.tolerance > 0.0 && update_ - patience >= std::max(epoch_update_, window_start_)) {
+    const double before = best_so_far_[index - patience]->cost.total;
+    stalled = before - best_->cost.total <= p.optimizer.tolerance * std::abs(before);
+  }
+  snapshot->converged = snapshot->success || stalled;
+  done_ = snapshot->converged || update_ >= p.optimizer.updates + extra_updates_;
   history_.push_back(snapshot);
   for (OptimizationObserver* o : observers_) o->on_snapshot(snapshot);
   evaluated_ = true;
@@ -77,12 +119,14 @@ bool IsoempOptimizer::step() {
   // Noisy roll-outs in parallel: each writes only its own slot.
   const int K = p.optimizer.rollouts;
   std::vector<PolicyParameters> noise(K);
+  std::vector<Eigen::VectorXd> z(K), y(K);  // each step's normals and whitened step
   Eigen::VectorXd costs(K);
   pool_->parallel_for(K, [&](int i, int worker) {
     std::mt19937_64 rng(derive_seed(base, update_, i));
     PolicyParameters& eps = noise[i];
     eps.theta_S.resize(theta_.theta_S.rows(), theta_.theta_S.cols());
-    noise_->sample(rng, eps.theta_L, eps.theta_S);
+    distribution_->sample(rng, z[i], y[i]);
+    noise_->map(y[i], eps.theta_L, eps.theta_S);
     const PolicyParameters sample{theta_.theta_L + eps.theta_L, theta_.theta_S + eps.theta_S};
     Rollout r;
     run_rollout(p, sample, rng(), *workspaces_[worker], r);
@@ -97,8 +141,16 @@ bool IsoempOptimizer::step() {
     theta_.theta_L += w[i] * noise[i].theta_L;
     theta_.theta_S += w[i] * noise[i].theta_S;
   }
+  distribution_->update(z, y, w);
   ++update_;
   return true;
+}
+
+void IsoempOptimizer::resume(int more) {
+  if (!done_ || history_.empty() || history_.back()->success) return;
+  extra_updates_ = update_ + more - problem_->optimizer.updates;
+  window_start_ = update_;
+  done_ = false;
 }
 
 std::shared_ptr<const Snapshot> IsoempOptimizer::run() {

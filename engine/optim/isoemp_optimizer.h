@@ -13,12 +13,16 @@ namespace isoemp {
 class WorkerPool;
 class RolloutWorkspace;
 class ExplorationNoise;
+class SearchDistribution;
 
 // The ISOEMP loop (paper Algorithm 2). Per update: a clean roll-out of theta (published as a
 // Snapshot; success ends the search when its total cost < min_total_cost), `rollouts` noisy
-// roll-outs theta + eps in parallel, and the updater's weighted mean of the samples as the
-// new theta. Noise for roll-out i of update k comes from derive_seed(seed, k, i), so the
-// result is bit-identical for any thread count.
+// roll-outs theta + eps in parallel, the updater's weighted mean of the samples as the new
+// theta, and the exploration's own update (decay, adapted covariance or CMA-ES). Noise for
+// roll-out i of update k comes from derive_seed(seed, k, i), so the result is bit-identical
+// for any thread count. The search hands back result(): its best clean roll-out (or, with
+// Delivery::kLast, the last one), and ends early once the best stops improving
+// (optimizer.tolerance over optimizer.patience updates).
 class IsoempOptimizer {
  public:
   // threads <= 0: one per core.
@@ -37,6 +41,9 @@ class IsoempOptimizer {
   std::shared_ptr<const Snapshot> evaluate();
   // Steps until done; returns the last snapshot.
   std::shared_ptr<const Snapshot> run();
+  // After the search is done (budget or convergence, not success): allows `more` updates
+  // from the current theta and exploration, with a fresh convergence window.
+  void resume(int more);
 
   // Swaps in a problem of the same structure (robot, T, N): weights, noise, obstacles,
   // via-points, the updater or the update count take effect at the next step; theta and the
@@ -50,6 +57,13 @@ class IsoempOptimizer {
   int threads() const;
   bool done() const { return done_; }
   const std::vector<std::shared_ptr<const Snapshot>>& history() const { return history_; }
+  // What the search delivers: the best clean roll-out under the current problem (the first of
+  // equals), or the latest with Delivery::kLast.
+  std::shared_ptr<const Snapshot> result() const;
+  // The best clean roll-out under the current problem.
+  const std::shared_ptr<const Snapshot>& best() const { return best_; }
+  // The exploration's step size relative to the scene's sigmas (1 at the start).
+  double exploration_scale() const;
 
  private:
   void adopt(std::shared_ptr<const Problem> problem);
@@ -58,9 +72,16 @@ class IsoempOptimizer {
   std::unique_ptr<WorkerPool> pool_;
   std::vector<std::unique_ptr<RolloutWorkspace>> workspaces_;
   std::unique_ptr<ExplorationNoise> noise_;
+  std::unique_ptr<SearchDistribution> distribution_;
   std::unique_ptr<PolicyUpdater> updater_;
   std::vector<OptimizationObserver*> observers_;
   std::vector<std::shared_ptr<const Snapshot>> history_;
+  std::shared_ptr<const Snapshot> best_;
+  // The best clean roll-out up to each update since the problem was last swapped in.
+  std::vector<std::shared_ptr<const Snapshot>> best_so_far_;
+  int epoch_update_ = 0;   // the update at which the current problem was swapped in
+  int extra_updates_ = 0;  // resume(): the budget is optimizer.updates + this
+  int window_start_ = 0;   // the first update the convergence test may look back to
   PolicyParameters theta_;
   int update_ = 0;
   bool done_ = false;

@@ -1,7 +1,12 @@
 #include "optim/policy_updater.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <vector>
+
+#include "optim/search_distribution.h"
 
 namespace isoemp {
 namespace {
@@ -64,6 +69,17 @@ Eigen::VectorXd RepsUpdater::weights(const Eigen::VectorXd& costs) const {
   const double range = costs.maxCoeff() - costs.minCoeff();
   if (!(range > 0.0)) return uniform(static_cast<int>(costs.size()));
   return softmin(costs, temperature(costs));
+}
+
+Eigen::VectorXd CmaesUpdater::weights(const Eigen::VectorXd& costs) const {
+  const int K = static_cast<int>(costs.size());
+  std::vector<int> order(K);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return costs[a] < costs[b]; });
+  const Eigen::VectorXd rank = cmaes_rank_weights(K);
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(K);
+  for (int r = 0; r < rank.size(); ++r) w[order[r]] = rank[r];
+  return w;
 }
 
 }  // namespace isoemp

@@ -43,4 +43,12 @@ class RepsUpdater : public PolicyUpdater {
   double epsilon_;
 };
 
+// CMA-ES's recombination: the best half of the samples by rank, with weights
+// ln((K + 1) / 2) - ln(rank) (cmaes_rank_weights); ties keep the sample order.
+class CmaesUpdater : public PolicyUpdater {
+ public:
+  Eigen::VectorXd weights(const Eigen::VectorXd& costs) const override;
+  std::string name() const override { return "cma-es"; }
+};
+
 }  // namespace isoemp

@@ -14,7 +14,13 @@
 
 namespace isoemp {
 
-enum class UpdaterMethod { kReps, kPi2 };
+enum class UpdaterMethod { kReps, kPi2, kCmaes };
+// What the search hands back: its best clean roll-out, or (the paper's Algorithm 2 verbatim)
+// the last one.
+enum class Delivery { kBest, kLast };
+// The exploration covariance: the scene's (decayed), or adapted by weighted maximum
+// likelihood on top of it (REPS, PI^2; CMA-ES always adapts its own).
+enum class CovarianceUpdate { kFixed, kAdapted };
 
 struct OptimizerSettings {
   UpdaterMethod method = UpdaterMethod::kReps;
@@ -24,6 +30,17 @@ struct OptimizerSettings {
   int updates = 100;     // K
   std::uint64_t seed = 1;
   double min_total_cost = 0.0;  // success: a clean roll-out below this ends the search
+  Delivery deliver = Delivery::kBest;
+  // Every exploration std-dev is multiplied by `decay` per update, down to
+  // `min_sigma_fraction` of the scene's (REPS, PI^2; CMA-ES has its own step-size control).
+  double decay = 0.95;
+  double min_sigma_fraction = 0.05;
+  CovarianceUpdate covariance = CovarianceUpdate::kFixed;
+  double covariance_rate = 0.5;  // weight of the new estimate in the adapted covariance
+  // Convergence: the search ends when its best clean cost has improved by less than this
+  // fraction over the last `patience` updates (0: never).
+  double tolerance = 0.0;
+  int patience = 20;
 };
 
 // Every input of one ISOEMP search, immutable while it runs.

@@ -21,8 +21,11 @@ struct Snapshot {
   Eigen::MatrixXd q;    // T x dof
   Eigen::VectorXd e;    // T
   CostBreakdown cost;
-  bool converged = false;  // cost.total < min_total_cost
-  double seconds = 0.0;    // wall time since the search started
+  bool success = false;  // cost.total < min_total_cost
+  // The search ends here before its update budget: success, or its best clean cost has
+  // stopped improving (optimizer.tolerance over optimizer.patience updates).
+  bool converged = false;
+  double seconds = 0.0;  // wall time since the search started
 };
 
 class OptimizationObserver {

@@ -157,7 +157,8 @@ bool StompOptimizer::step() {
   s->q = q_;
   s->e = std::move(clean.e);
   s->cost = clean.cost;
-  s->converged = s->cost.total < p.optimizer.min_total_cost;
+  s->success = s->cost.total < p.optimizer.min_total_cost;
+  s->converged = s->success;
   s->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   done_ = s->converged || update_ >= p.optimizer.updates;
   history_.push_back(s);

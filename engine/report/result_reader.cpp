@@ -70,8 +70,10 @@ Snapshot read_results(const std::string& dir, const Problem& problem) {
         for (int c = 0; c < 4; ++c) s.T_WD.matrix()(r, c) = j.at("T_WD").at(r).at(c).get<double>();
       }
       for (int i = 0; i < 6; ++i) s.theta.theta_L[i] = j.at("theta_L").at(i).get<double>();
-      s.update = j.at("updates").get<int>();
-      s.cost.total = j.at("final").at("total").get<double>();
+      // The files hold the delivered result ("result"; older folders: the last, "final").
+      const bool delivered = j.contains("result");
+      s.update = j.at(delivered ? "result_update" : "updates").get<int>();
+      s.cost.total = j.at(delivered ? "result" : "final").at("total").get<double>();
       s.converged = j.at("converged").get<bool>();
     } catch (const nlohmann::json::exception& e) {
       throw Error(path + ": not a summary written by isoemp run (" + e.what() + ")");

@@ -7,8 +7,8 @@
 
 namespace isoemp {
 
-// Reads a results folder written by write_results back as the final Snapshot (T_WD, theta_L,
-// X_W, X_D, q, e, final cost) for the problem it came from. Throws Error naming the file and
+// Reads a results folder written by write_results back as the delivered Snapshot (T_WD, theta_L,
+// X_W, X_D, q, e, its cost) for the problem it came from. Throws Error naming the file and
 // line when a file is missing, truncated or does not fit the problem (sample or joint count).
 Snapshot read_results(const std::string& dir, const Problem& problem);
 

@@ -26,6 +26,10 @@ json breakdown_json(const CostBreakdown& c) {
           {"joint_acceleration", c.joint_acceleration}};
 }
 
+const char* method_name(UpdaterMethod m) {
+  return m == UpdaterMethod::kPi2 ? "pi2" : m == UpdaterMethod::kCmaes ? "cma-es" : "reps";
+}
+
 // Shortest text that reads back to the same double.
 std::string number(double v) {
   char buffer[32];
@@ -38,12 +42,15 @@ std::string number(double v) {
 std::string summary_json(const RunRecord& run) {
   const Snapshot& first = *run.history.front();
   const Snapshot& last = *run.history.back();
+  const Snapshot& result = run.result;
+  const OptimizerSettings& o = run.problem.optimizer;
   json j;
   j["scene"] = run.scene.name;
   j["initial"] = breakdown_json(first.cost);
-  j["final"] = breakdown_json(last.cost);
-  // The clean roll-outs are noisy in cost; say which update was best, so that a user can
-  // judge whether more updates or less exploration would pay.
+  j["result"] = breakdown_json(result.cost);  // what joints.csv and trajectory.csv hold
+  j["result_update"] = result.update;
+  j["deliver"] = o.deliver == Delivery::kBest ? "best" : "last";
+  j["final"] = breakdown_json(last.cost);  // the last clean roll-out
   const auto best =
       std::min_element(run.history.begin(), run.history.end(),
                        [](const auto& a, const auto& b) { return a->cost.total < b->cost.total; });
@@ -51,24 +58,26 @@ std::string summary_json(const RunRecord& run) {
   j["best_update"] = (*best)->update;
   j["updates"] = last.update;
   j["seconds"] = run.seconds;
-  j["converged"] = last.converged;
+  j["converged"] = last.converged;  // ended before its update budget (success or tolerance)
+  j["success"] = last.success;
+  j["method"] = method_name(o.method);
   j["T_WD"] = json::array();
   for (int r = 0; r < 4; ++r) {
-    j["T_WD"].push_back({last.T_WD.matrix()(r, 0), last.T_WD.matrix()(r, 1),
-                         last.T_WD.matrix()(r, 2), last.T_WD.matrix()(r, 3)});
+    j["T_WD"].push_back({result.T_WD.matrix()(r, 0), result.T_WD.matrix()(r, 1),
+                         result.T_WD.matrix()(r, 2), result.T_WD.matrix()(r, 3)});
   }
-  j["theta_L"] = std::vector<double>(last.theta.theta_L.data(), last.theta.theta_L.data() + 6);
-  j["mean_ik_error_m"] = last.e.mean();
-  j["max_ik_error_m"] = last.e.maxCoeff();
-  j["mean_deviation_m"] = (run.problem.X_H - last.X_D).rowwise().norm().mean();
-  j["seed"] = run.problem.optimizer.seed;
-  j["samples"] = last.X_W.rows();
+  j["theta_L"] = std::vector<double>(result.theta.theta_L.data(), result.theta.theta_L.data() + 6);
+  j["mean_ik_error_m"] = result.e.mean();
+  j["max_ik_error_m"] = result.e.maxCoeff();
+  j["mean_deviation_m"] = (run.problem.X_H - result.X_D).rowwise().norm().mean();
+  j["seed"] = o.seed;
+  j["samples"] = result.X_W.rows();
   j["dt"] = run.problem.dt;
   return j.dump(2) + "\n";
 }
 
 void write_results(const std::string& dir, const RunRecord& run) {
-  const Snapshot& last = *run.history.back();
+  const Snapshot& last = run.result;
   const Problem& p = run.problem;
   const int T = static_cast<int>(last.X_W.rows());
   const int n = p.model->dof();

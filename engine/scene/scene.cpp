@@ -465,15 +465,44 @@ Scene load_scene(const std::string& file) {
   }
   if (top.has("optimizer")) {
     const Node n = top.at("optimizer");
-    n.expect_object({"method", "epsilon", "h", "rollouts", "updates", "seed", "min_total_cost"});
+    n.expect_object({"method", "epsilon", "h", "rollouts", "updates", "seed", "min_total_cost",
+                     "deliver", "decay", "min_sigma_fraction", "covariance", "covariance_rate",
+                     "tolerance", "patience"});
     const std::string method = n.string("method", "reps");
     if (method == "reps") {
       s.optimizer.method = UpdaterMethod::kReps;
     } else if (method == "pi2") {
       s.optimizer.method = UpdaterMethod::kPi2;
+    } else if (method == "cma-es") {
+      s.optimizer.method = UpdaterMethod::kCmaes;
     } else {
-      n.at("method").fail("\"reps\" or \"pi2\"");
+      n.at("method").fail("\"reps\", \"pi2\" or \"cma-es\"");
     }
+    const std::string deliver = n.string("deliver", "best");
+    if (deliver == "best" || deliver == "last") {
+      s.optimizer.deliver = deliver == "best" ? Delivery::kBest : Delivery::kLast;
+    } else {
+      n.at("deliver").fail("\"best\" or \"last\"");
+    }
+    if (n.has("decay")) {
+      const Node d = n.at("decay");
+      const double decay = d.value().is_number() ? d.value().get<double>() : 0.0;
+      if (!(decay > 0.0 && decay <= 1.0)) d.fail("a number in (0, 1]");
+      s.optimizer.decay = decay;
+    }
+    s.optimizer.min_sigma_fraction =
+        n.number("min_sigma_fraction", s.optimizer.min_sigma_fraction, 0.0, 1.0);
+    const std::string covariance = n.string("covariance", "fixed");
+    if (covariance == "fixed" || covariance == "adapted") {
+      s.optimizer.covariance =
+          covariance == "fixed" ? CovarianceUpdate::kFixed : CovarianceUpdate::kAdapted;
+    } else {
+      n.at("covariance").fail("\"fixed\" or \"adapted\"");
+    }
+    s.optimizer.covariance_rate =
+        n.number("covariance_rate", s.optimizer.covariance_rate, 0.0, 1.0);
+    s.optimizer.tolerance = n.number("tolerance", s.optimizer.tolerance, 0.0);
+    s.optimizer.patience = n.integer("patience", s.optimizer.patience, 1, 1000000);
     s.optimizer.epsilon = n.number("epsilon", s.optimizer.epsilon, 1e-9);
     s.optimizer.h = n.number("h", s.optimizer.h, 1e-9);
     s.optimizer.rollouts = n.integer("rollouts", s.optimizer.rollouts, 2, 100000);
@@ -560,13 +589,24 @@ std::string scene_to_json(const Scene& s) {
     if (v.speed) via["speed"] = *v.speed;
     j["via_points"].push_back(via);
   }
-  j["optimizer"] = {{"method", s.optimizer.method == UpdaterMethod::kPi2 ? "pi2" : "reps"},
-                    {"epsilon", s.optimizer.epsilon},
-                    {"h", s.optimizer.h},
-                    {"rollouts", s.optimizer.rollouts},
-                    {"updates", s.optimizer.updates},
-                    {"seed", s.optimizer.seed},
-                    {"min_total_cost", s.optimizer.min_total_cost}};
+  const char* method = s.optimizer.method == UpdaterMethod::kPi2     ? "pi2"
+                       : s.optimizer.method == UpdaterMethod::kCmaes ? "cma-es"
+                                                                     : "reps";
+  j["optimizer"] = {
+      {"method", method},
+      {"epsilon", s.optimizer.epsilon},
+      {"h", s.optimizer.h},
+      {"rollouts", s.optimizer.rollouts},
+      {"updates", s.optimizer.updates},
+      {"seed", s.optimizer.seed},
+      {"min_total_cost", s.optimizer.min_total_cost},
+      {"deliver", s.optimizer.deliver == Delivery::kBest ? "best" : "last"},
+      {"decay", s.optimizer.decay},
+      {"min_sigma_fraction", s.optimizer.min_sigma_fraction},
+      {"covariance", s.optimizer.covariance == CovarianceUpdate::kFixed ? "fixed" : "adapted"},
+      {"covariance_rate", s.optimizer.covariance_rate},
+      {"tolerance", s.optimizer.tolerance},
+      {"patience", s.optimizer.patience}};
   return j.dump(2) + "\n";
 }
 

@@ -96,5 +96,104 @@ TEST(IsoempOptimizer, PiSquaredAlsoImprovesTheLetter) {
   EXPECT_LT(last->cost.total, 0.5 * optimizer.history().front()->cost.total);
 }
 
+// A first guess that cannot be bettered: the swing where the IRB 140 follows it exactly, no
+// obstacles or via-points, so every sample costs more than the clean roll-out of theta_0.
+TEST(IsoempOptimizer, DeliversTheBestEvenWhenTheFirstGuessIsOptimal) {
+  Scene scene = load_scene(test::asset("scenes/golf_irb140.json"));
+  scene.obstacles.clear();
+  scene.via_points.clear();
+  scene.optimizer.updates = 8;
+  scene.optimizer.rollouts = 6;
+  scene.optimizer.decay = 1.0;
+  const auto problem = build_problem(scene);
+  IsoempOptimizer best(problem);
+  best.run();
+  const Snapshot& initial = *best.history().front();
+  double lowest = initial.cost.total;
+  for (const auto& s : best.history()) lowest = std::min(lowest, s->cost.total);
+  EXPECT_EQ(best.result()->cost.total, lowest);
+  EXPECT_LE(best.result()->cost.total, initial.cost.total);
+  EXPECT_EQ(best.result(), best.best());
+
+  auto verbatim = std::make_shared<Problem>(*problem);
+  verbatim->optimizer.deliver = Delivery::kLast;
+  IsoempOptimizer last(verbatim);
+  last.run();
+  EXPECT_EQ(last.result(), last.history().back());
+  EXPECT_EQ(last.history().back()->cost.total, best.history().back()->cost.total);
+}
+
+TEST(IsoempOptimizer, EveryMethodIsBitIdenticalForAnyThreadCount) {
+  Scene scene = load_scene(test::asset("scenes/golf_irb140.json"));
+  scene.optimizer.updates = 4;
+  scene.optimizer.rollouts = 7;
+  for (const auto& [method, covariance] :
+       {std::pair{UpdaterMethod::kReps, CovarianceUpdate::kAdapted},
+        std::pair{UpdaterMethod::kPi2, CovarianceUpdate::kFixed},
+        std::pair{UpdaterMethod::kCmaes, CovarianceUpdate::kFixed}}) {
+    scene.optimizer.method = method;
+    scene.optimizer.covariance = covariance;
+    const auto problem = build_problem(scene);
+    IsoempOptimizer one(problem, 1), two(problem, 2), three(problem, 3);
+    one.run();
+    two.run();
+    three.run();
+    EXPECT_EQ(one.history().back()->q, two.history().back()->q);
+    EXPECT_EQ(one.history().back()->q, three.history().back()->q);
+    EXPECT_EQ(one.theta().theta_S, three.theta().theta_S);
+    EXPECT_EQ(one.exploration_scale(), two.exploration_scale());
+  }
+}
+
+// The issue that made the search deliver its best: with the defaults (decay, best), the letter
+// ends lower after 60 updates than the paper's fixed exploration ever got, seed for seed.
+TEST(IsoempOptimizer, DefaultsBeatTheFixedExplorationsBestOnTheLetter) {
+  const Scene scene = load_scene(test::asset("scenes/letter_a_planar3r.json"));
+  ASSERT_EQ(scene.optimizer.updates, 60);
+  int wins = 0;
+  std::string costs;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    Scene ours = scene;
+    ours.optimizer.seed = seed;
+    Scene paper = ours;
+    paper.optimizer.decay = 1.0;
+    IsoempOptimizer a(build_problem(ours)), b(build_problem(paper));
+    a.run();
+    b.run();
+    const double delivered = a.result()->cost.total, best_seen = b.best()->cost.total;
+    wins += delivered < best_seen ? 1 : 0;
+    costs += " " + std::to_string(delivered) + "/" + std::to_string(best_seen);
+  }
+  EXPECT_GE(wins, 9) << "delivered/best seen:" << costs;
+}
+
+TEST(IsoempOptimizer, ToleranceEndsTheSearchOnceTheBestStopsImproving) {
+  Scene scene = load_scene(test::asset("scenes/letter_a_planar3r.json"));
+  scene.optimizer.updates = 400;
+  scene.optimizer.tolerance = 1e-3;
+  scene.optimizer.patience = 10;
+  IsoempOptimizer optimizer(build_problem(scene));
+  const auto last = optimizer.run();
+  EXPECT_TRUE(last->converged);
+  EXPECT_FALSE(last->success);
+  EXPECT_LT(last->update, 400);
+  const auto& h = optimizer.history();
+  ASSERT_GT(h.size(), 11u);
+  double before = h.front()->cost.total, now = before;
+  for (size_t k = 0; k < h.size(); ++k) {
+    if (k + 10 < h.size()) before = std::min(before, h[k]->cost.total);
+    now = std::min(now, h[k]->cost.total);
+  }
+  EXPECT_LE(before - now, 1e-3 * before);
+
+  // Resuming goes on from the current theta, with a fresh window.
+  const PolicyParameters theta = optimizer.theta();
+  optimizer.resume(3);
+  ASSERT_FALSE(optimizer.done());
+  ASSERT_TRUE(optimizer.step());
+  EXPECT_EQ(optimizer.update(), last->update + 1);
+  EXPECT_NE(optimizer.theta().theta_S, theta.theta_S);
+}
+
 }  // namespace
 }  // namespace isoemp
