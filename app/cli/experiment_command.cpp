@@ -16,6 +16,8 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("name", *name, "letter-a | golf-scale | robots | speeds | updaters")->required();
   cmd->add_option("--out", opt->out, "results folder (default: results/experiment_<name>/)");
   cmd->add_option("--seed", opt->seed, "random seed (default 1)");
+  cmd->add_option("--seeds", opt->seeds, "updaters: seeds per scene and method (default 10)")
+      ->check(CLI::Range(1, 1000));
   cmd->add_flag("--quick", opt->quick, "few updates and placements (a smoke test)");
   cmd->add_option("--threads", opt->threads, "worker threads (default: one per core)")
       ->check(CLI::NonNegativeNumber);

@@ -13,6 +13,7 @@ struct ExperimentOptions {
   bool quick = false;    // few updates and placements: a smoke test, not the paper's figures
   bool pictures = true;  // solution snapshots through the renderer
   int threads = 0;       // <= 0: one per core
+  int seeds = 0;         // updaters: seeds per scene and method (<= 0: 10, or 2 when quick)
 };
 
 // The experiments by name: the paper's letter-a, golf-scale, robots, speeds, and updaters.

@@ -46,14 +46,15 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
     base.optimizer.rollouts = 8;
   }
   const int K = base.optimizer.updates;
-  // The baseline: STOMP's per-step update, its FK path tracking the demonstration placed in W
-  // weighted w (ISOEMP's IK term: both pay w for not following what they are to follow) and
-  // the dissimilarity v1 on that same path. Variants: the distance weighted v1 only (STOMP may
-  // then deform the letter as cheaply as ISOEMP), and one weight per roll-out (ISOEMP's update).
+  // The baseline as the paper computes it: STOMP's per-step update from the same start, its
+  // cost the scene's C_MP on the FK path of the saturated joints (the distance to the
+  // demonstration placed in W costs v1, as a deformation does). Variants: that distance also
+  // weighted w (as ISOEMP pays w for its IK residual), and one weight per roll-out (ISOEMP's
+  // update).
   StompSettings stomp;
   stomp.sigma = 0.01;  // rad: a tip motion of about ISOEMP's shape noise
-  StompSettings stomp_v1 = stomp;
-  stomp_v1.tracking_weight = 0.0;
+  StompSettings stomp_w = stomp;
+  stomp_w.tracking_weight = -1.0;
   StompSettings stomp_episodic = stomp;
   stomp_episodic.per_step = false;
 
@@ -73,7 +74,7 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
     StompOptimizer b(problem, stomp, cx.options.threads);
     b.run();
     sto.add(*problem, b.history());
-    StompOptimizer c(problem, stomp_v1, cx.options.threads);
+    StompOptimizer c(problem, stomp_w, cx.options.threads);
     c.run();
     stv.add(*problem, c.history());
     StompOptimizer d(problem, stomp_episodic, cx.options.threads);
@@ -88,7 +89,7 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
 
   nlohmann::json r;
   std::ostringstream csv, dat;
-  csv << "update,isoemp_mean,isoemp_std,stomp_mean,stomp_std,stomp_v1_mean,stomp_v1_std,"
+  csv << "update,isoemp_mean,isoemp_std,stomp_mean,stomp_std,stomp_w_mean,stomp_w_std,"
          "stomp_episodic_mean,stomp_episodic_std\n";
   int crossover = -1;
   for (int u = 0; u <= K; ++u) {
@@ -96,8 +97,8 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
     r["isoemp_std"].push_back(iso.stdev(u));
     r["stomp_mean"].push_back(sto.mean(u));
     r["stomp_std"].push_back(sto.stdev(u));
-    r["stomp_v1_mean"].push_back(stv.mean(u));
-    r["stomp_v1_std"].push_back(stv.stdev(u));
+    r["stomp_w_mean"].push_back(stv.mean(u));
+    r["stomp_w_std"].push_back(stv.stdev(u));
     r["stomp_episodic_mean"].push_back(ste.mean(u));
     r["stomp_episodic_std"].push_back(ste.stdev(u));
     if (crossover < 0 && iso.mean(u) < sto.mean(u)) crossover = u;
@@ -111,14 +112,14 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
   r["stomp_final_mean"] = sto.last();
   r["isoemp_final_std"] = iso.stdev(K);
   r["stomp_final_std"] = sto.stdev(K);
-  r["stomp_v1_final_mean"] = stv.last();
+  r["stomp_w_final_mean"] = stv.last();
   r["stomp_episodic_final_mean"] = ste.last();
   r["stomp_sigma_rad"] = stomp.sigma;
-  r["stomp_tracking_weight"] = base.weights.w;
+  r["stomp_w_tracking_weight"] = base.weights.w;
   r["first_update_isoemp_below"] = crossover;
   r["isoemp_deviation_cm"] = iso.deviation_cm();
   r["stomp_deviation_cm"] = sto.deviation_cm();
-  r["stomp_v1_deviation_cm"] = stv.deviation_cm();
+  r["stomp_w_deviation_cm"] = stv.deviation_cm();
   r["stomp_episodic_deviation_cm"] = ste.deviation_cm();
   r["isoemp_final_collision_mean"] = mean_of(iso.collision_last);
   r["stomp_initial_collision_mean"] = mean_of(sto.collision_first);
@@ -137,7 +138,7 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
                "'#1f4e9c' notitle, '' u 1:2 w l lw 2 lc rgb '#1f4e9c' t 'ISOEMP', "
                "'' u 1:(($4-$5)>0?$4-$5:0):($4+$5) w filledcurves lc rgb '#c0392b' notitle, "
                "'' u 1:4 w l lw 2 lc rgb '#c0392b' t 'STOMP', "
-               "'' u 1:6 w l lw 2 dt 2 lc rgb '#c0392b' t 'STOMP, distance x v1 only, mean', "
+               "'' u 1:6 w l lw 2 dt 2 lc rgb '#c0392b' t 'STOMP, distance also x w, mean', "
                "'' u 1:7 w l lw 1 dt 3 lc rgb '#7f7f7f' t 'STOMP, one weight per roll-out, mean'",
            {{"c.dat", dat.str()}});
 
@@ -150,8 +151,8 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
      << "+-5 cm, yaw +-0.2 rad around the scene's), " << K << " updates of "
      << base.optimizer.rollouts << " roll-outs each for every method" << (quick ? " (--quick)" : "")
      << ".\n\n![cost](cost.png)\n\n"
-     << "| | ISOEMP | STOMP | STOMP, distance x v1 only | STOMP, one weight per roll-out | "
-        "paper |\n| --- | --- | --- | --- | --- | --- |\n"
+     << "| | ISOEMP | STOMP (paper's cost) | STOMP, distance also x w | STOMP, one weight per "
+        "roll-out | paper |\n| --- | --- | --- | --- | --- | --- |\n"
      << "| initial mean cost | " << fmt(iso.first(), 1) << " | " << fmt(sto.first(), 1) << " | "
      << fmt(stv.first(), 1) << " | " << fmt(ste.first(), 1) << " | ISOEMP higher |\n"
      << "| final mean cost | " << fmt(iso.last(), 1) << " | " << fmt(sto.last(), 1) << " | "
@@ -161,37 +162,41 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
      << fmt(sto.deviation_cm(), 2) << " | " << fmt(stv.deviation_cm(), 2) << " | "
      << fmt(ste.deviation_cm(), 2) << " | ISOEMP less |\n\n"
      << "STOMP optimizes q_1:T directly: smooth clipped noise per joint over all T steps (sigma "
-     << stomp.sigma << " rad, joints saturated at the limits), started from the IK tracking of "
-     << "the initial placement, with STOMP's own update: every time step weighs the roll-outs "
-     << "by its own cost (the same REPS weighting as ISOEMP, per step). Its cost is the "
-     << "scene's C_MP on the FK path plus the distance between the FK path and the "
-     << "demonstration placed in W, weighted w = " << base.weights.w << ". That distance is "
-     << "what STOMP fails to follow, as the IK residual is what ISOEMP fails to follow, so both "
-     << "pay w for it; the dissimilarity v1 = " << base.weights.v1 << " measures the same "
-     << "distance for STOMP (its path in D against X_H; the deformation above, for ISOEMP mean "
-     << "||X_H - X_D||). Both methods start from the same trajectory, so their first costs "
-     << "differ only by the basis's fit of the demonstration (STOMP follows X_H itself), "
-     << "STOMP's v1 term and where the collision is "
-     << "measured (X_W or the FK path): ISOEMP starts " << order(iso.first(), sto.first())
-     << " here, the paper has it higher. STOMP's collision cost goes from "
+     << stomp.sigma << " rad), every sample saturated at the joint limits, started from the "
+     << "IK tracking of the initial placement (ISOEMP's first clean roll-out: the same initial "
+     << "conditions), with STOMP's own update: every time step weighs the roll-outs by its own "
+     << "cost (the REPS weighting, per step). As in the paper, its cost is the scene's C_MP "
+     << "computed on the FK path of the saturated joints: the dissimilarity v1 = "
+     << base.weights.v1 << " between that path and the demonstration placed in W, the "
+     << "collision and the via-points.\n\n"
+     << "Why the start differs. ISOEMP pays w = " << base.weights.w << " per metre of IK "
+     << "residual, STOMP v1 = " << base.weights.v1 << " per metre of the same miss (the part of "
+     << "the letter out of reach), so ISOEMP starts " << order(iso.first(), sto.first())
+     << " (the paper: higher). An earlier baseline of ours also charged STOMP w for that "
+     << "distance (the third column): it then pays w + v1 for what ISOEMP pays w for and starts "
+     << order(stv.first(), iso.first()) << " than ISOEMP, which is why our ISOEMP did not start "
+     << "above STOMP. That was a modelling choice of ours; the paper's cost is now the default "
+     << "(StompSettings::tracking_weight = 0).\n\n"
+     << "Why the deformations differ. STOMP's collision cost goes from "
      << fmt(mean_of(sto.collision_first), 1) << " to " << fmt(mean_of(sto.collision_last), 1)
-     << " (ISOEMP's to " << fmt(mean_of(iso.collision_last), 1) << "), but STOMP cannot move "
-     << "the letter into reach; ISOEMP ends " << order(iso.last(), sto.last())
-     << " (the paper: lower), with a deformation " << size(iso.deviation_cm(), sto.deviation_cm())
-     << " than STOMP's (the paper: smaller).\n\n"
-     << "Variants. With the distance weighted v1 only (no w), STOMP deforms the letter at "
-     << "ISOEMP's price for a deformation without ever paying for not following the "
-     << "demonstration; it starts " << order(stv.first(), iso.first()) << " than ISOEMP and ends "
-     << order(stv.last(), iso.last()) << ". With one weight per roll-out from its total cost "
-     << "(ISOEMP's update) STOMP goes from " << fmt(ste.first(), 1) << " to " << fmt(ste.last(), 1)
+     << " (ISOEMP's to " << fmt(mean_of(iso.collision_last), 1) << "). STOMP cannot move the "
+     << "letter into reach, only bend the joint path; ISOEMP moves the whole letter (theta_L) and "
+     << "bends it (theta_S), paying v1 per metre of deformation against w per metre of residual, "
+     << "so it trades deformation for reach at w / v1 = "
+     << fmt(base.weights.w / base.weights.v1, 0) << ". ISOEMP ends "
+     << order(iso.last(), sto.last()) << " (the paper: lower), with a "
+     << "deformation " << size(iso.deviation_cm(), sto.deviation_cm())
+     << " than STOMP's (the paper: smaller). With the distance also weighted w, STOMP keeps "
+     << "close to the placed letter and deforms it " << fmt(stv.deviation_cm(), 2)
+     << " cm: the earlier comparison, where ISOEMP deformed more, measured that variant.\n\n"
+     << "With one weight per roll-out from its total cost (ISOEMP's update) STOMP goes from "
+     << fmt(ste.first(), 1) << " to " << fmt(ste.last(), 1)
      << (ste.last() > ste.first() ? ", up" : "")
-     << ": its start already minimizes the distance step by step, and a weighted mean of smooth "
-        "noise over the whole motion cannot clear the collision's few steps without moving all "
-        "the others. STOMP's projection of the update through M (StompSettings::smooth_update) "
-        "is off: built on the clipped covariance, M spans the whole motion, so it spreads a "
-        "local update over all of it and shrinks it by its share of T. Absolute numbers depend on "
-        "our letter, arm and noise scales, not "
-        "the paper's.\n\n"
+     << ": a weighted mean of smooth noise over the whole motion cannot clear the collision's "
+        "few steps without moving all the others. STOMP's projection of the update through M "
+        "(StompSettings::smooth_update) is off: built on the clipped covariance, M spans the "
+        "whole motion, so it spreads a local update over all of it and shrinks it by its share "
+        "of T. Absolute numbers depend on our letter, arm and noise scales, not the paper's.\n\n"
      << "ISOEMP solution (placement 0): ![isoemp](isoemp_final.png) STOMP solution: "
      << "![stomp](stomp_final.png)\n";
   cx.write("report.md", md.str());
@@ -203,7 +208,7 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
         << fmt(iso.deviation_cm(), 2) << "\n"
         << "STOMP                    " << fmt(sto.first(), 1) << "  " << fmt(sto.last(), 1) << "  "
         << fmt(sto.deviation_cm(), 2) << "\n"
-        << "STOMP (dist x v1 only)   " << fmt(stv.first(), 1) << "  " << fmt(stv.last(), 1) << "  "
+        << "STOMP (distance also xw) " << fmt(stv.first(), 1) << "  " << fmt(stv.last(), 1) << "  "
         << fmt(stv.deviation_cm(), 2) << "\n"
         << "STOMP (episodic update)  " << fmt(ste.first(), 1) << "  " << fmt(ste.last(), 1) << "  "
         << fmt(ste.deviation_cm(), 2) << "\n"

@@ -14,6 +14,8 @@
 namespace isoemp {
 namespace {
 
+constexpr double kDecay = 0.95;  // "-decay": every sigma x 0.95 per update
+
 struct Method {
   std::string name;
   void (*configure)(OptimizerSettings&);
@@ -22,14 +24,15 @@ struct Method {
 const std::vector<Method>& methods() {
   static const std::vector<Method> list = {
       {"reps", [](OptimizerSettings& o) { o.method = UpdaterMethod::kReps, o.decay = 1.0; }},
-      {"reps-decay", [](OptimizerSettings& o) { o.method = UpdaterMethod::kReps; }},
+      {"reps-decay",
+       [](OptimizerSettings& o) { o.method = UpdaterMethod::kReps, o.decay = kDecay; }},
       {"reps-adapted",
        [](OptimizerSettings& o) {
          o.method = UpdaterMethod::kReps;
          o.covariance = CovarianceUpdate::kAdapted;
        }},
       {"pi2", [](OptimizerSettings& o) { o.method = UpdaterMethod::kPi2, o.decay = 1.0; }},
-      {"pi2-decay", [](OptimizerSettings& o) { o.method = UpdaterMethod::kPi2; }},
+      {"pi2-decay", [](OptimizerSettings& o) { o.method = UpdaterMethod::kPi2, o.decay = kDecay; }},
       {"cma-es", [](OptimizerSettings& o) { o.method = UpdaterMethod::kCmaes; }},
   };
   return list;
@@ -48,7 +51,7 @@ std::vector<double> delivered_per_update(const IsoempRun& run) {
 
 std::string run_updaters_experiment(const ExperimentContext& cx) {
   const std::vector<std::string> scenes = {"letter_a_planar3r", "golf_lwr4", "golf_irb140"};
-  const int seeds = cx.options.quick ? 2 : 10;
+  const int seeds = cx.options.seeds > 0 ? cx.options.seeds : cx.options.quick ? 2 : 10;
   nlohmann::json r;
   r["methods"] = nlohmann::json::array();
   for (const Method& m : methods()) r["methods"].push_back(m.name);

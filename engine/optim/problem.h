@@ -23,7 +23,7 @@ enum class Delivery { kBest, kLast };
 enum class CovarianceUpdate { kFixed, kAdapted };
 
 struct OptimizerSettings {
-  UpdaterMethod method = UpdaterMethod::kReps;
+  UpdaterMethod method = UpdaterMethod::kCmaes;  // the best of the updaters study (README)
   double epsilon = 0.5;  // REPS KL bound
   double h = 10.0;       // PI^2 eliteness
   int rollouts = 30;     // noisy roll-outs per update
@@ -33,7 +33,7 @@ struct OptimizerSettings {
   Delivery deliver = Delivery::kBest;
   // Every exploration std-dev is multiplied by `decay` per update, down to
   // `min_sigma_fraction` of the scene's (REPS, PI^2; CMA-ES has its own step-size control).
-  double decay = 0.95;
+  double decay = 1.0;
   double min_sigma_fraction = 0.05;
   CovarianceUpdate covariance = CovarianceUpdate::kFixed;
   double covariance_rate = 0.5;  // weight of the new estimate in the adapted covariance

@@ -17,10 +17,11 @@ class WorkerPool;
 struct StompSettings {
   // Std-dev of the smooth joint noise at its peak [rad; m for prismatic joints].
   double sigma = 0.03;
-  // Weight of the IK term's analogue, sum_t ||FK_t - T_WD0 X_H,t||: STOMP has no X_W to
-  // track, so its FK path tracks the demonstration placed in W. < 0: the problem's w, as
-  // ISOEMP weighs its IK residual; 0 leaves the distance to the dissimilarity term (v1).
-  double tracking_weight = -1.0;
+  // Weight of an IK term's analogue, sum_t ||FK_t - T_WD0 X_H,t||. 0 (the paper's): STOMP's
+  // cost is the scene's C_MP on the FK path, so the distance to the demonstration placed in W
+  // costs only its dissimilarity v1. < 0: also the problem's w, as ISOEMP weighs its IK
+  // residual (then STOMP pays w + v1 for what ISOEMP pays w for).
+  double tracking_weight = 0.0;
   // STOMP's own update (Kalakrishnan et al. 2011): every time step weighs the samples by the
   // cost at that step, so a local problem (a collision) gets a local answer. false: one
   // weight per sample from its total cost, as ISOEMP updates theta; from the IK start, which

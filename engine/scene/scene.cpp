@@ -468,7 +468,7 @@ Scene load_scene(const std::string& file) {
     n.expect_object({"method", "epsilon", "h", "rollouts", "updates", "seed", "min_total_cost",
                      "deliver", "decay", "min_sigma_fraction", "covariance", "covariance_rate",
                      "tolerance", "patience"});
-    const std::string method = n.string("method", "reps");
+    const std::string method = n.string("method", "cma-es");
     if (method == "reps") {
       s.optimizer.method = UpdaterMethod::kReps;
     } else if (method == "pi2") {

@@ -49,19 +49,21 @@ TEST(ExperimentCommand, LetterAComparesIsoempWithStomp) {
   EXPECT_NE(table.find("STOMP"), std::string::npos) << table;
   for (const char* key :
        {"isoemp_final_mean", "stomp_final_mean", "isoemp_mean", "isoemp_std", "stomp_mean",
-        "stomp_std", "stomp_v1_mean", "stomp_v1_final_mean", "stomp_episodic_mean"}) {
+        "stomp_std", "stomp_w_mean", "stomp_w_final_mean", "stomp_episodic_mean"}) {
     EXPECT_TRUE(r.contains(key)) << key;
   }
   ASSERT_EQ(r["isoemp_mean"].size(), r["updates"].get<size_t>() + 1);
-  ASSERT_EQ(r["stomp_v1_mean"].size(), r["updates"].get<size_t>() + 1);
+  ASSERT_EQ(r["stomp_w_mean"].size(), r["updates"].get<size_t>() + 1);
   // Robust even in a few updates: ISOEMP and STOMP lower their mean cost (STOMP by clearing
-  // the collision), and STOMP weighing its distance v1 only starts below ISOEMP, which pays
-  // w = 100 for the same distance as its IK residual.
+  // the collision).
   EXPECT_LT(r["isoemp_final_mean"].get<double>(), r["isoemp_mean"][0].get<double>());
   EXPECT_LT(r["stomp_final_mean"].get<double>(), r["stomp_mean"][0].get<double>());
   EXPECT_LT(r["stomp_final_collision_mean"].get<double>(),
             r["stomp_initial_collision_mean"].get<double>());
-  EXPECT_LT(r["stomp_v1_mean"][0].get<double>(), r["isoemp_mean"][0].get<double>());
+  // As in the paper, ISOEMP starts above STOMP (w per metre of residual against v1 per metre
+  // of the same miss), and below the variant that also charges STOMP w.
+  EXPECT_GT(r["isoemp_mean"][0].get<double>(), r["stomp_mean"][0].get<double>());
+  EXPECT_LT(r["isoemp_mean"][0].get<double>(), r["stomp_w_mean"][0].get<double>());
 }
 
 TEST(ExperimentCommand, GolfScaleTradesReachForShape) {

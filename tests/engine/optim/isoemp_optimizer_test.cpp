@@ -145,8 +145,9 @@ TEST(IsoempOptimizer, EveryMethodIsBitIdenticalForAnyThreadCount) {
   }
 }
 
-// The issue that made the search deliver its best: with the defaults (decay, best), the letter
-// ends lower after 60 updates than the paper's fixed exploration ever got, seed for seed.
+// The issue that made the search deliver its best: with the shipped settings (REPS over an
+// adapted covariance, delivering the best), the letter ends lower after 60 updates than the
+// paper's fixed exploration ever got, seed for seed.
 TEST(IsoempOptimizer, DefaultsBeatTheFixedExplorationsBestOnTheLetter) {
   const Scene scene = load_scene(test::asset("scenes/letter_a_planar3r.json"));
   ASSERT_EQ(scene.optimizer.updates, 60);
@@ -156,6 +157,8 @@ TEST(IsoempOptimizer, DefaultsBeatTheFixedExplorationsBestOnTheLetter) {
     Scene ours = scene;
     ours.optimizer.seed = seed;
     Scene paper = ours;
+    paper.optimizer.method = UpdaterMethod::kReps;
+    paper.optimizer.covariance = CovarianceUpdate::kFixed;
     paper.optimizer.decay = 1.0;
     IsoempOptimizer a(build_problem(ours)), b(build_problem(paper));
     a.run();

@@ -52,8 +52,8 @@ TEST(SearchDistribution, AdaptedCovarianceShrinksTowardsTheSelectedSpreadWithinI
   for (int k = 0; k < 4; ++k) y[k][0] = z[k][0] = along[k];
   d.update(z, y, Eigen::VectorXd::Constant(4, 0.25));
   const Eigen::MatrixXd& C = d.covariance();
-  EXPECT_NEAR(C(0, 0), 0.17, 1e-12);          // the weighted mean of the squares
-  EXPECT_NEAR(C(1, 1), 0.01, 1e-12);          // the floor, 0.1^2
+  EXPECT_NEAR(C(0, 0), 0.17, 1e-12);  // the weighted mean of the squares
+  EXPECT_NEAR(C(1, 1), 0.01, 1e-12);  // the floor, 0.1^2
   std::mt19937_64 rng(3);
   Eigen::VectorXd zz, yy;
   d.sample(rng, zz, yy);
@@ -71,7 +71,8 @@ TEST(SearchDistribution, CmaesMinimizesAnIllConditionedQuadratic) {
   Eigen::VectorXd m = Eigen::VectorXd::Constant(n, 3.0);
   auto f = [&](const Eigen::VectorXd& x) {
     double s = 0.0;
-    for (int i = 0; i < n; ++i) s += std::pow(100.0, static_cast<double>(i) / (n - 1)) * x[i] * x[i];
+    for (int i = 0; i < n; ++i)
+      s += std::pow(100.0, static_cast<double>(i) / (n - 1)) * x[i] * x[i];
     return s;
   };
   const double start = f(m);
