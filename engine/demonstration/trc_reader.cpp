@@ -109,6 +109,7 @@ CaptureTrack read_trc_track(const std::string& path, const std::vector<std::stri
   const std::vector<int> chosen = select_markers(trc.markers, markers, path);
   const int T = static_cast<int>(trc.rows.size());
   CaptureTrack track = CaptureTrack::uniform(path, "trc", trc.units, trc.rate, T);
+  for (int m : chosen) track.points.push_back(trc.markers[m]);
   for (int f = 0; f < T; ++f) {
     const auto& cells = trc.rows[f];
     const std::string where = path + ":" + std::to_string(trc.row_lines[f]) + ": ";
