@@ -31,7 +31,9 @@ isoemp_test(cost_test engine/cost/cost_model_test.cpp)
 isoemp_test(demonstration_test
   engine/demonstration/csv_demonstration_reader_test.cpp
   engine/demonstration/c3d_reader_test.cpp
+  engine/demonstration/c3d_vendor_variants_test.cpp
   engine/demonstration/c3d_writer.cpp
+  engine/demonstration/marker_selection_test.cpp
   engine/demonstration/bvh_reader_test.cpp
   engine/demonstration/trc_reader_test.cpp
   engine/demonstration/demonstration_preparation_test.cpp

@@ -14,6 +14,13 @@ struct CaptureInfo {
   int frames = 0;
   std::vector<std::string> points;  // marker labels (C3D, TRC), joints (BVH), columns (CSV)
   std::string note;                 // e.g. the processor type of a C3D
+  // C3D only (empty elsewhere), one per point: the file's description, the fraction of the
+  // frames where the point is valid, and what the reader did to its label ("" when nothing).
+  std::vector<std::string> descriptions;
+  std::vector<double> valid_fraction;
+  std::vector<std::string> label_notes;
+  std::string manufacturer;           // C3D MANUFACTURER:COMPANY, SOFTWARE, VERSION, when given
+  std::vector<std::string> warnings;  // where the file disagreed with itself, and what was read
 };
 
 }  // namespace isoemp

@@ -168,8 +168,9 @@ TEST(C3dReader, CorruptedFilesAreClearErrors) {
   EXPECT_NE(with(1, 0x51).find("byte 1: not a C3D file"), std::string::npos);
   EXPECT_NE(with(512 + 3, 99).find("unknown processor type 99"), std::string::npos);
   EXPECT_NE(with(0, 0).find("parameter section at block 0"), std::string::npos);
-  // Header frame count far beyond the data.
-  EXPECT_NE(with(9, 0x7f).find("truncated point data"), std::string::npos);
+  // Header frame count far beyond the data: POINT:FRAMES fits and is read (more in
+  // c3d_vendor_variants_test).
+  EXPECT_EQ(with(9, 0x7f), "");
   // The first parameter (USED, after the POINT group at 512 + 4) gets data type 7.
   EXPECT_NE(with(512 + 4 + 10 + 8, 7).find("data type 7"), std::string::npos);
 
