@@ -1,4 +1,5 @@
 // isoemp import: a motion-capture file (C3D, TRC, BVH, CSV) to the project's demonstration CSV.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -44,6 +45,42 @@ std::string demonstration_csv(const Demonstration& d) {
   return out;
 }
 
+// Per point: its label, the fraction of frames where it is valid and its description, so
+// that a user can pick one; then what the reader renamed.
+void print_capture_info(const CaptureInfo& info) {
+  std::cout << "file: " << info.source << "\nformat: " << info.format
+            << (info.note.empty() ? "" : " (" + info.note + ")") << "\n";
+  if (!info.manufacturer.empty()) std::cout << "manufacturer: " << info.manufacturer << "\n";
+  std::cout << "rate: " << info.rate << " Hz\nframes: " << info.frames << "\nunits: " << info.units
+            << "\n";
+  for (const std::string& w : info.warnings) std::cout << "note: " << w << "\n";
+  const bool c3d = !info.valid_fraction.empty();
+  std::cout << (info.format == "bvh"   ? "joints"
+                : info.format == "csv" ? "columns"
+                                       : "markers")
+            << " (" << info.points.size()
+            << "):" << (c3d ? " label, valid frames, description" : "") << "\n";
+  size_t width = 0;
+  for (const std::string& p : info.points) width = std::max(width, p.size());
+  for (size_t i = 0; i < info.points.size(); ++i) {
+    if (!c3d) {
+      std::cout << "  " << info.points[i] << "\n";
+      continue;
+    }
+    char valid[32];
+    std::snprintf(valid, sizeof valid, "%5.1f %%", 100.0 * info.valid_fraction[i]);
+    std::string line =
+        "  " + info.points[i] + std::string(width - info.points[i].size(), ' ') + "  " + valid;
+    if (i < info.descriptions.size() && !info.descriptions[i].empty()) {
+      line += "  " + info.descriptions[i];
+    }
+    if (i < info.label_notes.size() && !info.label_notes[i].empty()) {
+      line += "  (" + info.label_notes[i] + ")";
+    }
+    std::cout << line << "\n";
+  }
+}
+
 }  // namespace
 
 void add_import_command(CLI::App& app) {
@@ -59,10 +96,13 @@ void add_import_command(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   cmd->add_option("file", opt->file, "capture file (.c3d, .trc, .bvh, .csv)")->required();
   cmd->add_option("--out", opt->out, "demonstration CSV to write (t,x,y,z; m, s)");
-  cmd->add_flag("--list", opt->list, "print the rate, units, frames and markers or joints");
+  cmd->add_flag(
+      "--list", opt->list,
+      "print the rate, units, frames and markers (label, valid %, description) or joints");
   auto* marker = cmd->add_option("--marker", opt->marker, "C3D/TRC marker label to follow");
   auto* markers =
-      cmd->add_option("--markers", opt->markers, "labels A,B,...: follow their mean point");
+      cmd->add_option("--markers", opt->markers,
+                      "labels or patterns A,B,S:*WRIST*: follow the mean of all matches");
   auto* joint = cmd->add_option("--joint", opt->joint, "BVH joint to follow");
   marker->excludes(markers)->excludes(joint);
   markers->excludes(joint);
@@ -84,15 +124,7 @@ void add_import_command(CLI::App& app) {
     if (!opt->markers.empty()) o.markers = split_names(opt->markers);
     o.joint = opt->joint;
     if (opt->list) {
-      const CaptureInfo info = inspect_capture(opt->file, o);
-      std::cout << "file: " << info.source << "\nformat: " << info.format
-                << (info.note.empty() ? "" : " (" + info.note + ")") << "\nrate: " << info.rate
-                << " Hz\nframes: " << info.frames << "\nunits: " << info.units << "\n"
-                << (info.format == "bvh"   ? "joints"
-                    : info.format == "csv" ? "columns"
-                                           : "markers")
-                << " (" << info.points.size() << "):\n";
-      for (const std::string& p : info.points) std::cout << "  " << p << "\n";
+      print_capture_info(inspect_capture(opt->file, o));
       return;
     }
     if (opt->out.empty()) throw Error("import: --out FILE is required (or --list)");
@@ -124,8 +156,18 @@ void add_import_command(CLI::App& app) {
       throw Error("--smooth: expected an odd window of samples, or 0");
     }
     o.smooth = opt->smooth;
-    const Demonstration d = load_demonstration(opt->file, o);
+    const CaptureTrack track = read_capture_track(opt->file, o);
+    const Demonstration d = prepare_demonstration(track, o);
     write_file_atomically(opt->out, demonstration_csv(d));
+    // Several markers, or a pattern: say which were followed.
+    bool pattern = false;
+    for (const std::string& m : o.markers) pattern = pattern || m.find_first_of("*?") != m.npos;
+    if (track.points.size() > 1 || pattern) {
+      std::string names;
+      for (const std::string& p : track.points) names += (names.empty() ? "" : ", ") + p;
+      std::printf("%s %zu marker%s: %s\n", track.points.size() > 1 ? "the mean of" : "following",
+                  track.points.size(), track.points.size() > 1 ? "s" : "", names.c_str());
+    }
     std::printf("%s: %d samples over %.6g s (file rate %.6g Hz, units %s), %d invalid filled\n",
                 opt->out.c_str(), d.samples(), d.duration(), d.rate, d.units.c_str(),
                 d.filled_samples);

@@ -25,6 +25,7 @@ test::C3dSpec letter_capture() {
   s.rate = 120.0f;
   s.units = "mm";
   s.labels = {"Pen", "Elbow"};
+  s.descriptions = {"pen tip", ""};
   for (int f = 0; f < letter.samples(); ++f) {
     const Eigen::Vector3d p = letter.position.row(f).transpose() * 1000.0;
     // Demonstration (x, y, z) z-up is capture (x, z, -y) y-up.
@@ -40,7 +41,8 @@ TEST(ImportCommand, ListsAndConvertsAC3dMarker) {
   std::string out, err;
   ASSERT_EQ(isoemp::test::run_isoemp("import " + c3d + " --list", &err, &out), 0) << err;
   for (const char* line : {"format: c3d (Intel, float data)", "rate: 120 Hz", "units: mm",
-                           "markers (2):", "  Pen\n", "  Elbow\n"}) {
+                           "markers (2): label, valid frames, description\n",
+                           "  Pen     98.8 %  pen tip\n", "  Elbow  100.0 %\n"}) {
     EXPECT_NE(out.find(line), std::string::npos) << line << " in\n" << out;
   }
   const std::string csv = test::temp_path("letter_import.csv");
@@ -81,6 +83,50 @@ TEST(ImportCommand, BadInputIsOneLineAndStatus2) {
       isoemp::test::run_isoemp("import " + c3d + " --marker Pen --joint Hand --out " + csv, &err),
       2);
   EXPECT_FALSE(std::filesystem::exists(csv));
+}
+
+// A vendor's export: the header overstates the frames, a label repeats, Vicon's subject
+// prefixes; --list says all of it, and a pattern follows the mean of its matches.
+TEST(ImportCommand, ListsWhatAVendorFileDisagreesOnAndFollowsAPattern) {
+  test::C3dSpec s = letter_capture();
+  s.labels = {"Subject01:Pen", "Subject01:Pen"};
+  s.descriptions = {"tip", "tip again"};
+  s.header_last = 1149;
+  s.company = "Vicon";
+  s.software = "Nexus";
+  for (auto& row : s.points) row[1] = row[0] + Eigen::Vector3d(0, 20.0, 0);
+  const std::string c3d = test::temp_path("vendor.c3d");
+  test::write_c3d(c3d, s);
+  std::string out, err;
+  ASSERT_EQ(isoemp::test::run_isoemp("import " + c3d + " --list", &err, &out), 0) << err;
+  for (const char* line :
+       {"manufacturer: Vicon, Nexus\n", "frames: 240\n",
+        "note: frames: the header (frames 1..1149) says 1149, POINT:FRAMES says 240",
+        "  Subject01:Pen     98.8 %  tip\n",
+        "  Subject01:Pen_2  100.0 %  tip again  (a repeat of 'Subject01:Pen' in the file, "
+        "renamed)\n"}) {
+    EXPECT_NE(out.find(line), std::string::npos) << line << " in\n" << out;
+  }
+  const std::string csv = test::temp_path("vendor.csv");
+  ASSERT_EQ(isoemp::test::run_isoemp(
+                "import " + c3d + " --markers 'Subject01:*Pen*' --up y --out " + csv, &err, &out),
+            0)
+      << err;
+  EXPECT_NE(out.find("the mean of 2 markers: Subject01:Pen, Subject01:Pen_2\n"), std::string::npos)
+      << out;
+  const Demonstration d = read_csv_demonstration(csv);
+  const Demonstration letter = read_csv_demonstration(test::asset("demos/letter_a.csv"));
+  ASSERT_EQ(d.samples(), letter.samples());
+  // Capture y (up) +20 mm on the second marker: +10 mm in z on the mean.
+  EXPECT_NEAR(d.position(0, 2), letter.position(0, 2) + 0.010, 1e-6);
+
+  EXPECT_EQ(
+      isoemp::test::run_isoemp("import " + c3d + " --markers 'Subject02:*' --out " + csv, &err), 2);
+  EXPECT_NE(err.find("no marker matches 'Subject02:*' (nearest: Subject01:Pen, Subject01:Pen_2; "
+                     "the file has: Subject01:Pen, Subject01:Pen_2)"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
 
 TEST(ImportCommand, SceneWithAC3dDemonstrationRunsEndToEnd) {
