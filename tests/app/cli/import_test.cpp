@@ -161,5 +161,45 @@ TEST(ImportCommand, SceneWithAC3dDemonstrationRunsEndToEnd) {
   EXPECT_EQ(used["demonstration"]["resample"]["samples"], 120);
 }
 
+// A scene's "markers" take patterns too: the run follows the mean of the matches, and a
+// pattern that matches nothing stops the run with the nearest labels.
+TEST(ImportCommand, SceneMarkersTakeAPattern) {
+  const std::string dir = test::temp_path("c3d_pattern_scene");
+  std::filesystem::create_directories(dir);
+  test::C3dSpec s = letter_capture();
+  s.labels = {"Subject01:Pen", "Subject01:PenBack"};
+  for (auto& row : s.points) row[1] = row[0];
+  test::write_c3d(dir + "/letter.c3d", s);
+  auto scene = [&](const std::string& pattern) {
+    std::ofstream(dir + "/scene.json") << R"({
+      "name": "letter_pattern",
+      "robot": {"urdf": ")" + test::asset("robots/planar3r.urdf") +
+                                              R"("},
+      "demonstration": {"file": "letter.c3d", "markers": [")" +
+                                              pattern + R"("], "up_axis": "y",
+                        "resample": {"samples": 60}, "max_gap": 0.05},
+      "location": {"xyz": [0.98, 0.35, 0.0], "sigma": [0.03, 0.03, 0, 0, 0, 0.05],
+                   "locked": ["z", "roll", "pitch"]},
+      "shape": {"basis": 10, "sigma": 0.01},
+      "ik": {"q0": [0.3, 0.5, 0.5]},
+      "optimizer": {"rollouts": 2, "updates": 1, "seed": 1}
+    })";
+  };
+  std::string err;
+  scene("Subject01:Pen*");
+  ASSERT_EQ(
+      isoemp::test::run_isoemp("run " + dir + "/scene.json --quiet --out " + dir + "/out", &err), 0)
+      << err;
+  const auto summary =
+      nlohmann::json::parse(isoemp::test::read_text_file(dir + "/out/summary.json"));
+  EXPECT_EQ(summary["samples"].get<int>(), 60);
+  scene("Subject01:*Elbow*");
+  EXPECT_EQ(
+      isoemp::test::run_isoemp("run " + dir + "/scene.json --quiet --out " + dir + "/out2", &err),
+      2);
+  EXPECT_NE(err.find("no marker matches 'Subject01:*Elbow*'"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+}
+
 }  // namespace
 }  // namespace isoemp
