@@ -79,6 +79,10 @@ TEST(ImportCommand, BadInputIsOneLineAndStatus2) {
   EXPECT_EQ(isoemp::test::run_isoemp("import " + c3d + " --marker Pen --out " + csv, &err), 2);
   EXPECT_NE(err.find(": byte "), std::string::npos) << err;
   EXPECT_NE(err.find("truncated point data"), std::string::npos) << err;
+  // All the counts agree on more than the file holds: they are named.
+  EXPECT_NE(err.find("the header (frames 1..240) says 240, POINT:FRAMES says 240"),
+            std::string::npos)
+      << err;
   EXPECT_EQ(
       isoemp::test::run_isoemp("import " + c3d + " --marker Pen --joint Hand --out " + csv, &err),
       2);

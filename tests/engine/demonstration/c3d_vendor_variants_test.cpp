@@ -1,6 +1,7 @@
 // C3D as vendors write it: counts that disagree with the data, long captures, miscounted
 // sections, label overflow, blank and repeated labels, "not seen" samples. Every file is
 // written here by test::c3d_bytes, in the byte orders where the variant depends on them.
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct Variant {
   int processor;
   bool floats;
 };
+
+void PrintTo(const Variant& v, std::ostream* os) {
+  *os << v.processor << (v.floats ? " float" : " integer");
+}
 
 std::string name_of(const ::testing::TestParamInfo<Variant>& info) {
   const char* p = info.param.processor == 84 ? "Intel" : info.param.processor == 85 ? "Dec" : "Sgi";
