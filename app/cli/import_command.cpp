@@ -50,7 +50,7 @@ void add_import_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "import", "Convert a motion capture (C3D, TRC, BVH, CSV) to a demonstration CSV (t,x,y,z)");
   struct Options {
-    std::string file, out, marker, markers, joint, format, up = "z", units, trim;
+    std::string file, out, marker, markers, joint, format, up = "z", units, trim, origin = "file";
     std::optional<int> resample;
     std::optional<double> rate, max_gap;
     int smooth = 0;
@@ -77,6 +77,10 @@ void add_import_command(CLI::App& app) {
   cmd->add_option("--max-gap", opt->max_gap,
                   "longest run of invalid samples to fill by interpolation [s] (default 0.1)");
   cmd->add_option("--smooth", opt->smooth, "centred moving average over W samples (odd)");
+  cmd->add_option(
+         "--origin", opt->origin,
+         "file (as recorded), first (first sample at 0) or centroid (the path's mean at 0)")
+      ->check(CLI::IsMember({"file", "first", "centroid"}));
   cmd->callback([opt] {
     DemonstrationOptions o;
     o.format = opt->format;
@@ -124,6 +128,7 @@ void add_import_command(CLI::App& app) {
       throw Error("--smooth: expected an odd window of samples, or 0");
     }
     o.smooth = opt->smooth;
+    o.origin = opt->origin;
     const Demonstration d = load_demonstration(opt->file, o);
     write_file_atomically(opt->out, demonstration_csv(d));
     std::printf("%s: %d samples over %.6g s (file rate %.6g Hz, units %s), %d invalid filled\n",

@@ -95,6 +95,8 @@ void EditorDocument::import_demonstration(const std::string& file) {
   }
   s.demonstration.file = stored;
   s.demonstration.options = DemonstrationOptions{};  // the new file's format and markers
+  // A lab-frame capture lands where frame D is, not metres away.
+  s.demonstration.options.origin = "first";
   edit(s, "import demonstration " + fs::path(file).filename().string());
 }
 

@@ -57,7 +57,8 @@ CaptureTrack read_csv_track(const std::string& path, std::optional<double> rate)
   for (int k = 0; k < 3; ++k) {
     const char* names[3] = {"x", "y", "z"};
     xyz[k] = find_column(header, names[k]);
-    if (xyz[k] < 0) throw missing(names[k]);
+    // x,y without z: planar data (tablet, pen) at z = 0.
+    if (xyz[k] < 0 && !(k == 2 && xyz[0] >= 0 && xyz[1] >= 0)) throw missing(names[k]);
   }
   // Orientation: all four quaternion columns, or all three rotation-vector ones.
   std::vector<int> q_columns, r_columns;
@@ -101,7 +102,7 @@ CaptureTrack read_csv_track(const std::string& path, std::optional<double> rate)
     bool lost = false;
     if (t_column >= 0) times.push_back(number(t_column, false, &lost));
     Eigen::Vector3d p;
-    for (int k = 0; k < 3; ++k) p[k] = number(xyz[k], true, &lost);
+    for (int k = 0; k < 3; ++k) p[k] = xyz[k] < 0 ? 0.0 : number(xyz[k], true, &lost);
     if (!q_columns.empty()) {
       Eigen::Quaterniond q(number(q_columns[0], true, &lost), number(q_columns[1], true, &lost),
                            number(q_columns[2], true, &lost), number(q_columns[3], true, &lost));

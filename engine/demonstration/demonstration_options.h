@@ -24,6 +24,9 @@ struct DemonstrationOptions {
     std::optional<int> samples;
   } resample;
 
+  // The point of the prepared path put at D's origin (scaling is about it): "file" keeps the
+  // file's coordinates, "first" moves the first sample there, "centroid" the path's mean.
+  std::string origin = "file";
   double max_gap = 0.1;  // longest run of invalid samples filled by interpolation [s]
   int smooth = 0;        // centred moving-average window in samples (odd); 0 or 1: off
 };

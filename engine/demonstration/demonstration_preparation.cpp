@@ -189,6 +189,14 @@ Demonstration prepare_demonstration(const CaptureTrack& track, const Demonstrati
     d.position = position;
     d.orientation = orientation;
   }
+  // Lab coordinates sit metres from anything: put the chosen point at D's origin.
+  if (o.origin == "first") {
+    d.position.rowwise() -= Eigen::RowVector3d(d.position.row(0));
+  } else if (o.origin == "centroid") {
+    d.position.rowwise() -= Eigen::RowVector3d(d.position.colwise().mean());
+  } else if (o.origin != "file") {
+    throw Error(file + ": origin '" + o.origin + "' (expected file, first or centroid)");
+  }
   return d;
 }
 

@@ -13,9 +13,10 @@ namespace isoemp {
 // Turns a capture track into a Demonstration, in this order: units to metres, the up axis
 // onto +z, trim, fill gaps of invalid samples (linear; slerp for orientations; held at the
 // ends) up to max_gap, smooth (centred moving average whose window shrinks near the ends so
-// the end points stay), resample (linear; slerp). Times start at 0. Throws Error naming the
-// file for what cannot be done (unknown units, a gap longer than max_gap, a trim outside the
-// file, fewer than 2 samples left).
+// the end points stay), resample (linear; slerp), the origin (the first sample or the centroid
+// moved to D's origin, or as in the file). Times start at 0. Throws Error naming the file for
+// what cannot be done (unknown units, a gap longer than max_gap, a trim outside the file,
+// fewer than 2 samples left).
 Demonstration prepare_demonstration(const CaptureTrack& track, const DemonstrationOptions& options);
 
 // Metres per unit for "m", "cm", "mm" (case-insensitive; also the spelled-out names).

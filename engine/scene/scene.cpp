@@ -269,7 +269,11 @@ Scene load_scene(const std::string& file) {
   if (!in) throw Error(file + ": cannot open scene file");
   std::stringstream text;
   text << in.rdbuf();
-  const std::string content = text.str();
+  return parse_scene(text.str(), file);
+}
+
+Scene parse_scene(const std::string& content, const std::string& path, const std::string& label) {
+  const std::string& file = label.empty() ? path : label;
   json root;
   try {
     root = json::parse(content);
@@ -287,11 +291,11 @@ Scene load_scene(const std::string& file) {
   }
 
   Scene s;
-  s.path = file;
+  s.path = path;
   const Node top(root, "", file);
   top.expect_object({"name", "robot", "demonstration", "location", "shape", "ik", "weights",
                      "collision", "obstacles", "via_points", "optimizer"});
-  s.name = top.string("name", std::filesystem::path(file).stem().string());
+  s.name = top.string("name", std::filesystem::path(path).stem().string());
 
   {
     const Node n = top.at("robot");
@@ -309,7 +313,7 @@ Scene load_scene(const std::string& file) {
   {
     const Node n = top.at("demonstration");
     n.expect_object({"file", "scale", "format", "marker", "markers", "joint", "up_axis", "units",
-                     "rate", "trim", "resample", "max_gap", "smooth"});
+                     "rate", "trim", "resample", "max_gap", "smooth", "origin"});
     s.demonstration.file = n.at("file").string();
     s.demonstration.scale = n.vector3("scale", Eigen::Vector3d::Ones());
     DemonstrationOptions& o = s.demonstration.options;
@@ -361,6 +365,10 @@ Scene load_scene(const std::string& file) {
       if (r.has("rate") == r.has("samples")) r.fail("{\"rate\": Hz} or {\"samples\": N}");
       if (r.has("rate")) o.resample.rate = r.at("rate").number(1e-9);
       if (r.has("samples")) o.resample.samples = r.at("samples").integer(2, 100000000);
+    }
+    o.origin = n.string("origin", "file");
+    if (o.origin != "file" && o.origin != "first" && o.origin != "centroid") {
+      n.at("origin").fail("\"file\", \"first\" or \"centroid\"");
     }
     o.max_gap = n.number("max_gap", o.max_gap, 0.0);
     o.smooth = n.integer("smooth", 0, 0, 100001);
@@ -510,6 +518,7 @@ std::string scene_to_json(const Scene& s) {
     if (o.markers.size() > 1) d["markers"] = o.markers;
     if (!o.joint.empty()) d["joint"] = o.joint;
     if (!o.units.empty()) d["units"] = o.units;
+    if (o.origin != "file") d["origin"] = o.origin;
     if (o.rate) d["rate"] = *o.rate;
     json trim = json::object();
     if (o.trim.start) trim["start"] = *o.trim.start;

@@ -85,6 +85,10 @@ struct Scene {
 
 // Reads and checks a scene file. Throws Error "FILE: json.path: what was expected".
 Scene load_scene(const std::string& path);
+// The same from JSON text, as if it were the file `path` (relative paths resolve against it);
+// messages start with `label` instead of the path when one is given (a batch names its job).
+Scene parse_scene(const std::string& json_text, const std::string& path,
+                  const std::string& label = "");
 // The same scene to be stored at `new_path`: its relative file paths (URDF, demonstration,
 // meshes) rewritten to point at the same files from there; absolute paths stay.
 Scene relocated(const Scene& scene, const std::string& new_path);

@@ -58,6 +58,19 @@ TEST(ImportCommand, ListsAndConvertsAC3dMarker) {
   EXPECT_NEAR(d.position(0, 0), letter.position(0, 0), 1e-6);
   EXPECT_NEAR(d.position(99, 1), letter.position(letter.samples() - 1, 1), 1e-6);
   EXPECT_NEAR(d.position(50, 2), 0.0, 1e-6);
+  // --origin first: the first sample at 0, the path otherwise the same.
+  const std::string moved = test::temp_path("letter_import_first.csv");
+  ASSERT_EQ(isoemp::test::run_isoemp(
+                "import " + c3d + " --marker Pen --up y --origin first --out " + moved, &err, &out),
+            0)
+      << err;
+  const std::string kept = test::temp_path("letter_import_file.csv");
+  ASSERT_EQ(isoemp::test::run_isoemp("import " + c3d + " --marker Pen --up y --out " + kept), 0);
+  const Demonstration f = read_csv_demonstration(moved);
+  const Demonstration g = read_csv_demonstration(kept);
+  EXPECT_NEAR(f.position.row(0).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((f.position.row(120) - (g.position.row(120) - g.position.row(0))).norm(), 0.0, 1e-9);
+  EXPECT_EQ(isoemp::test::run_isoemp("import " + c3d + " --origin middle --out " + moved, &err), 2);
 }
 
 TEST(ImportCommand, BadInputIsOneLineAndStatus2) {

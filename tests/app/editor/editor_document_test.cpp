@@ -76,6 +76,8 @@ TEST(EditorDocument, ImportsADemonstrationRelativeToTheScene) {
   doc.open(test::asset("scenes/golf_lwr4.json"));
   doc.import_demonstration(test::asset("demos/letter_a.csv"));
   EXPECT_EQ(doc.scene().demonstration.file, "../demos/letter_a.csv");
+  // A capture in lab coordinates lands where frame D is: its first sample at D's origin.
+  EXPECT_EQ(doc.scene().demonstration.options.origin, "first");
   EXPECT_TRUE(doc.dirty());
   EXPECT_TRUE(doc.undo());
   EXPECT_EQ(doc.scene().demonstration.file, "../demos/golf_swing.csv");

@@ -43,5 +43,18 @@ TEST(CsvDemonstration, BadFilesNameTheLine) {
   EXPECT_THROW(read_csv_demonstration("/no/such/demo.csv"), Error);
 }
 
+TEST(CsvDemonstration, XAndYWithoutZArePlanar) {
+  // Tablet or pen data: no z column, read at z = 0.
+  const std::string path =
+      test::write_temp_file("demo_planar.csv", "t,x,y\n0,0.1,0.2\n0.5,0.3,0.4\n1.0,0.5,0.6\n");
+  const Demonstration d = read_csv_demonstration(path);
+  ASSERT_EQ(d.samples(), 3);
+  EXPECT_DOUBLE_EQ(d.position(2, 0), 0.5);
+  EXPECT_DOUBLE_EQ(d.position(2, 1), 0.6);
+  EXPECT_DOUBLE_EQ(d.position.col(2).cwiseAbs().maxCoeff(), 0.0);
+  // Without y it is still refused, naming the column.
+  expect_error("t,x,z\n0,1,2\n1,2,3\n", "header has no column 'y'");
+}
+
 }  // namespace
 }  // namespace isoemp

@@ -136,5 +136,23 @@ TEST(DemonstrationPreparation, SmoothingKeepsLinesAndEndsAndDampsNoise) {
   EXPECT_NE(error_of(t, o).find("odd"), std::string::npos);
 }
 
+TEST(DemonstrationPreparation, OriginAtTheFirstSampleOrTheCentroid) {
+  DemonstrationOptions o;
+  o.units = "m";
+  const Demonstration file = prepare_demonstration(line_track(), o);
+  EXPECT_DOUBLE_EQ(file.position(0, 1), 1000.0);  // as recorded
+  o.origin = "first";
+  const Demonstration first = prepare_demonstration(line_track(), o);
+  EXPECT_DOUBLE_EQ(first.position.row(0).norm(), 0.0);
+  EXPECT_NEAR(first.position(10, 0), 1000.0, 1e-9);
+  EXPECT_NEAR(first.position(10, 1), 100.0, 1e-9);
+  o.origin = "centroid";
+  const Demonstration centroid = prepare_demonstration(line_track(), o);
+  EXPECT_NEAR(centroid.position.colwise().mean().norm(), 0.0, 1e-9);
+  EXPECT_NEAR(centroid.position(5, 1), 0.0, 1e-9);  // the middle of the line
+  o.origin = "middle";
+  EXPECT_NE(error_of(line_track(), o).find("origin 'middle'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace isoemp

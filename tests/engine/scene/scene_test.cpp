@@ -137,5 +137,34 @@ TEST(Scene, ProblemBuilderChecksFilesAndCrossFieldRules) {
   }
 }
 
+TEST(Scene, DemonstrationOriginIsReadWrittenAndScaledAbout) {
+  const std::string scene_path = test::asset("scenes/golf_lwr4.json");
+  Scene scene = load_scene(scene_path);
+  const auto plain = build_problem(scene);
+  EXPECT_EQ(scene.demonstration.options.origin, "file");
+  EXPECT_EQ(scene_to_json(scene).find("\"origin\""), std::string::npos);
+  scene.demonstration.options.origin = "first";
+  const auto first = build_problem(scene);
+  // Scaled about the first sample: X_H = scale (P - P_0).
+  EXPECT_DOUBLE_EQ(first->X_H.row(0).norm(), 0.0);
+  for (int t : {10, 200}) {
+    EXPECT_NEAR((first->X_H.row(t) - (plain->X_H.row(t) - plain->X_H.row(0))).norm(), 0.0, 1e-12);
+  }
+  const Scene back = parse_scene(scene_to_json(scene), scene_path);
+  EXPECT_EQ(back.demonstration.options.origin, "first");
+  // A bad value names the field; parse_scene names the label it is given.
+  std::string json = scene_to_json(scene);
+  json.replace(json.find("\"first\""), 7, "\"middle\"");
+  try {
+    parse_scene(json, scene_path, "batch.json: job 2");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("batch.json: job 2: demonstration.origin: expected "
+                                         "\"file\", \"first\" or \"centroid\""),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace isoemp
