@@ -87,6 +87,20 @@ target_link_libraries(libisoemp_render
           ${CMAKE_DL_LIBS})
 set_target_properties(libisoemp_render PROPERTIES OUTPUT_NAME isoemp_render)
 
+# --- libisoemp_batch: batch manifests, jobs, resume, shards, the batch summary ------------
+add_library(libisoemp_batch
+  batch/scene_run.cpp
+  batch/file_hash.cpp
+  batch/batch_manifest.cpp
+  batch/job_record.cpp
+  batch/batch_summary.cpp
+  batch/batch_runner.cpp
+)
+target_include_directories(libisoemp_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(libisoemp_batch
+  PUBLIC libisoemp libisoemp_render PRIVATE nlohmann_json::nlohmann_json)
+set_target_properties(libisoemp_batch PROPERTIES OUTPUT_NAME isoemp_batch)
+
 # --- libisoemp_experiment: the paper's experiments (tables, gnuplot figures, snapshots) ---
 add_library(libisoemp_experiment
   experiment/experiment.cpp

@@ -43,6 +43,8 @@ isoemp_test(optim_test
   engine/optim/stomp_optimizer_test.cpp)
 isoemp_test(scene_test engine/scene/scene_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp)
+isoemp_test(batch_test engine/batch/batch_manifest_test.cpp)
+target_link_libraries(batch_test PRIVATE libisoemp_batch)
 isoemp_test(render_test
   engine/render/render_frame_test.cpp
   engine/render/renderer_golden_test.cpp
@@ -75,13 +77,14 @@ target_link_libraries(editor_window_test PRIVATE isoemp_test_support GTest::gtes
                                                  libisoemp_editor)
 add_test(NAME EditorWindow.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:editor_window_test>)
 
-foreach(name cli_test run_test import_test experiment_test edit_test)
+foreach(name cli_test run_test import_test experiment_test edit_test batch_command_test)
   isoemp_test(${name} app/cli/${name}.cpp support/cli_runner.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(${name} isoemp)
 endforeach()
 target_sources(import_test PRIVATE engine/demonstration/c3d_writer.cpp)
+target_compile_definitions(batch_command_test PRIVATE ISOEMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_sources(edit_test PRIVATE support/golden_image.cpp)
 target_link_libraries(edit_test PRIVATE libisoemp_render)
 target_compile_definitions(edit_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

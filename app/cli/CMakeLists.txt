@@ -13,6 +13,8 @@ add_executable(isoemp
   edit_command.cpp
   bench_edit_command.cpp
   headless_pictures.cpp
+  batch_command.cpp
+  bench_batch_command.cpp
 )
-target_link_libraries(isoemp PRIVATE libisoemp libisoemp_render libisoemp_experiment libisoemp_editor nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(isoemp PRIVATE libisoemp libisoemp_render libisoemp_experiment libisoemp_batch libisoemp_editor nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(isoemp PRIVATE ISOEMP_ASSETS_DIR="${ISOEMP_ASSETS_DIR}")

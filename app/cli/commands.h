@@ -13,9 +13,11 @@ void add_render_command(CLI::App& app);
 void add_import_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_edit_command(CLI::App& app);
+void add_batch_command(CLI::App& app);
 // Subcommands of `bench`.
 void add_bench_ik_command(CLI::App& bench);
 void add_bench_run_command(CLI::App& bench);
 void add_bench_edit_command(CLI::App& bench);
+void add_bench_batch_command(CLI::App& bench);
 
 }  // namespace isoemp::cli

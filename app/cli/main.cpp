@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   isoemp::cli::add_edit_command(app);
   isoemp::cli::add_import_command(app);
   isoemp::cli::add_experiment_command(app);
+  isoemp::cli::add_batch_command(app);
   isoemp::cli::add_fk_command(app);
   isoemp::cli::add_ik_command(app);
   isoemp::cli::add_bench_command(app);
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command that ran and says how it went (batch: a job failed)
   } catch (const CLI::ParseError& e) {
     std::cerr << "isoemp: " << e.what() << " (see isoemp --help)\n";
     return 2;

@@ -1,15 +1,12 @@
 // isoemp run: the ISOEMP search on a scene, headless, with results written atomically.
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 
+#include "batch/scene_run.h"
 #include "commands.h"
 #include "headless_pictures.h"
-#include "optim/isoemp_optimizer.h"
-#include "report/result_writer.h"
-#include "scene/problem_builder.h"
 #include "scene/scene.h"
 
 namespace isoemp::cli {
@@ -83,33 +80,25 @@ void add_run_command(CLI::App& app) {
     if (opt->seed) scene.optimizer.seed = *opt->seed;
     if (opt->updates) scene.optimizer.updates = *opt->updates;
     if (opt->rollouts) scene.optimizer.rollouts = *opt->rollouts;
-    const std::shared_ptr<Problem> problem = build_problem(scene);
     const std::string out = opt->out.empty() ? "results/" + scene.name : opt->out;
-    PictureOptions pictures;  // checked before the run, not after it
-    if (!opt->size.empty()) parse_size(opt->size, pictures);
-
-    const auto start = std::chrono::steady_clock::now();
-    IsoempOptimizer optimizer(problem, opt->threads);
+    SceneRunOptions run;
+    if (!opt->size.empty()) parse_size(opt->size, run.pictures);  // checked before the run
+    run.threads = opt->threads;
+    run.png = opt->png;
+    run.frames = opt->frames;
     ProgressPrinter progress(scene.optimizer.updates, opt->quiet);
-    optimizer.add_observer(&progress);
-    optimizer.run();
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_results(out, {scene, *problem, optimizer.history(), seconds});
-    if (opt->png || opt->frames > 0) {
-      if (opt->png)
-        write_picture(*problem, *optimizer.history().back(), pictures, out + "/final.png");
-      if (opt->frames > 0)
-        write_frames(*problem, *optimizer.history().back(), pictures, opt->frames, out);
-    }
-    const Snapshot& first = *optimizer.history().front();
-    const Snapshot& last = *optimizer.history().back();
+    run.observers = {&progress};
+    const SceneRunResult result = run_scene(scene, out, run);
+    const double seconds = result.seconds;
+    const auto& history = result.history;
+    const Snapshot& first = *history.front();
+    const Snapshot& last = *history.back();
     if (!opt->quiet) {
       std::printf(
           "%s: cost %.6g -> %.6g after %d updates in %.2f s (%d threads); mean IK error %.4g m; "
           "results in %s/\n",
           scene.name.c_str(), first.cost.total, last.cost.total, last.update, seconds,
-          optimizer.threads(), last.e.mean(), out.c_str());
+          result.threads, last.e.mean(), out.c_str());
     }
   });
 }

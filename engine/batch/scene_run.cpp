@@ -1,0 +1,37 @@
+#include "batch/scene_run.h"
+
+#include <chrono>
+#include <mutex>
+
+#include "optim/isoemp_optimizer.h"
+#include "report/result_writer.h"
+#include "scene/problem_builder.h"
+
+namespace isoemp {
+
+SceneRunResult run_scene(const Scene& scene, const std::string& out,
+                         const SceneRunOptions& options) {
+  SceneRunResult result;
+  const std::shared_ptr<Problem> problem = build_problem(scene);
+  result.problem = problem;
+  const auto start = std::chrono::steady_clock::now();
+  IsoempOptimizer optimizer(problem, options.threads);
+  for (OptimizationObserver* o : options.observers) optimizer.add_observer(o);
+  optimizer.run();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.history = optimizer.history();
+  result.threads = optimizer.threads();
+  write_results(out, {scene, *problem, result.history, result.seconds});
+  if (options.png || options.frames > 0) {
+    // One OpenGL context at a time: batch jobs running side by side take turns to draw.
+    static std::mutex drawing;
+    const std::lock_guard<std::mutex> lock(drawing);
+    if (options.png)
+      write_picture(*problem, *result.history.back(), options.pictures, out + "/final.png");
+    if (options.frames > 0)
+      write_frames(*problem, *result.history.back(), options.pictures, options.frames, out);
+  }
+  return result;
+}
+
+}  // namespace isoemp
