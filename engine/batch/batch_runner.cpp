@@ -32,6 +32,16 @@ void count(BatchTotals& totals, const BatchRow& row) {
   totals.missing += row.status == "missing";
 }
 
+// Temporary files of a run that was killed while it wrote (write_file_atomically's names).
+void remove_leftovers(const std::string& folder) {
+  std::error_code ec;
+  static const std::regex temporary(R"(.*\.tmp\.\d+)");
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    if (std::regex_match(entry.path().filename().string(), temporary))
+      std::filesystem::remove(entry.path(), ec);
+  }
+}
+
 }  // namespace
 
 std::string job_folder(const BatchManifest& manifest, const BatchJob& job) {
@@ -75,6 +85,7 @@ BatchTotals run_batch(const BatchManifest& m, const BatchOptions& options,
           observer->job_started(job);
         }
         remove_job_record(folder);  // a kill from here on leaves the job to be run again
+        remove_leftovers(folder);
         const auto job_start = Clock::now();
         JobRecord record;
         record.inputs = job.inputs;

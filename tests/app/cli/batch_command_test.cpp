@@ -306,6 +306,8 @@ TEST(BatchCommand, ResumesAfterSigkillMidBatch) {
   ASSERT_EQ(run_isoemp(args + " --list", nullptr, &list), 0);
   EXPECT_EQ(std::count(list.begin(), list.end(), '\n'), 6);
   EXPECT_EQ(list.find("pending"), std::string::npos) << list;
+  for (const auto& entry : fs::recursive_directory_iterator(out))  // no temporary file left
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
   // The killed job's redo equals an uninterrupted run of it.
   ASSERT_EQ(run_isoemp(batch(dir + "/clean")), 0);
   for (int seed = 1; seed <= 6; ++seed) {

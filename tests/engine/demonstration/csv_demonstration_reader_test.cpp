@@ -34,7 +34,7 @@ void expect_error(const std::string& text, const std::string& fragment) {
 
 TEST(CsvDemonstration, BadFilesNameTheLine) {
   expect_error("", "empty file");
-  expect_error("t,x,y\n0,1,2\n", "header has no column 'z'");
+  expect_error("t,y,z\n0,1,2\n", "header has no column 'x'");  // (x,y alone is planar)
   expect_error("t,x,y,z\n0,1,2,3\n0.1,1,2\n", "demo_bad.csv:3: expected 4 values, got 3");
   expect_error("t,x,y,z\n0,1,2,3\n0.1,1,abc,3\n",
                "demo_bad.csv:3: column 'y': 'abc' is not a number");
