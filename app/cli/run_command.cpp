@@ -107,10 +107,8 @@ void add_run_command(CLI::App& app) {
     if (!opt->quiet) {
       std::printf(
           "%s: cost %.6g -> %.6g (%s of %d updates) in %.2f s (%d threads); mean IK error "
-          "%.4g m; results in %s/
-          ",
-          scene.name.c_str(),
-          first.cost.total, result.cost.total,
+          "%.4g m; results in %s/\n",
+          scene.name.c_str(), first.cost.total, result.cost.total,
           result.update == last.update ? "the last"
                                        : ("update " + std::to_string(result.update)).c_str(),
           last.update, seconds, run_result.threads, result.e.mean(), out.c_str());

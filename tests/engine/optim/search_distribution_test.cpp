@@ -17,6 +17,7 @@ std::vector<int> all(int n) {
 
 TEST(SearchDistribution, FixedCovarianceDrawsThePapersStreamScaledByTheDecay) {
   OptimizerSettings o;
+  o.method = UpdaterMethod::kReps;
   o.decay = 0.5;
   o.min_sigma_fraction = 0.2;
   SearchDistribution d(12, all(12), o);
@@ -39,6 +40,7 @@ TEST(SearchDistribution, FixedCovarianceDrawsThePapersStreamScaledByTheDecay) {
 
 TEST(SearchDistribution, AdaptedCovarianceShrinksTowardsTheSelectedSpreadWithinItsBounds) {
   OptimizerSettings o;
+  o.method = UpdaterMethod::kReps;
   o.decay = 1.0;
   o.min_sigma_fraction = 0.1;
   o.covariance = CovarianceUpdate::kAdapted;

@@ -31,11 +31,16 @@ TEST(StompOptimizer, StartsFromIsoempsFirstCleanRolloutAndLowersTheCost) {
   const auto last = stomp.run();
   const Snapshot& first = *stomp.history().front();
   EXPECT_TRUE(first.q.isApprox(isoemp.history().front()->q, 1e-12));
-  // The IK term's analogue: w times the FK path's distance to the demonstration in W, which
-  // the dissimilarity measures too, weighted v1.
+  // The paper's cost: the FK path's distance to the demonstration in W costs its
+  // dissimilarity v1 only, no IK term.
   EXPECT_GT(first.e.sum(), 0.0);  // the letter is partly out of reach
-  EXPECT_NEAR(first.cost.ik, problem->cost.weights().w * first.e.sum(), 1e-9);
+  EXPECT_EQ(first.cost.ik, 0.0);
   EXPECT_NEAR(first.cost.dissimilarity, problem->cost.weights().v1 * first.e.sum(), 1e-9);
+  // With tracking weighted w, as ISOEMP weighs its IK residual, the analogue comes back.
+  StompSettings tracked;
+  tracked.tracking_weight = -1.0;
+  const CostBreakdown c = StompOptimizer(problem, tracked).evaluate(first.q);
+  EXPECT_NEAR(c.ik, problem->cost.weights().w * first.e.sum(), 1e-9);
   EXPECT_LT(last->cost.total, first.cost.total);
   EXPECT_EQ(static_cast<int>(stomp.history().size()), 16);
 }
