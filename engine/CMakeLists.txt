@@ -18,6 +18,11 @@ add_library(libisoemp
   geometry/mesh_file.cpp
   collision/closed_form_distance.cpp
   collision/collision_world.cpp
+  dynamics/joint_rates.cpp
+  dynamics/joint_limits.cpp
+  dynamics/inverse_dynamics.cpp
+  dynamics/limits_verdict.cpp
+  dynamics/dynamics_replay.cpp
   cost/cost_model.cpp
   demonstration/csv_demonstration_reader.cpp
   demonstration/text_table.cpp
@@ -36,6 +41,7 @@ add_library(libisoemp
   report/atomic_file.cpp
   report/result_writer.cpp
   report/result_reader.cpp
+  report/dynamics_check.cpp
 )
 target_include_directories(libisoemp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp

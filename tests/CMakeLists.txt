@@ -28,6 +28,9 @@ isoemp_test(policy_test
 isoemp_test(collision_test engine/collision/collision_world_test.cpp engine/collision/arm_collision_test.cpp engine/collision/closed_form_distance_test.cpp)
 isoemp_test(geometry_test engine/geometry/triangle_mesh_test.cpp)
 isoemp_test(cost_test engine/cost/cost_model_test.cpp)
+isoemp_test(dynamics_test
+  engine/dynamics/inverse_dynamics_test.cpp
+  engine/dynamics/dynamics_replay_test.cpp)
 isoemp_test(demonstration_test
   engine/demonstration/csv_demonstration_reader_test.cpp
   engine/demonstration/c3d_reader_test.cpp

@@ -10,7 +10,10 @@
      Limits where sources disagree: J2 -90..110 deg and J3 -230..50 deg (SSN, DRAKE, RKC) rather
      than ARTE's +-100 / -220..60; J5 +-120 deg (ARTE, RTBPY, DRAKE, RKC) rather than SSN's +-115.
      Speeds: ARTE's set (200/200/260/360/360/450 deg/s), the one attributed to the data sheet.
-     Geometry: our own rough primitives; masses of the right order (about 98 kg in all). -->
+     Geometry: our own rough primitives; masses of the right order (about 98 kg in all).
+     Acceleration limits: URDF has no attribute for them and none of the sources above gives
+     one, so isoemp applies its stated rule, 5 x the velocity limit (full speed in 0.2 s);
+     a scene's "limits.acceleration" overrides it (README "Limits of the robot"). -->
 <robot name="irb140">
   <material name="abb_orange"><color rgba="0.93 0.46 0.0 1"/></material>
   <material name="abb_grey"><color rgba="0.35 0.36 0.38 1"/></material>

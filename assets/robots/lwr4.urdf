@@ -7,7 +7,10 @@
      Where sources disagree (base to A2: 0.3105 CEP/EPFL vs 0.310 KDL/DQ; A5 to flange: 0.078
      CEP vs 0 KDL) we follow CEP, the URDF form. Limits and speeds: CEP/EPFL. Geometry is our
      own rough primitive model of the link shapes; masses and inertias are estimates of the
-     right order (about 16 kg for the arm), not manufacturer data. -->
+     right order (about 16 kg for the arm), not manufacturer data.
+     Acceleration limits: URDF has no attribute for them and none of the sources above gives
+     one, so isoemp applies its stated rule, 5 x the velocity limit (full speed in 0.2 s);
+     a scene's "limits.acceleration" overrides it (README "Limits of the robot"). -->
 <robot name="lwr4">
   <material name="kuka_orange"><color rgba="0.96 0.47 0.13 1"/></material>
   <material name="kuka_grey"><color rgba="0.55 0.56 0.58 1"/></material>

@@ -6,7 +6,10 @@
      of the project's robot facts. RTB gives no limits; ours are a project choice that
      restricts the workspace as in the paper's toy problem: joint 1 within +-90 deg (the arm
      works in the half-plane x > 0 only) and the elbows within +-120 deg (no folding back, so
-     the region near the base is out of reach). The arm moves in the x-y plane. -->
+     the region near the base is out of reach). The arm moves in the x-y plane.
+     Acceleration limits: URDF has no attribute for them and none of the sources above gives
+     one, so isoemp applies its stated rule, 5 x the velocity limit (full speed in 0.2 s);
+     a scene's "limits.acceleration" overrides it (README "Limits of the robot"). -->
 <robot name="planar3r">
   <material name="link_blue"><color rgba="0.20 0.42 0.75 1"/></material>
   <material name="joint_grey"><color rgba="0.30 0.31 0.33 1"/></material>

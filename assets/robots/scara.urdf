@@ -8,7 +8,10 @@
      over RTB's narrower +-50 / +-88 deg: ADEPT is a support package with speeds filled in, RTB's
      look like a teaching choice. ADEPT's cosmetic flyover_cable_joint (mimics J1) is left out.
      tool0: on the quill axis, z down (rpy pi 0 0); at the zero pose (0.6, 0, 0.387).
-     Geometry: our own rough primitives; masses of the right order (about 41 kg in all). -->
+     Geometry: our own rough primitives; masses of the right order (about 41 kg in all).
+     Acceleration limits: URDF has no attribute for them and none of the sources above gives
+     one, so isoemp applies its stated rule, 5 x the velocity limit (full speed in 0.2 s);
+     a scene's "limits.acceleration" overrides it (README "Limits of the robot"). -->
 <robot name="scara">
   <material name="cobra_white"><color rgba="0.88 0.88 0.86 1"/></material>
   <material name="cobra_grey"><color rgba="0.30 0.31 0.33 1"/></material>

@@ -10,6 +10,7 @@ struct CostBreakdown {
   double collision = 0.0;      // v2 * sum_t max(0, margin - d_t)
   double via_point = 0.0;      // v3 * sum over via-points of position/orientation/speed misses
   double joint_acceleration = 0.0;
+  double limits = 0.0;  // v4 * sum_t sum_j over-limit fractions of |qd| and |qdd|
 };
 
 }  // namespace isoemp

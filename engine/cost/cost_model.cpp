@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dynamics/joint_rates.h"
 #include "ik/pose_error.h"
 #include "kinematics/forward_kinematics.h"
 
@@ -86,7 +87,18 @@ CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
     }
     c.joint_acceleration = weights_.joint_acceleration * integral;
   }
-  c.total = c.ik + c.dissimilarity + c.collision + c.via_point + c.joint_acceleration;
+  if (weights_.v4 != 0.0 && !limits_.empty() && T >= 2) {
+    const Eigen::ArrayXXd over_v =
+        (joint_velocities(x.q, dt_).array().abs().rowwise() / limits_.velocity.array().transpose() -
+         1.0)
+            .max(0.0);
+    const Eigen::ArrayXXd over_a = (joint_accelerations(x.q, dt_).array().abs().rowwise() /
+                                        limits_.acceleration.array().transpose() -
+                                    1.0)
+                                       .max(0.0);
+    c.limits = weights_.v4 * (over_v.sum() + over_a.sum());
+  }
+  c.total = c.ik + c.dissimilarity + c.collision + c.via_point + c.joint_acceleration + c.limits;
   return c;
 }
 

@@ -8,6 +8,7 @@
 #include "collision/collision_world.h"
 #include "cost/cost_breakdown.h"
 #include "cost/via_point.h"
+#include "dynamics/joint_limits.h"
 #include "kinematics/robot_model.h"
 
 namespace isoemp {
@@ -18,6 +19,7 @@ struct CostWeights {
   double v2 = 1000.0;  // collision
   double v3 = 100.0;   // via-points
   double joint_acceleration = 0.0;
+  double v4 = 100.0;  // the robot's joint velocity and acceleration limits
 };
 
 // What the collision term checks: the end-effector path (X_W, the paper's choice) or every
@@ -43,7 +45,9 @@ struct TrajectoryView {
 //   clearance margin of the end-effector path), or in arm mode v2 sum_t sum_links
 //   max(0, margin - clearance of the link at q_t), via-points v3 sum_v (||X_W(t_v) - p_v||
 //   + ||rotation error of FK(q(t_v))|| when an orientation is given + |speed(t_v) - s_v|
-//   when a speed is given), joint_acceleration sum_t ||q''_t||^2 dt (an integral).
+//   when a speed is given), joint_acceleration sum_t ||q''_t||^2 dt (an integral), limits
+//   v4 sum_t sum_j (max(0, |qd_j,t| / qd_max_j - 1) + max(0, |qdd_j,t| / qdd_max_j - 1)) by the
+//   finite differences of dynamics/joint_rates.h (no term while no limits are set).
 class CostModel {
  public:
   CostModel(const CostWeights& weights, std::shared_ptr<const CollisionWorld> world,
@@ -55,6 +59,10 @@ class CostModel {
   const CostWeights& weights() const { return weights_; }
   void set_weights(const CostWeights& weights) { weights_ = weights; }
   const CollisionSettings& collision() const { return collision_; }
+  // The limits the v4 term charges; empty (the default): no limits term.
+  void set_joint_limits(const JointLimits& limits) { limits_ = limits; }
+  const JointLimits& joint_limits() const { return limits_; }
+  double dt() const { return dt_; }
   const std::vector<ViaPoint>& via_points() const { return via_points_; }
   const CollisionWorld& world() const { return *world_; }
   // Horizontal speed of X (T x 3) at step t, by central differences.
@@ -69,6 +77,7 @@ class CostModel {
   std::vector<ViaPoint> via_points_;
   double dt_;
   std::shared_ptr<const RobotModel> model_;
+  JointLimits limits_;
 };
 
 }  // namespace isoemp

@@ -19,7 +19,11 @@ struct Joint {
   double lower = 0.0;  // position limits [rad or m]; -inf/+inf for continuous joints
   double upper = 0.0;
   double velocity = 0.0;  // velocity limit [rad/s or m/s]; 0 when the URDF gives none
-  double effort = 0.0;
+  double effort = 0.0;    // effort limit [N m or N]; 0 when the URDF gives none
+  // Acceleration limit [rad/s^2 or m/s^2]. URDF has no such attribute: the rule
+  // kAccelerationPerVelocity * velocity (full speed in 0.2 s) unless a scene overrides it.
+  double acceleration = 0.0;
+  static constexpr double kAccelerationPerVelocity = 5.0;
   // Derived at load, for fast forward kinematics: the origin has no rotation; the axis is
   // +-x, +-y or +-z (principal_axis 0, 1, 2; -1 otherwise).
   bool origin_is_translation = false;

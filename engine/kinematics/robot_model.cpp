@@ -179,6 +179,16 @@ void read_shapes(const urdf::Link& link, const std::string& source, ChainLink& o
     if (!collision || !collision->geometry) continue;
     out.collisions.push_back(to_shape(*collision->geometry, collision->origin, source));
   }
+  if (link.inertial) {
+    const urdf::Inertial& in = *link.inertial;
+    const Eigen::Isometry3d frame = to_isometry(in.origin);
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    out.has_inertial = true;
+    out.mass = in.mass;
+    out.com = frame.translation();
+    out.inertia = frame.linear() * I * frame.linear().transpose();
+  }
 }
 
 }  // namespace
@@ -265,6 +275,7 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
       joint.velocity = uj->limits->velocity;
       joint.effort = uj->limits->effort;
     }
+    joint.acceleration = Joint::kAccelerationPerVelocity * joint.velocity;
     robot.joints_.push_back(joint);
   }
   if (robot.joints_.empty()) {
@@ -315,6 +326,18 @@ Eigen::VectorXd RobotModel::upper_limits() const {
 Eigen::VectorXd RobotModel::velocity_limits() const {
   Eigen::VectorXd v(dof());
   for (int i = 0; i < dof(); ++i) v[i] = joints_[i].velocity;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::acceleration_limits() const {
+  Eigen::VectorXd v(dof());
+  for (int i = 0; i < dof(); ++i) v[i] = joints_[i].acceleration;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::effort_limits() const {
+  Eigen::VectorXd v(dof());
+  for (int i = 0; i < dof(); ++i) v[i] = joints_[i].effort;
   return v;
 }
 

@@ -19,6 +19,11 @@ struct ChainLink {
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
   std::vector<LinkShape> visuals;  // as the URDF gives them (mesh paths resolved)
   std::vector<LinkShape> collisions;
+  // The URDF <inertial>, in the link frame: mass, centre of mass and the inertia about it.
+  bool has_inertial = false;
+  double mass = 0.0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
 };
 
 // The serial chain of a URDF robot from a base link to a tip link, with an optional tool
@@ -54,6 +59,8 @@ class RobotModel {
   Eigen::VectorXd lower_limits() const;
   Eigen::VectorXd upper_limits() const;
   Eigen::VectorXd velocity_limits() const;
+  Eigen::VectorXd acceleration_limits() const;
+  Eigen::VectorXd effort_limits() const;
   // Throws Error unless q has dof() finite entries.
   void check_configuration(const Eigen::VectorXd& q, const std::string& what) const;
   // q with every bounded joint clamped to its limits.

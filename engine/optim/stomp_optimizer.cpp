@@ -43,7 +43,7 @@ StompOptimizer::StompOptimizer(std::shared_ptr<const Problem> problem,
   const CostWeights& weights = p.cost.weights();
   tracking_weight_ = settings_.tracking_weight < 0.0 ? weights.w : settings_.tracking_weight;
   CostWeights only = {};
-  only.w = only.v1 = only.v2 = only.v3 = only.joint_acceleration = 0.0;
+  only.w = only.v1 = only.v2 = only.v3 = only.joint_acceleration = only.v4 = 0.0;
   CostWeights step = only;
   step.v1 = weights.v1;
   step.v2 = weights.v2;

@@ -1,5 +1,7 @@
 #include "report/result_reader.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -96,6 +98,29 @@ Snapshot read_results(const std::string& dir, const Problem& problem) {
   }
   s.X_D = (s.X_W.rowwise() - s.T_WD.translation().transpose()) * s.T_WD.linear();
   return s;
+}
+
+JointPath read_joint_path(const std::string& path, int dof) {
+  const auto rows = read_table(path, dof + 1);
+  if (rows.size() < 2) {
+    throw Error(path + ": expected at least 2 samples, got " + std::to_string(rows.size()));
+  }
+  JointPath p;
+  const Eigen::Index T = static_cast<Eigen::Index>(rows.size());
+  p.t.resize(T);
+  p.q.resize(T, dof);
+  for (Eigen::Index t = 0; t < T; ++t) {
+    p.t[t] = rows[t][0];
+    for (int i = 0; i < dof; ++i) p.q(t, i) = rows[t][i + 1];
+  }
+  p.dt = (p.t[T - 1] - p.t[0]) / static_cast<double>(T - 1);
+  for (Eigen::Index t = 1; t < T; ++t) {
+    if (!(std::abs(p.t[t] - p.t[t - 1] - p.dt) <= 1e-6 * std::max(1.0, p.dt) + 1e-9)) {
+      throw Error(path + ":" + std::to_string(t + 2) + ": t: expected evenly spaced times (step " +
+                  std::to_string(p.dt) + " s)");
+    }
+  }
+  return p;
 }
 
 }  // namespace isoemp

@@ -12,4 +12,14 @@ namespace isoemp {
 // line when a file is missing, truncated or does not fit the problem (sample or joint count).
 Snapshot read_results(const std::string& dir, const Problem& problem);
 
+// A results folder's joints.csv: times and the joint path (T x dof). Throws Error naming the
+// file and line when it is missing, short of two samples, of another joint count or unevenly
+// timed.
+struct JointPath {
+  Eigen::VectorXd t;
+  Eigen::MatrixXd q;
+  double dt = 0.0;
+};
+JointPath read_joint_path(const std::string& path, int dof);
+
 }  // namespace isoemp

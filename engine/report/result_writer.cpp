@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dynamics/limits_verdict.h"
 #include "kinematics/forward_kinematics.h"
 #include "report/atomic_file.h"
 
@@ -23,7 +24,12 @@ json breakdown_json(const CostBreakdown& c) {
           {"dissimilarity", c.dissimilarity},
           {"collision", c.collision},
           {"via_point", c.via_point},
-          {"joint_acceleration", c.joint_acceleration}};
+          {"joint_acceleration", c.joint_acceleration},
+          {"limits", c.limits}};
+}
+
+std::vector<double> std_vector(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
 }
 
 // Shortest text that reads back to the same double.
@@ -64,6 +70,18 @@ std::string summary_json(const RunRecord& run) {
   j["seed"] = run.problem.optimizer.seed;
   j["samples"] = last.X_W.rows();
   j["dt"] = run.problem.dt;
+  // Whether the delivered joint path keeps the robot's limits (README "Limits").
+  const JointLimits& limits = run.problem.cost.joint_limits();
+  if (limits.empty()) {
+    j["limits"] = nullptr;
+  } else {
+    const LimitsVerdict v = limits_verdict(*run.problem.model, limits, last.q, run.problem.dt);
+    j["limits"] = {{"velocity_ratio", std_vector(v.velocity_ratio)},
+                   {"acceleration_ratio", std_vector(v.acceleration_ratio)},
+                   {"torque_ratio", std_vector(v.torque_ratio)},
+                   {"executable", v.executable},
+                   {"verdict", verdict_text(*run.problem.model, v)}};
+  }
   return j.dump(2) + "\n";
 }
 
@@ -118,12 +136,13 @@ void write_results(const std::string& dir, const RunRecord& run) {
   }
 
   std::ostringstream costs;
-  costs << "update,total,ik,dissimilarity,collision,via_point,joint_acceleration,seconds\n";
+  costs << "update,total,ik,dissimilarity,collision,via_point,joint_acceleration,limits,seconds\n";
   for (const auto& s : run.history) {
     const CostBreakdown& c = s->cost;
     costs << s->update << "," << number(c.total) << "," << number(c.ik) << ","
           << number(c.dissimilarity) << "," << number(c.collision) << "," << number(c.via_point)
-          << "," << number(c.joint_acceleration) << "," << number(s->seconds) << "\n";
+          << "," << number(c.joint_acceleration) << "," << number(c.limits) << ","
+          << number(s->seconds) << "\n";
   }
 
   const std::string base = dir.empty() || dir.back() == '/' ? dir : dir + "/";

@@ -17,6 +17,15 @@ std::shared_ptr<Problem> build_problem(const Scene& scene) {
   const Demonstration demo =
       load_demonstration(scene.resolve(scene.demonstration.file), scene.demonstration.options);
   const Eigen::MatrixXd X_H = demo.position * scene.demonstration.scale.asDiagonal();
+  // demonstration.time_scale stretches the prepared capture's clock; via-points keep their
+  // phase of the motion (time * s) and ask for the slower speed (speed / s).
+  const double time_scale = scene.demonstration.time_scale;
+  const double dt = demo.dt() * time_scale;
+  std::vector<ViaPoint> via_points = scene.via_points;
+  for (ViaPoint& via : via_points) {
+    via.time *= time_scale;
+    if (via.speed) *via.speed /= time_scale;
+  }
   const int T = demo.samples();
   if (scene.shape.basis > T) {
     throw Error(where + ": shape.basis: expected at most " + std::to_string(T) +
@@ -44,17 +53,17 @@ std::shared_ptr<Problem> build_problem(const Scene& scene) {
                   " s demonstration");
     }
   }
-  CostModel cost(scene.weights, world, collision, scene.via_points, demo.dt(), model);
+  CostModel cost(scene.weights, world, collision, via_points, dt, model);
+  cost.set_joint_limits(joint_limits(*model, scene.limits, where + ": limits"));
 
-  auto problem =
-      std::make_shared<Problem>(model, X_H, demo.dt(), std::move(basis), std::move(cost));
+  auto problem = std::make_shared<Problem>(model, X_H, dt, std::move(basis), std::move(cost));
   problem->theta0.theta_L << scene.location.xyz, scene.location.rpy;
   problem->theta0.theta_S = problem->basis.fit(X_H);
   problem->exploration.sigma_L = scene.location.sigma;
   problem->exploration.locked = scene.location.locked;
   problem->exploration.sigma_S = scene.shape.sigma;
   problem->exploration.clipped = scene.shape.clipped;
-  for (const ViaPoint& via : scene.via_points) {
+  for (const ViaPoint& via : problem->cost.via_points()) {
     if (!via.speed || scene.shape.speed_sigma <= 0.0 || T < 2) continue;
     const int t = problem->cost.step_at(via.time, T);
     problem->exploration.local.push_back(

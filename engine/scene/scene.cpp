@@ -290,7 +290,7 @@ Scene load_scene(const std::string& file) {
   s.path = file;
   const Node top(root, "", file);
   top.expect_object({"name", "robot", "demonstration", "location", "shape", "ik", "weights",
-                     "collision", "obstacles", "via_points", "optimizer"});
+                     "collision", "obstacles", "via_points", "optimizer", "limits"});
   s.name = top.string("name", std::filesystem::path(file).stem().string());
 
   {
@@ -309,7 +309,8 @@ Scene load_scene(const std::string& file) {
   {
     const Node n = top.at("demonstration");
     n.expect_object({"file", "scale", "format", "marker", "markers", "joint", "up_axis", "units",
-                     "rate", "trim", "resample", "max_gap", "smooth"});
+                     "rate", "trim", "resample", "max_gap", "smooth", "time_scale"});
+    s.demonstration.time_scale = n.number("time_scale", 1.0, 1e-3, 1e3);
     s.demonstration.file = n.at("file").string();
     s.demonstration.scale = n.vector3("scale", Eigen::Vector3d::Ones());
     DemonstrationOptions& o = s.demonstration.options;
@@ -416,13 +417,38 @@ Scene load_scene(const std::string& file) {
   }
   if (top.has("weights")) {
     const Node n = top.at("weights");
-    n.expect_object({"w", "v1", "v2", "v3", "joint_acceleration"});
+    n.expect_object({"w", "v1", "v2", "v3", "v4", "joint_acceleration"});
+    s.weights.v4 = n.number("v4", s.weights.v4, 0.0);
     s.weights.w = n.number("w", s.weights.w, 0.0);
     s.weights.v1 = n.number("v1", s.weights.v1, 0.0);
     s.weights.v2 = n.number("v2", s.weights.v2, 0.0);
     s.weights.v3 = n.number("v3", s.weights.v3, 0.0);
     s.weights.joint_acceleration =
         n.number("joint_acceleration", s.weights.joint_acceleration, 0.0);
+  }
+  if (top.has("limits")) {
+    const Node n = top.at("limits");
+    n.expect_object({"enabled", "velocity_scale", "acceleration", "effort_scale"});
+    LimitSettings& l = s.limits;
+    l.enabled = n.boolean("enabled", l.enabled);
+    l.velocity_scale = n.number("velocity_scale", l.velocity_scale, 1e-6);
+    l.effort_scale = n.number("effort_scale", l.effort_scale, 1e-6);
+    if (n.has("acceleration")) {
+      const Node a = n.at("acceleration");
+      const char* what = "a number > 0 [rad/s^2 or m/s^2], or an array of one per joint";
+      if (a.value().is_number()) {
+        if (!(a.value().get<double>() > 0.0)) a.fail(what);
+        l.acceleration = {a.number(0.0)};
+      } else if (a.value().is_array() && !a.value().empty()) {
+        for (size_t i = 0; i < a.array_size(); ++i) {
+          const Node e = a.at(i);
+          if (!e.value().is_number() || !(e.value().get<double>() > 0.0)) e.fail("a number > 0");
+          l.acceleration.push_back(e.number(0.0));
+        }
+      } else {
+        a.fail(what);
+      }
+    }
   }
   if (top.has("collision")) {
     const Node n = top.at("collision");
@@ -500,11 +526,9 @@ std::string scene_to_json(const Scene& s) {
                 {"tool", {{"xyz", vec(s.robot.tool_xyz)}, {"rpy", vec(s.robot.tool_rpy)}}}};
   {
     const DemonstrationOptions& o = s.demonstration.options;
-    json d = {{"file", s.demonstration.file},
-              {"scale", vec(s.demonstration.scale)},
-              {"up_axis", o.up_axis},
-              {"max_gap", o.max_gap},
-              {"smooth", o.smooth}};
+    json d = {{"file", s.demonstration.file}, {"scale", vec(s.demonstration.scale)},
+              {"up_axis", o.up_axis},         {"max_gap", o.max_gap},
+              {"smooth", o.smooth},           {"time_scale", s.demonstration.time_scale}};
     if (!o.format.empty()) d["format"] = o.format;
     if (o.markers.size() == 1) d["marker"] = o.markers[0];
     if (o.markers.size() > 1) d["markers"] = o.markers;
@@ -542,11 +566,14 @@ std::string scene_to_json(const Scene& s) {
              {"restarts", s.ik.restarts},
              {"orientation_rpy", vec(s.ik.orientation_rpy)}};
   if (s.ik.q0) j["ik"]["q0"] = vec(*s.ik.q0);
-  j["weights"] = {{"w", s.weights.w},
-                  {"v1", s.weights.v1},
-                  {"v2", s.weights.v2},
-                  {"v3", s.weights.v3},
-                  {"joint_acceleration", s.weights.joint_acceleration}};
+  j["weights"] = {{"w", s.weights.w},   {"v1", s.weights.v1},
+                  {"v2", s.weights.v2}, {"v3", s.weights.v3},
+                  {"v4", s.weights.v4}, {"joint_acceleration", s.weights.joint_acceleration}};
+  j["limits"] = {{"enabled", s.limits.enabled},
+                 {"velocity_scale", s.limits.velocity_scale},
+                 {"effort_scale", s.limits.effort_scale}};
+  if (s.limits.acceleration.size() == 1) j["limits"]["acceleration"] = s.limits.acceleration[0];
+  if (s.limits.acceleration.size() > 1) j["limits"]["acceleration"] = s.limits.acceleration;
   j["collision"] = {{"mode", s.collision.mode == Scene::Collision::Mode::kArm ? "arm" : "path"},
                     {"margin", s.collision.margin},
                     {"link_shapes", s.collision.capsules ? "capsules" : "urdf"},

@@ -13,6 +13,7 @@
 #include "cost/cost_model.h"
 #include "cost/via_point.h"
 #include "demonstration/demonstration_options.h"
+#include "dynamics/joint_limits.h"
 #include "ik/ik_options.h"
 #include "optim/problem.h"
 
@@ -35,6 +36,9 @@ struct Scene {
     std::string file;
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();
     DemonstrationOptions options;  // format, marker(s) or joint, up axis, units, trim, ...
+    // Applied after preparation: 2 plays the capture twice as slow (via-point times are
+    // multiplied by it, their speeds divided).
+    double time_scale = 1.0;
   } demonstration;
 
   struct Location {
@@ -66,6 +70,7 @@ struct Scene {
   } ik;
 
   CostWeights weights;
+  LimitSettings limits;  // "limits": which robot limits the v4 term and the verdict use
 
   struct Collision {
     enum class Mode { kPath, kArm };

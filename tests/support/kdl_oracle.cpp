@@ -4,6 +4,7 @@
 
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
@@ -36,6 +37,20 @@ Eigen::Isometry3d KdlOracle::tip_pose(const Eigen::VectorXd& q) const {
     t.translation()[r] = frame.p[r];
   }
   return t;
+}
+
+Eigen::VectorXd KdlOracle::inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                            const Eigen::VectorXd& qdd,
+                                            const Eigen::Vector3d& gravity) const {
+  KDL::ChainIdSolver_RNE solver(impl_->chain, KDL::Vector(gravity.x(), gravity.y(), gravity.z()));
+  KDL::JntArray jq(dof()), jqd(dof()), jqdd(dof()), tau(dof());
+  jq.data = q;
+  jqd.data = qd;
+  jqdd.data = qdd;
+  KDL::Wrenches external(impl_->chain.getNrOfSegments(), KDL::Wrench::Zero());
+  if (solver.CartToJnt(jq, jqd, jqdd, external, tau) < 0)
+    throw std::runtime_error("KDL ChainIdSolver_RNE failed");
+  return tau.data;
 }
 
 }  // namespace isoemp::test

@@ -16,6 +16,10 @@ class KdlOracle {
   ~KdlOracle();
   int dof() const;
   Eigen::Isometry3d tip_pose(const Eigen::VectorXd& q) const;
+  // Joint torques by KDL's ChainIdSolver_RNE (URDF inertials, no external wrench).
+  Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                   const Eigen::VectorXd& qdd,
+                                   const Eigen::Vector3d& gravity) const;
 
  private:
   struct Impl;

@@ -54,5 +54,39 @@ TEST(CostModel, EachTermFollowsItsEquation) {
               1e-12);
 }
 
+TEST(CostModel, LimitsTermChargesTheOverLimitFractionsOfVelocityAndAcceleration) {
+  auto model =
+      std::make_shared<RobotModel>(RobotModel::from_urdf_file(test::asset("robots/planar3r.urdf")));
+  CostWeights weights;
+  weights.w = weights.v1 = weights.v2 = weights.v3 = 0.0;
+  weights.v4 = 10.0;
+  CostModel cost(weights, std::make_shared<CollisionWorld>(), {}, {}, 0.1, model);
+  JointLimits limits;
+  limits.velocity = Eigen::Vector3d(1.0, 1.0, 1.0);
+  limits.acceleration = Eigen::Vector3d(100.0, 100.0, 100.0);
+  limits.effort = Eigen::Vector3d(1.0, 1.0, 1.0);
+  cost.set_joint_limits(limits);
+  const int T = 5;
+  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(T, 3);
+  for (int t = 0; t < T; ++t) q(t, 0) = 0.2 * t;  // 2 rad/s everywhere: 1 over at each of 5 steps
+  q(2, 2) = 0.5;  // joint 3: a bump of 5 rad/s at steps 1 and 3; qdd -100 at 2, +50 at 1 and 3
+  const Eigen::MatrixXd X = Eigen::MatrixXd::Zero(T, 3);
+  const Eigen::VectorXd e = Eigen::VectorXd::Zero(T);
+  const CostBreakdown c = cost.evaluate({X, X, X, q, e});
+  // Velocity over-limit: joint 1 5 x (2/1 - 1) = 5; joint 3 at steps 1 and 3: |0.5/0.2| = 2.5 ->
+  // 1.5 each = 3. Acceleration: joint 3 at step 2 |-100| / 100 - 1 = 0 (at the limit), others
+  // below: 0.
+  EXPECT_NEAR(c.limits, 10.0 * (5.0 + 3.0), 1e-9);
+  EXPECT_NEAR(c.total, c.limits, 1e-12);
+  // Over the acceleration limit too.
+  limits.acceleration = Eigen::Vector3d(25.0, 25.0, 25.0);
+  cost.set_joint_limits(limits);
+  // joint 3: qdd = 50 at 1 and 3 (1 over each), -100 at 2 (3 over), ends copy: 50 at 0 and 4.
+  EXPECT_NEAR(cost.evaluate({X, X, X, q, e}).limits, 10.0 * (8.0 + 1 + 1 + 3 + 1 + 1), 1e-9);
+  // No limits set: no term.
+  cost.set_joint_limits({});
+  EXPECT_EQ(cost.evaluate({X, X, X, q, e}).limits, 0.0);
+}
+
 }  // namespace
 }  // namespace isoemp

@@ -137,5 +137,69 @@ TEST(Scene, ProblemBuilderChecksFilesAndCrossFieldRules) {
   }
 }
 
+TEST(Scene, LimitsBlockAndTimeScale) {
+  const std::string robots = test::asset("robots/planar3r.urdf");
+  const std::string demo = test::asset("demos/letter_a.csv");
+  auto scene_with = [&](const std::string& extra, const std::string& demo_extra = "") {
+    return test::write_temp_file("limits.json", "{\"robot\": {\"urdf\": \"" + robots +
+                                                    "\"}, \"demonstration\": {\"file\": \"" + demo +
+                                                    "\"" + demo_extra + "}" + extra + "}");
+  };
+  const auto plain = build_problem(load_scene(scene_with("")));
+  ASSERT_FALSE(plain->cost.joint_limits().empty());
+  EXPECT_DOUBLE_EQ(plain->cost.joint_limits().velocity[0], 2.0);
+  EXPECT_DOUBLE_EQ(plain->cost.joint_limits().acceleration[0], 10.0);  // 5 x velocity
+  EXPECT_DOUBLE_EQ(plain->cost.weights().v4, 100.0);
+
+  const Scene s =
+      load_scene(scene_with(", \"limits\": {\"velocity_scale\": 0.5, \"acceleration\": [1, 2, 3], "
+                            "\"effort_scale\": 2}, \"weights\": {\"v4\": 7}",
+                            ", \"time_scale\": 2"));
+  const auto p = build_problem(s);
+  EXPECT_DOUBLE_EQ(p->cost.joint_limits().velocity[1], 1.0);
+  EXPECT_DOUBLE_EQ(p->cost.joint_limits().acceleration[2], 3.0);
+  EXPECT_DOUBLE_EQ(p->cost.joint_limits().effort[0], 40.0);
+  EXPECT_DOUBLE_EQ(p->cost.weights().v4, 7.0);
+  EXPECT_DOUBLE_EQ(p->dt, 2.0 * plain->dt);  // twice as slow
+  EXPECT_EQ(p->X_H.rows(), plain->X_H.rows());
+  // The round trip keeps the block.
+  const std::string text = scene_to_json(s);
+  EXPECT_NE(text.find("\"time_scale\": 2"), std::string::npos);
+  EXPECT_NE(text.find("\"velocity_scale\": 0.5"), std::string::npos);
+  EXPECT_TRUE(build_problem(load_scene(scene_with(", \"limits\": {\"enabled\": false}")))
+                  ->cost.joint_limits()
+                  .empty());
+
+  // Via-points keep their phase: time x s, speed / s.
+  const auto via = build_problem(load_scene(
+      scene_with(", \"via_points\": [{\"time\": 1, \"position\": [0,0,0], \"speed\": 0.4}]",
+                 ", \"time_scale\": 2")));
+  EXPECT_DOUBLE_EQ(via->cost.via_points()[0].time, 2.0);
+  EXPECT_DOUBLE_EQ(*via->cost.via_points()[0].speed, 0.2);
+
+  const auto message = [&](const std::string& extra, const std::string& demo_extra = "") {
+    try {
+      build_problem(load_scene(scene_with(extra, demo_extra)));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(", \"limits\": {\"acceleration\": -1}").find("limits.acceleration: expected"),
+            std::string::npos);
+  EXPECT_NE(message(", \"limits\": {\"acceleration\": [1, -2, 3]}")
+                .find("limits.acceleration[1]: expected a number > 0"),
+            std::string::npos);
+  EXPECT_NE(message(", \"limits\": {\"acceleration\": [1, 2]}")
+                .find("limits.acceleration: expected one number or 3"),
+            std::string::npos);
+  EXPECT_NE(message(", \"limits\": {\"effort_scale\": 0}").find("limits.effort_scale: expected"),
+            std::string::npos);
+  EXPECT_NE(message(", \"limits\": {\"speed\": 1}").find("limits.speed: unknown key"),
+            std::string::npos);
+  EXPECT_NE(message("", ", \"time_scale\": 0").find("demonstration.time_scale: expected"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace isoemp

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "kinematics/robot_model.h"
+
+namespace isoemp {
+
+// The rigid body that moves with one joint: every link riding on it (its child link and the
+// links fixed to that), in the joint's child frame.
+struct RigidBody {
+  double mass = 0.0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the centre of mass
+};
+
+// Inverse dynamics of the serial chain by the recursive Newton-Euler algorithm (Luh, Walker,
+// Paul 1980; Craig ch. 6) from the URDF inertials: tau = M(q) qdd + C(q, qd) qd + g(q), no
+// external wrench. Gravity is given in the base frame.
+class InverseDynamics {
+ public:
+  // Throws Error naming the URDF and joint when a joint moves no link with an <inertial>.
+  explicit InverseDynamics(const RobotModel& model,
+                           const Eigen::Vector3d& gravity = Eigen::Vector3d(0, 0, -9.81));
+
+  // The chain's bodies (as the Bullet replay builds them).
+  const std::vector<RigidBody>& bodies() const { return bodies_; }
+  const Eigen::Vector3d& gravity() const { return gravity_; }
+
+  // Joint torques [N m] (forces [N] for prismatic joints). Allocation-free after the first call.
+  Eigen::VectorXd torques(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                          const Eigen::VectorXd& qdd) const;
+  // Torques along a sampled path: q, qd, qdd are T x dof.
+  Eigen::MatrixXd torques(const Eigen::MatrixXd& q, const Eigen::MatrixXd& qd,
+                          const Eigen::MatrixXd& qdd) const;
+
+ private:
+  std::vector<Joint> joints_;
+  std::vector<RigidBody> bodies_;
+  Eigen::Vector3d gravity_;
+};
+
+}  // namespace isoemp

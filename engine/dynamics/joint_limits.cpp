@@ -1,0 +1,43 @@
+#include "dynamics/joint_limits.h"
+
+#include <cmath>
+
+#include "common/error.h"
+
+namespace isoemp {
+
+JointLimits joint_limits(const RobotModel& model, const LimitSettings& s,
+                         const std::string& where) {
+  JointLimits limits;
+  if (!s.enabled) return limits;
+  const int n = model.dof();
+  if (!s.acceleration.empty() && static_cast<int>(s.acceleration.size()) != 1 &&
+      static_cast<int>(s.acceleration.size()) != n) {
+    throw Error(where + ".acceleration: expected one number or " + std::to_string(n) +
+                " (one per joint), got " + std::to_string(s.acceleration.size()));
+  }
+  limits.velocity.resize(n);
+  limits.acceleration.resize(n);
+  limits.effort.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = model.joints()[i];
+    const std::string joint = model.source() + ": joint '" + j.name + "': <limit ";
+    if (!(j.velocity > 0.0))
+      throw Error(joint + "velocity>: expected > 0 (or set limits.enabled false)");
+    if (!(j.effort > 0.0))
+      throw Error(joint + "effort>: expected > 0 (or set limits.enabled false)");
+    limits.velocity[i] = s.velocity_scale * j.velocity;
+    limits.effort[i] = s.effort_scale * j.effort;
+    if (s.acceleration.empty()) {
+      limits.acceleration[i] = j.acceleration;
+    } else {
+      limits.acceleration[i] = s.acceleration.size() == 1 ? s.acceleration[0] : s.acceleration[i];
+    }
+    if (!(limits.acceleration[i] > 0.0) || !std::isfinite(limits.acceleration[i])) {
+      throw Error(where + ".acceleration: expected numbers > 0");
+    }
+  }
+  return limits;
+}
+
+}  // namespace isoemp

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "kinematics/robot_model.h"
+
+namespace isoemp {
+
+// The scene's "limits" block (README "Limits"): how the URDF's limits are used.
+struct LimitSettings {
+  bool enabled = true;
+  double velocity_scale = 1.0;       // a safety fraction of the URDF velocity
+  std::vector<double> acceleration;  // empty: the robot's rule; one value, or one per joint
+  double effort_scale = 1.0;
+};
+
+// The limits a result must keep, per joint [rad/s, rad/s^2, N m; m/s, m/s^2, N for prismatic
+// joints]. Empty vectors when the limits are disabled.
+struct JointLimits {
+  Eigen::VectorXd velocity;
+  Eigen::VectorXd acceleration;
+  Eigen::VectorXd effort;
+  bool empty() const { return velocity.size() == 0; }
+};
+
+// Throws Error naming `where` (e.g. "scene.json: limits.acceleration") or the URDF joint when
+// a limit is missing, zero or of the wrong count.
+JointLimits joint_limits(const RobotModel& model, const LimitSettings& settings,
+                         const std::string& where);
+
+}  // namespace isoemp
