@@ -78,7 +78,7 @@ target_link_libraries(editor_window_test PRIVATE isoemp_test_support GTest::gtes
                                                  libisoemp_editor)
 add_test(NAME EditorWindow.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:editor_window_test>)
 
-foreach(name cli_test run_test import_test experiment_test edit_test)
+foreach(name cli_test run_test import_test experiment_test edit_test check_test)
   isoemp_test(${name} app/cli/${name}.cpp support/cli_runner.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)

@@ -11,6 +11,7 @@ add_executable(isoemp
   import_command.cpp
   experiment_command.cpp
   edit_command.cpp
+  check_command.cpp
   bench_edit_command.cpp
   headless_pictures.cpp
 )

@@ -8,6 +8,7 @@
 #include "cost/cost_model.h"
 #include "ik/ik_solver.h"
 #include "optim/isoemp_optimizer.h"
+#include "optim/rollout.h"
 #include "scene/problem_builder.h"
 #include "scene/scene.h"
 
@@ -108,6 +109,40 @@ void add_bench_run_command(CLI::App& bench) {
           1e6 * added, 100.0 * *arm_share, path_seconds);
       arm_line = line;
     }
+    // The price of the limits term (v4): the cost with and without it on the scene's first
+    // roll-out, repeated, against our run's time per roll-out.
+    std::string limits_line;
+    {
+      scene.ik.method = IkMethod::kLevenbergMarquardt;
+      const auto problem = build_problem(scene);
+      if (!problem->cost.joint_limits().empty() && problem->cost.weights().v4 != 0.0) {
+        RolloutWorkspace ws(*problem);
+        Rollout r;
+        run_rollout(*problem, problem->theta0, 1, ws, r);
+        CostModel without = problem->cost;
+        CostWeights w = without.weights();
+        w.v4 = 0.0;
+        without.set_weights(w);
+        const TrajectoryView view{problem->X_H, r.X_D, r.X_W, r.ik.q, r.ik.e};
+        auto seconds_per_evaluation = [&](const CostModel& cost) {
+          const int repeats = 200;
+          const auto t0 = std::chrono::steady_clock::now();
+          volatile double sink = 0.0;  // keeps the evaluations from being optimized away
+          for (int i = 0; i < repeats; ++i) sink = sink + cost.evaluate(view).total;
+          return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+                 repeats;
+        };
+        const double added =
+            seconds_per_evaluation(problem->cost) - seconds_per_evaluation(without);
+        const double rollouts = (scene.optimizer.rollouts + 1.0) * scene.optimizer.updates + 1.0;
+        const double share = added * rollouts / rows[0].threads / rows[0].seconds;
+        char line[200];
+        std::snprintf(line, sizeof line,
+                      "limits: the v4 term adds %.1f us per roll-out, %+.1f %% of the %.3f s run\n",
+                      1e6 * added, 100.0 * share, rows[0].seconds);
+        limits_line = line;
+      }
+    }
     const int threads = rows[0].threads;
     std::printf("isoemp bench run: %s, %d updates x %d roll-outs, T = %d, %d threads\n",
                 scene.name.c_str(), scene.optimizer.updates, scene.optimizer.rollouts,
@@ -118,6 +153,7 @@ void add_bench_run_command(CLI::App& bench) {
                   r.mean_ik_error);
     }
     std::printf("%s", arm_line.c_str());
+    std::printf("%s", limits_line.c_str());
     std::printf("ratio kdl=%.2f paper=%.2f threads=%d\n", rows[1].seconds / rows[0].seconds,
                 rows[2].seconds / rows[0].seconds, threads);
   });

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace isoemp::cli {
@@ -13,6 +15,9 @@ void add_render_command(CLI::App& app);
 void add_import_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_edit_command(CLI::App& app);
+void add_check_command(CLI::App& app);
+// The check command's work: replay RESULT_DIR in Bullet, print the dynamics line.
+void check_dynamics_of(const std::string& dir, double rate, const std::string& out);
 // Subcommands of `bench`.
 void add_bench_ik_command(CLI::App& bench);
 void add_bench_run_command(CLI::App& bench);

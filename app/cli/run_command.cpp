@@ -6,6 +6,8 @@
 #include <iostream>
 
 #include "commands.h"
+#include "dynamics/inverse_dynamics.h"
+#include "dynamics/limits_verdict.h"
 #include "headless_pictures.h"
 #include "optim/isoemp_optimizer.h"
 #include "report/result_writer.h"
@@ -27,16 +29,18 @@ class ProgressPrinter : public OptimizationObserver {
       const int filled = updates_ > 0 ? width * s->update / updates_ : width;
       std::fprintf(
           stderr,
-          "\r[%-*s] %d/%d  cost %.4g  (ik %.3g, dissimilarity %.3g, collision %.3g, via %.3g)  ",
+          "\r[%-*s] %d/%d  cost %.4g  (ik %.3g, dissimilarity %.3g, collision %.3g, via %.3g, "
+          "limits %.3g)  ",
           width, std::string(filled, '#').c_str(), s->update, updates_, c.total, c.ik,
-          c.dissimilarity, c.collision, c.via_point);
+          c.dissimilarity, c.collision, c.via_point, c.limits);
       if (s->update == updates_ || s->converged) std::fprintf(stderr, "\n");
     } else if (updates_ < 10 || s->update % std::max(1, updates_ / 10) == 0 || s->converged ||
                s->update == updates_) {
       std::fprintf(
           stderr,
-          "update %d/%d cost %.6g ik %.6g dissimilarity %.6g collision %.6g via_point %.6g\n",
-          s->update, updates_, c.total, c.ik, c.dissimilarity, c.collision, c.via_point);
+          "update %d/%d cost %.6g ik %.6g dissimilarity %.6g collision %.6g via_point %.6g "
+          "limits %.6g\n",
+          s->update, updates_, c.total, c.ik, c.dissimilarity, c.collision, c.via_point, c.limits);
     }
   }
 
@@ -57,6 +61,7 @@ void add_run_command(CLI::App& app) {
     int threads = 0;
     bool quiet = false;
     bool png = false;
+    bool dynamics = false;
     int frames = 0;
     std::string size;
   };
@@ -72,6 +77,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--threads", opt->threads, "worker threads (default: one per core)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", opt->quiet, "no progress output");
+  cmd->add_flag("--dynamics", opt->dynamics,
+                "after the run, replay the result in Bullet as isoemp check does");
   cmd->add_flag("--png", opt->png, "also draw the result into final.png (headless, OSMesa)");
   cmd->add_option("--frames", opt->frames,
                   "also draw N frames of the robot executing the result (frame_0000.png ...)")
@@ -88,6 +95,7 @@ void add_run_command(CLI::App& app) {
     PictureOptions pictures;  // checked before the run, not after it
     if (!opt->size.empty()) parse_size(opt->size, pictures);
 
+    if (opt->dynamics) InverseDynamics needs_inertials(*problem->model);  // fail before the run
     const auto start = std::chrono::steady_clock::now();
     IsoempOptimizer optimizer(problem, opt->threads);
     ProgressPrinter progress(scene.optimizer.updates, opt->quiet);
@@ -111,6 +119,16 @@ void add_run_command(CLI::App& app) {
           scene.name.c_str(), first.cost.total, last.cost.total, last.update, seconds,
           optimizer.threads(), last.e.mean(), out.c_str());
     }
+    // The verdict of the snapshot the files were written from.
+    const JointLimits& limits = problem->cost.joint_limits();
+    if (!limits.empty()) {
+      const LimitsVerdict verdict = limits_verdict(*problem->model, limits, last.q, problem->dt);
+      if (!verdict.executable) {
+        std::fprintf(stderr, "%s: warning: the result %s (see summary.json \"limits\")\n",
+                     scene.name.c_str(), verdict_text(*problem->model, verdict).c_str());
+      }
+    }
+    if (opt->dynamics) check_dynamics_of(out, 1000.0, "");
   });
 }
 

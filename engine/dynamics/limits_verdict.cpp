@@ -59,7 +59,7 @@ double executable_time_scale(const RobotModel& model, const JointLimits& limits,
 std::string verdict_text(const RobotModel& model, const LimitsVerdict& v) {
   if (v.executable || v.worst_joint < 0) return "executable";
   char ratio[32];
-  std::snprintf(ratio, sizeof ratio, "%.2gx", v.worst_ratio);
+  std::snprintf(ratio, sizeof ratio, "%.3gx", v.worst_ratio);
   return "exceeds limits: " + model.joints()[v.worst_joint].name + " " + v.worst_kind + " " + ratio;
 }
 
