@@ -33,6 +33,7 @@ add_library(libisoemp_editor STATIC
   file_dialog.cpp
   scene_panel.cpp
   run_panel.cpp
+  dynamics_playback.cpp
   scene_view.cpp
   editor_app.cpp
   glfw_platform.cpp

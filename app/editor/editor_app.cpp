@@ -549,13 +549,20 @@ void EditorApp::draw_view(Renderer& renderer, int framebuffer_width, int framebu
   // once they stop, once more smoothly, then copied from the renderer's buffer.
   const Eigen::Vector4d pose(scene_view_.camera.azimuth, scene_view_.camera.elevation,
                              scene_view_.camera.distance, playback_.time);
-  ViewKey key{view_.get(), document_.revision(),      document_.selection,
-              pose,        scene_view_.camera.target, {w, h, x, y}};
+  const DynamicsPlayback* simulated =
+      playback_.simulate && playback_.dynamics.simulated ? &playback_.dynamics : nullptr;
+  ViewKey key{view_.get(),
+              document_.revision(),
+              document_.selection,
+              pose,
+              scene_view_.camera.target,
+              {w, h, x, y},
+              simulated ? simulated->simulated.get() : nullptr};
   const bool changed = !(key == last_view_key_);
   const bool smooth = !options_.fast_motion || !changed;
   RenderFrame frame;
   if (changed || (smooth && !view_smooth_) || pending_screenshot_ || pending_frames_) {
-    frame = scene_view_.frame(document_, *view_, playback_.time);
+    frame = scene_view_.frame(document_, *view_, playback_.time, simulated);
   }
   if (!changed && view_smooth_ && renderer.redraw(x, y)) {
     // nothing moved since the smooth picture

@@ -100,9 +100,11 @@ class EditorApp {
     Eigen::Vector4d camera_and_time = Eigen::Vector4d::Zero();
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
     Eigen::Vector4i rect = Eigen::Vector4i::Zero();
+    const void* simulated = nullptr;  // the Bullet replay shown, if any
     bool operator==(const ViewKey& o) const {
       return view == o.view && revision == o.revision && selection == o.selection &&
-             camera_and_time == o.camera_and_time && target == o.target && rect == o.rect;
+             camera_and_time == o.camera_and_time && target == o.target && rect == o.rect &&
+             simulated == o.simulated;
     }
   };
   ViewKey last_view_key_;

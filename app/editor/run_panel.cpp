@@ -4,6 +4,8 @@
 
 #include <imgui.h>
 
+#include "dynamics/joint_rates.h"
+#include "dynamics/limits_verdict.h"
 #include "line_plot.h"
 #include "optimization_session.h"
 #include "property_widgets.h"
@@ -17,6 +19,22 @@ constexpr unsigned kDissimilarity = IM_COL32(110, 210, 110, 255);
 constexpr unsigned kCollision = IM_COL32(240, 90, 80, 255);
 constexpr unsigned kVia = IM_COL32(250, 180, 60, 255);
 constexpr unsigned kAcceleration = IM_COL32(200, 120, 230, 255);
+constexpr unsigned kLimits = IM_COL32(80, 220, 220, 255);
+constexpr unsigned kJointColors[] = {IM_COL32(90, 160, 255, 255),  IM_COL32(110, 210, 110, 255),
+                                     IM_COL32(240, 90, 80, 255),   IM_COL32(250, 180, 60, 255),
+                                     IM_COL32(200, 120, 230, 255), IM_COL32(80, 220, 220, 255),
+                                     IM_COL32(240, 240, 140, 255), IM_COL32(255, 140, 200, 255)};
+
+// The verdict of one snapshot, computed once (inverse dynamics along the whole path).
+const LimitsVerdict& verdict_of(const Problem& problem, const Snapshot& s) {
+  static const Snapshot* of = nullptr;
+  static LimitsVerdict verdict;
+  if (of != &s) {
+    verdict = limits_verdict(*problem.model, problem.cost.joint_limits(), s.q, problem.dt);
+    of = &s;
+  }
+  return verdict;
+}
 
 void cost_row(const char* name, double value, unsigned color) {
   ImGui::TableNextRow();
@@ -63,9 +81,24 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
       cost_row("collision (v2)", latest->cost.collision, kCollision);
       cost_row("via-points (v3)", latest->cost.via_point, kVia);
       cost_row("joint acceleration", latest->cost.joint_acceleration, kAcceleration);
+      cost_row("limits (v4)", latest->cost.limits, kLimits);
       ImGui::EndTable();
     }
     ImGui::Text("mean IK error %.4g m, max %.4g m", latest->e.mean(), latest->e.maxCoeff());
+    if (!view.problem->cost.joint_limits().empty()) {
+      const LimitsVerdict& v = verdict_of(*view.problem, *latest);
+      const std::string text = verdict_text(*view.problem->model, v);
+      const ImVec4 color =
+          v.executable ? ImVec4(0.35f, 0.85f, 0.4f, 1.0f) : ImVec4(0.95f, 0.45f, 0.3f, 1.0f);
+      ImGui::PushStyleColor(ImGuiCol_Button, color);
+      ImGui::PushStyleColor(ImGuiCol_ButtonHovered, color);
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.05f, 0.05f, 0.05f, 1.0f));
+      ImGui::SmallButton(text.c_str());
+      ImGui::PopStyleColor(3);
+      help_tooltip(
+          "Peak joint velocity, acceleration and torque (inverse dynamics) over their limits; "
+          "executable when every ratio is <= 1.01. The limits term v4 pushes the search there.");
+    }
   }
 
   if (ImGui::CollapsingHeader("Cost per update", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -100,6 +133,27 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
     }
     line_plot("residual", series, 120.0f, false, "t [s]");
   }
+  if (ImGui::CollapsingHeader("Joint velocity / limit", ImGuiTreeNodeFlags_DefaultOpen)) {
+    std::vector<PlotSeries> series;
+    if (latest && view.problem && !view.problem->cost.joint_limits().empty()) {
+      const Eigen::MatrixXd qd = joint_velocities(latest->q, view.problem->dt);
+      const Eigen::VectorXd& limit = view.problem->cost.joint_limits().velocity;
+      const auto& joints = view.problem->model->joints();
+      for (Eigen::Index j = 0; j < qd.cols(); ++j) {
+        PlotSeries p{joints[j].name, kJointColors[j % 8], {}, {}};
+        for (Eigen::Index t = 0; t < qd.rows(); ++t) {
+          p.x.push_back(t * view.problem->dt);
+          p.y.push_back(std::abs(qd(t, j)) / limit[j]);
+        }
+        series.push_back(std::move(p));
+      }
+      PlotSeries line{"limit", IM_COL32(255, 255, 255, 160), {}, {}};
+      line.x = {0.0, (qd.rows() - 1) * view.problem->dt};
+      line.y = {1.0, 1.0};
+      series.push_back(std::move(line));
+    }
+    line_plot("joint_velocity", series, 120.0f, false, "t [s]");
+  }
   if (ImGui::CollapsingHeader("Playback", ImGuiTreeNodeFlags_DefaultOpen) && view.problem) {
     const double duration =
         view.problem->dt * std::max<Eigen::Index>(view.problem->X_H.rows() - 1, 1);
@@ -114,6 +168,17 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
     ImGui::SetNextItemWidth(120);
     const double slow = 0.05, fast = 4.0;
     ImGui::SliderScalar("speed", ImGuiDataType_Double, &playback.speed, &slow, &fast, "%.2fx");
+    ImGui::SameLine();
+    ImGui::Checkbox("Simulate", &playback.simulate);
+    help_tooltip(
+        "Play the solution replayed with the robot's dynamics in Bullet (computed-torque "
+        "control at 1 kHz, torques saturated at the efforts, as isoemp check) and draw the "
+        "executed end-effector path. Recomputed while the search is paused.");
+    if (playback.simulate && (!view.running || !playback.dynamics.simulated) &&
+        !view.history.empty()) {
+      update_dynamics_playback(*view.problem, view.history.back(), playback.dynamics);
+    }
+    if (playback.simulate) ImGui::TextWrapped("%s", playback.dynamics.summary.c_str());
   }
   if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(!latest);

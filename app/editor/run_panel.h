@@ -1,5 +1,7 @@
 #pragma once
 
+#include "dynamics_playback.h"
+
 namespace isoemp::editor {
 
 class OptimizationSession;
@@ -11,6 +13,8 @@ struct Playback {
   double time = 0.0;        // [s] into the motion
   double speed = 1.0;       // x real time
   bool follow_end = false;  // show the last sample (screenshots)
+  bool simulate = false;    // play the Bullet replay instead of the kinematic path
+  DynamicsPlayback dynamics;
 };
 
 struct RunRequests {
@@ -20,7 +24,8 @@ struct RunRequests {
 };
 
 // The right panel: run, pause, step and reset; the costs of the latest update; the clean cost
-// per update (total and each term) and the IK residual over time (paper Fig. 4), both live.
+// per update (total and each term) and the IK residual over time (paper Fig. 4), both live;
+// the limits badge and each joint's |qd| / limit over time.
 void draw_run_panel(OptimizationSession& session, const SessionView& view, Playback& playback,
                     RunRequests& requests);
 

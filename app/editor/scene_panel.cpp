@@ -93,6 +93,9 @@ void scene_tab(PropertyEditor& p, SceneRequests& requests) {
     p.vector3("scale", s.demonstration.scale, 0.01, "%.2f",
               "Scales X_H per axis in D before the search (e.g. 3 to make a swing larger).");
     p.integer("smooth", d.smooth, 0, 101, "Centred moving average over this many samples; 0: off.");
+    p.number("time scale", s.demonstration.time_scale, 0.01, 0.05, 100.0, "%.2fx",
+             "Plays the prepared capture this many times slower (2: half the speed). Via-point "
+             "times stretch with it and their speeds shrink by it.");
   }
   if (ImGui::CollapsingHeader("Frame D (placement)", ImGuiTreeNodeFlags_DefaultOpen)) {
     p.vector3("xyz", s.location.xyz, 0.005, "%.3f m",
@@ -267,6 +270,18 @@ void search_tab(PropertyEditor& p) {
              "Via-points: distance (and speed, orientation) at their times.");
     p.number("joint accel.", s.weights.joint_acceleration, 0.001, 0.0, 1e9, "%.4g",
              "Squared joint accelerations: smoother robot motion.");
+    p.number("v4 (limits)", s.weights.v4, 1.0, 0.0, 1e9, "%.4g",
+             "The robot's limits: the fraction by which |qd| and |qdd| exceed them, summed over "
+             "steps and joints.");
+  }
+  if (ImGui::CollapsingHeader("Limits", ImGuiTreeNodeFlags_DefaultOpen)) {
+    p.check("enabled", s.limits.enabled,
+            "Charge the URDF's joint velocity and acceleration limits (v4) and judge the "
+            "result against them.");
+    p.number("velocity scale", s.limits.velocity_scale, 0.01, 0.01, 10.0, "%.2f",
+             "A safety fraction of the URDF velocity limits.");
+    p.number("effort scale", s.limits.effort_scale, 0.01, 0.01, 10.0, "%.2f",
+             "A fraction of the URDF effort limits (torque verdict and the Bullet replay).");
   }
   if (ImGui::CollapsingHeader("Collision", ImGuiTreeNodeFlags_DefaultOpen)) {
     static const char* modes[] = {"path", "arm"};

@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include "camera_control.h"
+#include "dynamics_playback.h"
 #include "editor_document.h"
 #include "optimization_session.h"
 #include "policy/location_transform.h"
@@ -181,14 +182,21 @@ void SceneView::interact(EditorDocument& document, const SessionView& view, cons
   draw->AddRect(ImVec2(p.x - 6, p.y - 6), ImVec2(p.x + 6, p.y + 6), IM_COL32(40, 40, 40, 255));
 }
 
-RenderFrame SceneView::frame(const EditorDocument& document, const SessionView& view,
-                             double time) const {
+RenderFrame SceneView::frame(const EditorDocument& document, const SessionView& view, double time,
+                             const DynamicsPlayback* simulated) const {
   RenderFrame frame;
   const Snapshot* latest = view.latest();
+  if (simulated && simulated->simulated) latest = simulated->simulated.get();
   if (view.problem && latest) {
     FrameOptions options;
     options.time = time;
     frame = make_render_frame(*view.problem, *latest, options);
+    if (simulated && simulated->simulated) {
+      RenderFrame::Polyline executed;
+      executed.points = simulated->executed;
+      executed.colors = {Eigen::Vector4f(0.3f, 0.95f, 0.9f, 1.0f)};
+      frame.lines.push_back(executed);
+    }
   }
   if (!document.has_scene()) return frame;
   const Scene& scene = document.scene();

@@ -13,6 +13,7 @@ namespace isoemp::editor {
 
 class EditorDocument;
 struct SessionView;
+struct DynamicsPlayback;
 
 // The 3D view's rectangle in window pixels, from the top left.
 struct ViewRect {
@@ -28,7 +29,9 @@ class SceneView {
   void interact(EditorDocument& document, const SessionView& view, const ViewRect& rect);
   // What the view shows: the search's latest state, with the document's obstacles and
   // via-points as edited (they lead the search by an update), and the selection marked.
-  RenderFrame frame(const EditorDocument& document, const SessionView& view, double time) const;
+  // `simulated`: show the Bullet replay's robot and executed path instead of the search's.
+  RenderFrame frame(const EditorDocument& document, const SessionView& view, double time,
+                    const DynamicsPlayback* simulated = nullptr) const;
   // Frames everything in `rect` (the F key, and the first picture of a scene).
   void frame_all(const EditorDocument& document, const SessionView& view, const ViewRect& rect);
 

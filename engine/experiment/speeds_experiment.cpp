@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dynamics/limits_verdict.h"
 #include "experiment/experiment_list.h"
 #include "experiment/gnuplot.h"
 #include "kinematics/forward_kinematics.h"
@@ -25,6 +26,21 @@ constexpr double kSpeedSigma = 0.05;  // m, the weight at the via time
 // Twice the weights and a speed to reach: the cost still falls steeply after the scene's 100
 // updates, with IK error left at the top of the backswing.
 constexpr int kSpeedUpdateFactor = 2;
+
+// The limits verdict of a run's result and the time scale that would make that path
+// executable (the same path played slower, not searched again).
+struct Executability {
+  std::string verdict;
+  bool executable = true;
+  double time_scale = 1.0;
+};
+Executability executability(const Problem& p, const Snapshot& s) {
+  const JointLimits& limits = p.cost.joint_limits();
+  if (limits.empty()) return {"limits disabled", true, 1.0};
+  const LimitsVerdict v = limits_verdict(*p.model, limits, s.q, p.dt);
+  return {verdict_text(*p.model, v), v.executable,
+          executable_time_scale(*p.model, limits, s.q, p.dt)};
+}
 
 Eigen::MatrixXd fk_path(const Problem& p, const Snapshot& s) {
   Eigen::MatrixXd X(s.q.rows(), 3);
@@ -53,6 +69,7 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
       100 * (ra.history.back()->T_WD.translation() - ra.history.front()->T_WD.translation());
   const double a_err = ra.history.back()->e.mean();
   cx.picture(*ra.problem, *ra.history.back(), "location_only");
+  std::vector<Executability> exec = {executability(*ra.problem, *ra.history.back())};
 
   // (b, c) the demonstration's horizontal speed at the ball, placed in W as the initial guess.
   const Problem& p0 = *ra.problem;
@@ -86,6 +103,7 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
     via_miss.push_back(100 *
                        (paths.back().row(t_via).transpose() - s.via_points[0].position).norm());
     err.push_back(last.e.mean());
+    exec.push_back(executability(*run.problem, last));
     cx.picture(*run.problem, last, cases[i]);
   }
   for (int t = 0; t < X_H_W.rows(); ++t) {
@@ -112,11 +130,23 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
   r["rollouts"] = base.optimizer.rollouts;
   r["seed"] = cx.options.seed;
   r["quick"] = cx.options.quick;
+  r["limits_cases"] = {"location_only", "slower", "faster"};
+  r["limits_verdict"] = nlohmann::json::array();
+  r["executable"] = nlohmann::json::array();
+  r["executable_time_scale"] = nlohmann::json::array();
+  for (const Executability& e : exec) {
+    r["limits_verdict"].push_back(e.verdict);
+    r["executable"].push_back(e.executable);
+    r["executable_time_scale"].push_back(std::isfinite(e.time_scale) ? nlohmann::json(e.time_scale)
+                                                                     : nlohmann::json(nullptr));
+  }
   std::ostringstream csv;
-  csv << "case,speed_target,speed_reached,speed_commanded,via_miss_cm,mean_ik_error_m\n";
+  csv << "case,speed_target,speed_reached,speed_commanded,via_miss_cm,mean_ik_error_m,executable,"
+         "executable_time_scale\n";
   for (size_t i = 0; i < cases.size(); ++i) {
     csv << cases[i] << "," << target[i] << "," << reached[i] << "," << commanded[i] << ","
-        << via_miss[i] << "," << err[i] << "\n";
+        << via_miss[i] << "," << err[i] << "," << (exec[i + 1].executable ? "true" : "false") << ","
+        << exec[i + 1].time_scale << "\n";
   }
   cx.write("speeds.csv", csv.str());
   cx.write("speed_profile.csv", profile.str());
@@ -172,6 +202,23 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
      << " m. The ball's position is a via-point too, weighted like the speed (v3 per m and per "
         "m/s); the swing passes it by the distance in the table.\n\n"
         "Solutions: ![a](location_only.png) ![b](slower.png) ![c](faster.png)\n";
+  md << "\n## Could the robot execute them?\n\n"
+        "The paper's real LWR4 executed its swings. Ours are judged against the URDF's joint "
+        "velocity, acceleration (the stated rule) and effort limits (summary.json \"limits\"), "
+        "with the limits term v4 = "
+     << fmt(base.weights.v4, 4) << " in the cost and demonstration.time_scale "
+     << fmt(base.demonstration.time_scale, 2)
+     << ". The last column is the time scale that would make the same path executable "
+        "(played that many times slower; below 1: it could go faster).\n\n"
+        "| case | verdict | executable | time scale needed |\n| --- | --- | --- | --- |\n";
+  const char* names[] = {"location only", "slower", "faster"};
+  for (size_t i = 0; i < exec.size(); ++i) {
+    md << "| " << names[i] << " | " << exec[i].verdict << " | "
+       << (exec[i].executable ? "yes" : "no") << " | "
+       << (std::isfinite(exec[i].time_scale) ? fmt(exec[i].time_scale, 2) : "none") << " |\n";
+    table << "        " << names[i] << ": " << exec[i].verdict << " (time scale needed "
+          << (std::isfinite(exec[i].time_scale) ? fmt(exec[i].time_scale, 2) : "none") << ")\n";
+  }
   cx.write("report.md", md.str());
   cx.write("results.json", r.dump(2) + "\n");
   return table.str();
