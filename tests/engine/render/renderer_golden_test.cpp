@@ -83,6 +83,7 @@ TEST_F(RendererGolden, LetterSceneBeforeAndAfterOptimization) {
 TEST_F(RendererGolden, GolfSceneWithObstaclesAndAViaPoint) {
   Scene scene = load_scene(test::asset("scenes/golf_lwr4.json"));
   scene.via_points.front().speed = 3.0;  // shows the speed arrow too
+  scene.demonstration.time_scale = 1.0;  // the picture at t = 2.2 s of the capture's own clock
   const auto problem = build_problem(scene);
   FrameOptions options;
   options.time = 2.2;

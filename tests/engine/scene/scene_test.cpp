@@ -43,7 +43,8 @@ TEST(Scene, ASpeedViaPointGetsLocalShapeNoiseAtItsTime) {
   const auto problem = build_problem(scene);
   ASSERT_EQ(problem->exploration.local.size(), 1u);
   const double duration = problem->dt * (problem->X_H.rows() - 1);
-  EXPECT_NEAR(problem->exploration.local[0].at, scene.via_points[0].time / duration, 0.01);
+  EXPECT_NEAR(problem->exploration.local[0].at,
+              scene.via_points[0].time * scene.demonstration.time_scale / duration, 0.01);
   EXPECT_EQ(problem->exploration.local[0].sigma, scene.shape.speed_sigma);
   scene.shape.speed_sigma = 0.0;
   EXPECT_TRUE(build_problem(scene)->exploration.local.empty());
