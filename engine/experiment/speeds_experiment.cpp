@@ -73,7 +73,8 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
 
   // (b, c) the demonstration's horizontal speed at the ball, placed in W as the initial guess.
   const Problem& p0 = *ra.problem;
-  const double via_time = base.via_points.at(0).time;
+  // On the robot's clock: the scene's demonstration.time_scale stretches the via-point's time.
+  const double via_time = p0.cost.via_points().at(0).time;
   const int t_via = p0.cost.step_at(via_time, static_cast<int>(p0.X_H.rows()));
   const Eigen::Isometry3d T0 = location_to_transform(p0.theta0.theta_L);
   const Eigen::MatrixXd X_H_W =
@@ -91,7 +92,9 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
     Scene s = base;
     s.shape.basis = kSpeedBasis;
     s.optimizer.updates = kSpeedUpdateFactor * K;
-    s.via_points[0].speed = factors[i] * demo_speed;
+    // A scene's via-point speed is on the capture's clock (build_problem divides it by the
+    // time scale); the targets below are on the robot's.
+    s.via_points[0].speed = factors[i] * demo_speed * base.demonstration.time_scale;
     s.shape.speed_sigma = kSpeedSigma;  // build_problem adds the local noise at the via time
     const std::shared_ptr<Problem> problem = build_problem(s);
     const IsoempRun run = run_isoemp(problem, cx.options.threads);

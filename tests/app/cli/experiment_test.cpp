@@ -98,6 +98,18 @@ TEST(ExperimentCommand, SpeedsReportsOffsetAndSpeeds) {
   EXPECT_LT(r["speed_target"][0].get<double>(), r["speed_target"][1].get<double>());
   // Even in a few updates the local shape noise at the ball separates the two speeds.
   EXPECT_LT(r["speed_reached"][0].get<double>(), r["speed_reached"][1].get<double>());
+  // The limits verdict per case (location only, slower, faster) and the time scale it needs.
+  ASSERT_EQ(r["limits_verdict"].size(), 3u);
+  ASSERT_EQ(r["executable"].size(), 3u);
+  ASSERT_EQ(r["executable_time_scale"].size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(r["executable"][i].is_boolean());
+    if (r["executable"][i].get<bool>()) {
+      EXPECT_EQ(r["limits_verdict"][i].get<std::string>(), "executable");
+    } else if (!r["executable_time_scale"][i].is_null()) {  // null: no scale would do
+      EXPECT_GT(r["executable_time_scale"][i].get<double>(), 1.0);
+    }
+  }
 }
 
 TEST(ExperimentCommand, UnknownNameIsOneLineAndStatus2) {

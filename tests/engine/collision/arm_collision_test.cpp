@@ -271,6 +271,7 @@ TEST(ArmCollision, ElbowHitSeenInArmModeAndAvoidedByTheSearch) {
   box.pose.translation() << 0.5, -0.12, 0.0;
   scene.obstacles = {box};
   scene.optimizer.updates = 60;
+  scene.weights.v4 = 0.0;  // the collision term alone: the joint limits would pull elsewhere
 
   scene.collision.mode = Scene::Collision::Mode::kArm;
   const auto arm_problem = build_problem(scene);
