@@ -78,7 +78,8 @@ TEST(StompOptimizer, StepCostsSumToTheCostModelsTotal) {
   EXPECT_GT(c.collision, 0.0);
   EXPECT_GT(c.via_point, 0.0);
   EXPECT_GT(c.joint_acceleration, 0.0);
-  EXPECT_NEAR(c.total, c.ik + m.total, 1e-9 * c.total);
+  // STOMP charges every term but the robot's limits (v4), which it cannot split per step.
+  EXPECT_NEAR(c.total, c.ik + m.total - m.limits, 1e-9 * c.total);
 }
 
 TEST(StompOptimizer, PerStepUpdateClearsTheCollisionThatOneWeightPerRolloutCannot) {

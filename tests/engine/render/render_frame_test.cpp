@@ -14,6 +14,7 @@ namespace {
 TEST(RenderFrame, ShowsEveryPartOfASearchState) {
   Scene scene = load_scene(test::asset("scenes/golf_lwr4.json"));
   scene.via_points.front().speed = 2.0;
+  scene.demonstration.time_scale = 1.0;  // the capture's own 120 Hz clock
   const auto problem = build_problem(scene);
   RolloutWorkspace ws(*problem);
   Rollout r;
