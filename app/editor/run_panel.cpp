@@ -102,15 +102,13 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
   }
 
   if (ImGui::CollapsingHeader("Cost per update", ImGuiTreeNodeFlags_DefaultOpen)) {
-    std::vector<PlotSeries> series = {{"total", kTotal, {}, {}},
-                                      {"IK", kIk, {}, {}},
-                                      {"dissim.", kDissimilarity, {}, {}},
-                                      {"coll.", kCollision, {}, {}},
-                                      {"via", kVia, {}, {}}};
+    std::vector<PlotSeries> series = {
+        {"total", kTotal, {}, {}},     {"IK", kIk, {}, {}},   {"dissim.", kDissimilarity, {}, {}},
+        {"coll.", kCollision, {}, {}}, {"via", kVia, {}, {}}, {"limits", kLimits, {}, {}}};
     for (const auto& s : view.history) {
-      const double values[] = {s->cost.total, s->cost.ik, s->cost.dissimilarity, s->cost.collision,
-                               s->cost.via_point};
-      for (int i = 0; i < 5; ++i) {
+      const double values[] = {s->cost.total,     s->cost.ik,        s->cost.dissimilarity,
+                               s->cost.collision, s->cost.via_point, s->cost.limits};
+      for (int i = 0; i < 6; ++i) {
         series[i].x.push_back(s->update);
         series[i].y.push_back(values[i]);
       }
