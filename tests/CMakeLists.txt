@@ -28,6 +28,9 @@ isoemp_test(policy_test
 isoemp_test(collision_test engine/collision/collision_world_test.cpp engine/collision/arm_collision_test.cpp engine/collision/closed_form_distance_test.cpp)
 isoemp_test(geometry_test engine/geometry/triangle_mesh_test.cpp)
 isoemp_test(cost_test engine/cost/cost_model_test.cpp)
+isoemp_test(dynamics_test
+  engine/dynamics/inverse_dynamics_test.cpp
+  engine/dynamics/dynamics_replay_test.cpp)
 isoemp_test(demonstration_test
   engine/demonstration/csv_demonstration_reader_test.cpp
   engine/demonstration/c3d_reader_test.cpp
@@ -72,7 +75,8 @@ isoemp_test(editor_test
   app/editor/user_files_test.cpp)
 target_link_libraries(editor_test PRIVATE libisoemp_editor_model)
 # The editor driven frame by frame on OSMesa, with a scripted mouse and keyboard.
-isoemp_test(editor_interaction_test app/editor/editor_interaction_test.cpp)
+isoemp_test(editor_interaction_test app/editor/editor_interaction_test.cpp
+  app/editor/dynamics_playback_test.cpp)
 target_link_libraries(editor_interaction_test PRIVATE libisoemp_editor)
 # The editor in a real window, under a virtual X server.
 add_executable(editor_window_test app/editor/editor_window_test.cpp)
@@ -80,7 +84,7 @@ target_link_libraries(editor_window_test PRIVATE isoemp_test_support GTest::gtes
                                                  libisoemp_editor)
 add_test(NAME EditorWindow.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:editor_window_test>)
 
-foreach(name cli_test run_test import_test experiment_test edit_test batch_command_test)
+foreach(name cli_test run_test import_test experiment_test edit_test batch_command_test check_test)
   isoemp_test(${name} app/cli/${name}.cpp support/cli_runner.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
