@@ -1,4 +1,6 @@
 find_package(assimp REQUIRED)
+# The URDF's own XML, for what urdfdom does not keep (whether a material has a colour).
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 
 add_library(libisoemp
   kinematics/robot_model.cpp
@@ -40,7 +42,7 @@ add_library(libisoemp
 target_include_directories(libisoemp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES} PkgConfig::BULLET assimp::assimp
+  PRIVATE urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES} PkgConfig::BULLET assimp::assimp PkgConfig::TINYXML2
           nlohmann_json::nlohmann_json)
 target_include_directories(libisoemp PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 set_target_properties(libisoemp PROPERTIES OUTPUT_NAME isoemp)

@@ -3,10 +3,13 @@
 // a Blinn-Phong highlight: enough shape cues for a paper figure without shadows.
 in vec3 world_position;
 in vec3 world_normal;
+in vec4 mesh_color;
 uniform vec4 color;
+uniform int use_vertex_color;  // 1: the mesh's own colours, with color.a as the opacity
 uniform vec3 eye;
 out vec4 fragment;
 void main() {
+  vec4 base = use_vertex_color == 1 ? vec4(mesh_color.rgb, mesh_color.a * color.a) : color;
   vec3 n = normalize(world_normal);
   if (!gl_FrontFacing) n = -n;
   vec3 v = normalize(eye - world_position);
@@ -15,5 +18,5 @@ void main() {
   vec3 ambient = mix(vec3(0.20, 0.20, 0.22), vec3(0.40, 0.41, 0.44), 0.5 + 0.5 * n.z);
   float diffuse = 0.70 * max(dot(n, key), 0.0) + 0.25 * max(dot(n, fill), 0.0) + 0.15 * max(dot(n, v), 0.0);
   float specular = 0.30 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
-  fragment = vec4(color.rgb * (ambient + diffuse) + vec3(specular), color.a);
+  fragment = vec4(base.rgb * (ambient + diffuse) + vec3(specular), base.a);
 }

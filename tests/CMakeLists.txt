@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Shared helpers for tests: shipped asset paths and the KDL oracle.
-add_library(isoemp_test_support STATIC support/kdl_oracle.cpp support/test_paths.cpp)
+add_library(isoemp_test_support STATIC support/kdl_oracle.cpp support/test_paths.cpp
+  support/robot_gallery.cpp)
 target_include_directories(isoemp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isoemp_test_support PUBLIC libisoemp kdl_parser_peer GTest::gtest)
 target_compile_definitions(isoemp_test_support PUBLIC ISOEMP_ASSETS_DIR="${ISOEMP_ASSETS_DIR}")
@@ -16,7 +17,8 @@ endfunction()
 isoemp_test(kinematics_test
   engine/kinematics/robot_model_test.cpp
   engine/kinematics/forward_kinematics_test.cpp
-  engine/kinematics/geometric_jacobian_test.cpp)
+  engine/kinematics/geometric_jacobian_test.cpp
+  engine/kinematics/robot_gallery_model_test.cpp)
 isoemp_test(ik_test
   engine/ik/levenberg_marquardt_ik_test.cpp
   engine/ik/paper_algorithm1_ik_test.cpp
@@ -25,8 +27,10 @@ isoemp_test(ik_test
 isoemp_test(policy_test
   engine/policy/gaussian_basis_test.cpp
   engine/policy/location_transform_test.cpp)
-isoemp_test(collision_test engine/collision/collision_world_test.cpp engine/collision/arm_collision_test.cpp engine/collision/closed_form_distance_test.cpp)
-isoemp_test(geometry_test engine/geometry/triangle_mesh_test.cpp)
+isoemp_test(collision_test engine/collision/collision_world_test.cpp engine/collision/arm_collision_test.cpp engine/collision/closed_form_distance_test.cpp
+  engine/collision/collada_collision_test.cpp)
+isoemp_test(geometry_test engine/geometry/triangle_mesh_test.cpp
+  engine/geometry/collada_mesh_test.cpp)
 isoemp_test(cost_test engine/cost/cost_model_test.cpp)
 isoemp_test(demonstration_test
   engine/demonstration/csv_demonstration_reader_test.cpp
@@ -46,6 +50,7 @@ isoemp_test(report_test engine/report/atomic_file_test.cpp)
 isoemp_test(render_test
   engine/render/render_frame_test.cpp
   engine/render/renderer_golden_test.cpp
+  engine/render/collada_render_test.cpp
   support/golden_image.cpp)
 target_link_libraries(render_test PRIVATE libisoemp_render)
 target_compile_definitions(render_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
@@ -75,7 +80,7 @@ target_link_libraries(editor_window_test PRIVATE isoemp_test_support GTest::gtes
                                                  libisoemp_editor)
 add_test(NAME EditorWindow.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:editor_window_test>)
 
-foreach(name cli_test run_test import_test experiment_test edit_test)
+foreach(name cli_test run_test import_test experiment_test edit_test robot_gallery_test)
   isoemp_test(${name} app/cli/${name}.cpp support/cli_runner.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
@@ -83,5 +88,8 @@ foreach(name cli_test run_test import_test experiment_test edit_test)
 endforeach()
 target_sources(import_test PRIVATE engine/demonstration/c3d_writer.cpp)
 target_sources(edit_test PRIVATE support/golden_image.cpp)
+target_sources(robot_gallery_test PRIVATE support/golden_image.cpp)
+target_link_libraries(robot_gallery_test PRIVATE libisoemp_render)
+target_compile_definitions(robot_gallery_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 target_link_libraries(edit_test PRIVATE libisoemp_render)
 target_compile_definitions(edit_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

@@ -86,8 +86,9 @@ std::vector<Eigen::VectorXd> smooth_joint_path(const RobotModel& model, int coun
   return path;
 }
 
-void bench_ik(const std::string& urdf, const std::string& mode, int count, std::uint64_t seed) {
-  const RobotModel model = RobotModel::from_urdf_file(urdf);
+void bench_ik(const std::string& urdf, const std::string& base, const std::string& tip,
+              const std::string& mode, int count, std::uint64_t seed) {
+  const RobotModel model = RobotModel::from_urdf_file(urdf, base, tip);
   IkOptions ours;
   ours.mode = mode == "position" ? IkMode::kPosition : IkMode::kPose;
   ours.tolerance = 1e-6;
@@ -113,9 +114,9 @@ void bench_ik(const std::string& urdf, const std::string& mode, int count, std::
   std::vector<Eigen::Isometry3d> path_targets(count);
   for (int i = 0; i < count; ++i) path_targets[i] = end_pose(model, path[i]);
 
-  std::printf("isoemp bench ik: %s (%d DoF), %s mode, %d targets per case, seed %llu\n",
-              urdf.c_str(), model.dof(), mode.c_str(), count,
-              static_cast<unsigned long long>(seed));
+  std::printf("isoemp bench ik: %s %s -> %s (%d DoF), %s mode, %d targets per case, seed %llu\n",
+              urdf.c_str(), model.base_link().c_str(), model.tip_link().c_str(), model.dof(),
+              mode.c_str(), count, static_cast<unsigned long long>(seed));
   std::printf(
       "success = weighted residual < %.0e; ours: tolerance 1e-6, max 100 iterations, "
       "up to 50 random restarts\n",
@@ -164,12 +165,14 @@ void add_bench_ik_command(CLI::App& bench) {
       "tracking of a smooth path. Last line: ratio warm=<KDL NR_JL us / ours us> "
       "random=<KDL LMA us / ours us> success=<ours %>");
   struct Options {
-    std::string urdf, mode = "pose";
+    std::string urdf, base, tip, mode = "pose";
     int count = 10000;
     std::uint64_t seed = 1;
   };
   auto opt = std::make_shared<Options>();
   ik->add_option("urdf", opt->urdf, "URDF file of the robot")->required();
+  ik->add_option("--base", opt->base, "base link of the chain (default: the URDF root)");
+  ik->add_option("--tip", opt->tip, "tip link (default: the leaf ending the longest chain)");
   ik->add_option("--mode", opt->mode, "pose (6D) or position (3D; KDL LMA is the only peer)")
       ->capture_default_str()
       ->check(CLI::IsMember({"pose", "position"}));
@@ -177,7 +180,8 @@ void add_bench_ik_command(CLI::App& bench) {
       ->capture_default_str()
       ->check(CLI::Range(2, 10000000));
   ik->add_option("--seed", opt->seed, "random seed")->capture_default_str();
-  ik->callback([opt] { bench_ik(opt->urdf, opt->mode, opt->count, opt->seed); });
+  ik->callback(
+      [opt] { bench_ik(opt->urdf, opt->base, opt->tip, opt->mode, opt->count, opt->seed); });
 }
 
 }  // namespace isoemp::cli

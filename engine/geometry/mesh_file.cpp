@@ -1,7 +1,13 @@
 #include "geometry/mesh_file.h"
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 
+#include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
@@ -9,35 +15,101 @@
 #include "common/error.h"
 
 namespace isoemp {
+namespace {
+
+// The diffuse colour a material gives the surface, or false when it gives none of its own:
+// assimp's stand-in material for files without one, or a black diffuse that only carries a
+// texture (we draw no textures; black would hide the shading).
+bool material_color(const aiMaterial* material, Eigen::Vector4f& out) {
+  if (!material) return false;
+  aiString name;
+  if (material->Get(AI_MATKEY_NAME, name) == AI_SUCCESS &&
+      std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME) {
+    return false;
+  }
+  aiColor4D c;
+  if (material->Get(AI_MATKEY_COLOR_DIFFUSE, c) != AI_SUCCESS) return false;
+  if (c.r == 0.f && c.g == 0.f && c.b == 0.f &&
+      material->GetTextureCount(aiTextureType_DIFFUSE) > 0) {
+    return false;
+  }
+  float opacity = 1.f;
+  if (material->Get(AI_MATKEY_OPACITY, opacity) != AI_SUCCESS) opacity = c.a;
+  out = Eigen::Vector4f(c.r, c.g, c.b, std::clamp(std::min(c.a, opacity), 0.f, 1.f));
+  return true;
+}
+
+Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d e;
+  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
+  return e;
+}
+
+// assimp keeps the Collada <unit> as a float (0.001 becomes 0.0010000000475); its decimal
+// value, to float precision, makes a millimetre file land on the same floats as a metre one.
+double decimal_unit(float unit) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.7g", static_cast<double>(unit));
+  return std::strtod(text, nullptr);
+}
+
+}  // namespace
+
+bool is_collada_file(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".dae" || ext == ".zae";
+}
 
 TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices);
   if (!scene || !scene->mRootNode) {
-    throw Error(path + ": cannot read mesh (" + importer.GetErrorString() + ")");
+    std::string why = importer.GetErrorString();
+    std::replace(why.begin(), why.end(), '\n', ' ');  // one line
+    while (!why.empty() && why.back() == ' ') why.pop_back();
+    throw Error(path + ": cannot read mesh (" + why + ")");
+  }
+  // The one Collada rule (see the header): the root keeps scale and translation only.
+  // Transforms are composed in double, vertices rounded to float once.
+  Eigen::Matrix4d root = to_eigen(scene->mRootNode->mTransformation);
+  if (is_collada_file(path)) {
+    aiVector3D s, t;
+    aiQuaternion r;
+    scene->mRootNode->mTransformation.Decompose(s, r, t);
+    root.setIdentity();
+    root.diagonal().head<3>() =
+        Eigen::Vector3d(decimal_unit(s.x), decimal_unit(s.y), decimal_unit(s.z));
+    root.topRightCorner<3, 1>() = Eigen::Vector3d(t.x, t.y, t.z);
   }
   TriangleMesh out;
-  std::function<void(const aiNode*, const Eigen::Matrix4f&)> visit =
-      [&](const aiNode* node, const Eigen::Matrix4f& parent) {
-        Eigen::Matrix4f local;
-        const aiMatrix4x4& m = node->mTransformation;
-        local << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2,
-            m.d3, m.d4;
-        const Eigen::Matrix4f world = parent * local;
-        const Eigen::Matrix3f normal_matrix = world.topLeftCorner<3, 3>().inverse().transpose();
+  bool any_color = false;
+  std::vector<Eigen::Vector4f> colors;  // per vertex, grey where a mesh has none
+  std::function<void(const aiNode*, const Eigen::Matrix4d&)> visit =
+      [&](const aiNode* node, const Eigen::Matrix4d& world) {
+        const Eigen::Matrix3d normal_matrix = world.topLeftCorner<3, 3>().inverse().transpose();
         for (unsigned k = 0; k < node->mNumMeshes; ++k) {
           const aiMesh* mesh = scene->mMeshes[node->mMeshes[k]];
+          Eigen::Vector4f color = TriangleMesh::kNeutralGrey;
+          if (mesh->mMaterialIndex < scene->mNumMaterials &&
+              material_color(scene->mMaterials[mesh->mMaterialIndex], color)) {
+            any_color = true;
+          }
           const auto base = static_cast<std::uint32_t>(out.positions.size());
           for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
             const aiVector3D& p = mesh->mVertices[v];
-            const Eigen::Vector4f wp = world * Eigen::Vector4f(p.x, p.y, p.z, 1.f);
-            out.positions.push_back(wp.head<3>().cwiseProduct(scale.cast<float>()));
-            Eigen::Vector3f n = Eigen::Vector3f::UnitZ();
+            const Eigen::Vector4d wp = world * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
+            out.positions.push_back(wp.head<3>().cwiseProduct(scale).cast<float>());
+            Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
             if (mesh->HasNormals())
               n = normal_matrix *
-                  Eigen::Vector3f(mesh->mNormals[v].x, mesh->mNormals[v].y, mesh->mNormals[v].z);
-            out.normals.push_back(n.cwiseQuotient(scale.cast<float>()).normalized());
+                  Eigen::Vector3d(mesh->mNormals[v].x, mesh->mNormals[v].y, mesh->mNormals[v].z);
+            out.normals.push_back(n.cwiseQuotient(scale).normalized().cast<float>());
+            colors.push_back(color);
           }
           for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
             const aiFace& face = mesh->mFaces[f];
@@ -45,10 +117,13 @@ TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scal
             for (int i = 0; i < 3; ++i) out.indices.push_back(base + face.mIndices[i]);
           }
         }
-        for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], world);
+        for (unsigned c = 0; c < node->mNumChildren; ++c) {
+          visit(node->mChildren[c], world * to_eigen(node->mChildren[c]->mTransformation));
+        }
       };
-  visit(scene->mRootNode, Eigen::Matrix4f::Identity());
+  visit(scene->mRootNode, root);
   if (out.indices.empty()) throw Error(path + ": the mesh has no triangles");
+  if (any_color) out.colors = std::move(colors);
   return out;
 }
 

@@ -4,9 +4,19 @@
 
 namespace isoemp {
 
+const Eigen::Vector4f TriangleMesh::kNeutralGrey(0.7f, 0.7f, 0.7f, 1.0f);
+
 void TriangleMesh::append(const TriangleMesh& other, const Eigen::Isometry3d& pose) {
   const Eigen::Isometry3f T = pose.cast<float>();
   const auto base = static_cast<std::uint32_t>(positions.size());
+  if (!other.colors.empty() || !colors.empty()) {
+    colors.resize(base, kNeutralGrey);
+    if (other.colors.empty()) {
+      colors.resize(base + other.positions.size(), kNeutralGrey);
+    } else {
+      colors.insert(colors.end(), other.colors.begin(), other.colors.end());
+    }
+  }
   for (size_t i = 0; i < other.positions.size(); ++i) {
     positions.push_back(T * other.positions[i]);
     normals.push_back((T.linear() * other.normals[i]).normalized());

@@ -13,6 +13,11 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3f> positions;
   std::vector<Eigen::Vector3f> normals;
   std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise outside
+  // Per-vertex RGBA from the file's own materials; empty when the file gives none (the
+  // drawer then picks the colour). Either empty or as long as positions.
+  std::vector<Eigen::Vector4f> colors;
+  // The colour of a surface nobody coloured: light enough that the lit shading reads.
+  static const Eigen::Vector4f kNeutralGrey;
 
   void append(const TriangleMesh& other,
               const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity());

@@ -29,7 +29,8 @@ KDL::Chain to_kdl_chain(const RobotModel& model) {
     const KDL::Vector axis = origin.M * KDL::Vector(j.axis.x(), j.axis.y(), j.axis.z());
     const KDL::Joint::JointType type =
         j.is_revolute() ? KDL::Joint::RotAxis : KDL::Joint::TransAxis;
-    chain.addSegment(KDL::Segment(j.child_link, KDL::Joint(j.name, origin.p, axis, type), origin));
+    chain.addSegment(
+        KDL::Segment(j.child_link, KDL::Joint(j.name, origin.p, axis, type, j.multiplier), origin));
   }
   chain.addSegment(KDL::Segment("end", KDL::Joint(KDL::Joint::None), to_kdl(model.end_offset())));
   return chain;

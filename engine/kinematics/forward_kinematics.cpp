@@ -59,11 +59,12 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
     } else {
       ws.axes[i].noalias() = R_joint * joint.axis;
     }
+    const double motion = joint.multiplier * q[i];  // a mimic joint's multiplier, else 1
     if (joint.is_revolute()) {
-      rotate_about_joint_axis(joint, q[i], R_joint, R);
+      rotate_about_joint_axis(joint, motion, R_joint, R);
     } else {
       R = R_joint;
-      p += ws.axes[i] * q[i];
+      p += ws.axes[i] * motion;
     }
     ws.joint_frames[i].linear() = R;
     ws.joint_frames[i].translation() = p;

@@ -14,6 +14,7 @@ void geometric_jacobian(const RobotModel& model, const KinematicsWorkspace& ws, 
       J.col(i).head<3>() = z;
       J.col(i).tail<3>().setZero();
     }
+    if (model.joints()[i].multiplier != 1.0) J.col(i) *= model.joints()[i].multiplier;  // mimic
   }
 }
 

@@ -20,6 +20,11 @@ struct Joint {
   double upper = 0.0;
   double velocity = 0.0;  // velocity limit [rad/s or m/s]; 0 when the URDF gives none
   double effort = 0.0;
+  // A URDF <mimic> joint on the chain: it turns (or slides) by multiplier * q, q being the
+  // value of joint `mimics` (off the chain), whose limits above are; the mimic offset is
+  // folded into `origin`. Empty and 1 for an ordinary joint.
+  std::string mimics;
+  double multiplier = 1.0;
   // Derived at load, for fast forward kinematics: the origin has no rotation; the axis is
   // +-x, +-y or +-z (principal_axis 0, 1, 2; -1 otherwise).
   bool origin_is_translation = false;

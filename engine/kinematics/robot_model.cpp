@@ -1,5 +1,6 @@
 #include "kinematics/robot_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -7,9 +8,11 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "common/error.h"
@@ -78,9 +81,11 @@ std::string default_tip(const urdf::ModelInterface& model, const std::string& so
   count_movable(*model.getRoot(), 0, depth_of);
   int best = -1;
   std::vector<std::string> best_leaves;
+  std::vector<std::pair<int, std::string>> leaves;
   for (const auto& [name, link] : model.links_) {
     if (!link->child_links.empty()) continue;
     const int depth = depth_of.count(name) ? depth_of[name] : -1;
+    leaves.emplace_back(-depth, name);
     if (depth > best) {
       best = depth;
       best_leaves = {name};
@@ -90,47 +95,123 @@ std::string default_tip(const urdf::ModelInterface& model, const std::string& so
   }
   if (best <= 0) throw Error(source + ": the robot has no movable joint");
   if (best_leaves.size() > 1) {
+    // Every leaf with the length of its chain, longest first: the user picks the tip.
+    std::sort(leaves.begin(), leaves.end());
     std::string names;
-    for (const auto& leaf : best_leaves) names += (names.empty() ? "" : ", ") + leaf;
-    throw Error(source + ": branching tree, the leaves " + names + " all end chains of " +
-                std::to_string(best) + " movable joints; choose one with the tip link");
+    for (const auto& [minus_depth, leaf] : leaves) {
+      names += (names.empty() ? "" : ", ") + leaf + " (" + std::to_string(-minus_depth) + ")";
+    }
+    throw Error(source + ": branching tree, " + std::to_string(best_leaves.size()) +
+                " leaves end chains of " + std::to_string(best) +
+                " movable joints; choose one as the tip link (--tip, or robot.tip_link in a "
+                "scene). Leaves (movable joints from the root): " +
+                names);
   }
   return best_leaves.front();
 }
 
-// A mesh reference made into a file path: package://name/rest is looked up on
-// ROS_PACKAGE_PATH (each entry either the package itself or a folder holding it), a
-// relative path is taken from the URDF's folder.
+namespace fs = std::filesystem;
+
+std::vector<std::string> split_path_list(const char* env) {
+  std::vector<std::string> out;
+  std::stringstream dirs(env ? env : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (!dir.empty()) out.push_back(dir);
+  }
+  return out;
+}
+
+// The <name> of a ROS package.xml, or "" when there is none.
+std::string package_xml_name(const fs::path& folder) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile((folder / "package.xml").string().c_str()) != tinyxml2::XML_SUCCESS) return "";
+  const tinyxml2::XMLElement* root = doc.FirstChildElement("package");
+  const tinyxml2::XMLElement* name = root ? root->FirstChildElement("name") : nullptr;
+  if (!name || !name->GetText()) return "";
+  std::string text = name->GetText();
+  text.erase(0, text.find_first_not_of(" \t\r\n"));
+  text.erase(text.find_last_not_of(" \t\r\n") + 1);
+  return text;
+}
+
+// rospack's crawl of one ROS_PACKAGE_PATH entry: a folder is package NAME when it is named
+// NAME or its package.xml names it; the crawl does not descend into packages.
+std::string find_ros_package(const fs::path& dir, const std::string& package, int depth) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return "";
+  if (dir.filename().empty()) return find_ros_package(dir.parent_path(), package, depth);
+  const bool has_manifest = fs::exists(dir / "package.xml", ec);
+  if (dir.filename() == package || (has_manifest && package_xml_name(dir) == package)) {
+    return dir.string();
+  }
+  if (has_manifest || depth == 0) return "";
+  std::vector<fs::path> children;
+  for (fs::directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end;
+       !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!name.empty() && name[0] != '.' && it->is_directory(ec)) children.push_back(it->path());
+  }
+  std::sort(children.begin(), children.end());  // the same answer on every file system
+  for (const fs::path& child : children) {
+    const std::string found = find_ros_package(child, package, depth - 1);
+    if (!found.empty()) return found;
+  }
+  return "";
+}
+
+// A mesh reference made into a file path, as ROS resolves it. package://NAME/rest is looked
+// up on ROS_PACKAGE_PATH (a folder named NAME, or whose package.xml names it), then on
+// AMENT_PREFIX_PATH (PREFIX/share/NAME), then in the URDF's own folders upward (a folder
+// NAME beside them, or the folder itself: a description copied out of its workspace).
+// file:// URIs and plain paths (relative to the URDF's folder) are files. A mesh that cannot
+// be found is an Error naming the URI and every place searched.
 std::string resolve_mesh(const std::string& uri, const std::string& source) {
-  namespace fs = std::filesystem;
-  const std::string base = fs::path(source).parent_path().string();
-  if (uri.rfind("file://", 0) == 0) return uri.substr(7);
+  const fs::path urdf_dir = fs::absolute(fs::path(source)).parent_path();
+  std::vector<std::string> searched;
+  auto found = [&](const fs::path& candidate) {
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec)) return true;
+    searched.push_back(candidate.lexically_normal().string());
+    return false;
+  };
+  auto fail = [&]() -> std::string {
+    std::string places;
+    for (const auto& p : searched) places += (places.empty() ? "" : ", ") + p;
+    throw Error(source + ": mesh '" + uri + "' not found; searched " + places);
+  };
   if (uri.rfind("package://", 0) == 0) {
     const std::string rest = uri.substr(10);
     const auto slash = rest.find('/');
     const std::string package = rest.substr(0, slash);
     const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
-    const char* env = std::getenv("ROS_PACKAGE_PATH");
-    std::stringstream dirs(env ? env : "");
-    std::string dir;
-    while (std::getline(dirs, dir, ':')) {
-      if (dir.empty()) continue;
-      for (const fs::path& candidate : {fs::path(dir) / package, fs::path(dir)}) {
-        if (candidate.filename() == package && fs::exists(candidate / inside)) {
-          return (candidate / inside).string();
-        }
+    const std::vector<std::string> ros = split_path_list(std::getenv("ROS_PACKAGE_PATH"));
+    for (const std::string& dir : ros) {
+      const std::string folder = find_ros_package(dir, package, 6);
+      if (!folder.empty() && found(fs::path(folder) / inside)) {
+        return (fs::path(folder) / inside).lexically_normal().string();
       }
     }
-    // The URDF's own tree: <package>/urdf/robot.urdf next to <package>/meshes.
-    for (fs::path up = fs::path(source).parent_path(); !up.empty() && up != up.parent_path();
-         up = up.parent_path()) {
-      if (up.filename() == package && fs::exists(up / inside)) return (up / inside).string();
+    if (ros.empty()) searched.push_back("ROS_PACKAGE_PATH (unset)");
+    if (searched.empty()) searched.push_back("ROS_PACKAGE_PATH (no package " + package + ")");
+    const std::vector<std::string> ament = split_path_list(std::getenv("AMENT_PREFIX_PATH"));
+    for (const std::string& prefix : ament) {
+      const fs::path candidate = fs::path(prefix) / "share" / package / inside;
+      if (found(candidate)) return candidate.lexically_normal().string();
     }
-    throw Error(source + ": mesh '" + uri + "': package '" + package +
-                "' not found on ROS_PACKAGE_PATH");
+    if (ament.empty()) searched.push_back("AMENT_PREFIX_PATH (unset)");
+    for (fs::path up = urdf_dir; !up.empty(); up = up.parent_path()) {
+      for (const fs::path& candidate : {up / package / inside, up / inside}) {
+        if (found(candidate)) return candidate.lexically_normal().string();
+      }
+      if (up == up.parent_path()) break;
+    }
+    return fail();
   }
-  if (!uri.empty() && uri[0] == '/') return uri;
-  return (fs::path(base) / uri).lexically_normal().string();
+  fs::path file = uri.rfind("file://", 0) == 0 ? fs::path(uri.substr(7)) : fs::path(uri);
+  if (file.is_relative()) file = urdf_dir / file;
+  if (!found(file)) return fail();
+  return file.lexically_normal().string();
 }
 
 LinkShape to_shape(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& source) {
@@ -165,13 +246,55 @@ LinkShape to_shape(const urdf::Geometry& g, const urdf::Pose& origin, const std:
   return shape;
 }
 
-void read_shapes(const urdf::Link& link, const std::string& source, ChainLink& out) {
-  for (const auto& visual : link.visual_array) {
+// Which visuals carry a colour of their own. urdfdom gives a material without <color> (a
+// name only, or a texture) as black, indistinguishable from a black one; the XML tells.
+struct MaterialColors {
+  std::set<std::string> named;                              // materials defined with a <color>
+  std::map<std::string, std::vector<bool>> inline_of;       // per link, per <visual>: has <color>
+  std::map<std::string, std::vector<std::string>> name_of;  // per link, per <visual>
+
+  explicit MaterialColors(const std::string& xml) {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) return;
+    const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+    if (!robot) return;
+    auto note = [&](const tinyxml2::XMLElement* material) {
+      const bool has = material && material->FirstChildElement("color");
+      const char* name = material ? material->Attribute("name") : nullptr;
+      if (has && name) named.insert(name);
+      return has;
+    };
+    for (auto* m = robot->FirstChildElement("material"); m; m = m->NextSiblingElement("material"))
+      note(m);
+    for (auto* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+      const char* link = l->Attribute("name");
+      if (!link) continue;
+      for (auto* v = l->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual")) {
+        const tinyxml2::XMLElement* material = v->FirstChildElement("material");
+        inline_of[link].push_back(note(material));
+        const char* name = material ? material->Attribute("name") : nullptr;
+        name_of[link].push_back(name ? name : "");
+      }
+    }
+  }
+  bool has_color(const std::string& link, size_t visual) const {
+    const auto in = inline_of.find(link);
+    if (in != inline_of.end() && visual < in->second.size() && in->second[visual]) return true;
+    const auto nm = name_of.find(link);
+    return nm != name_of.end() && visual < nm->second.size() && named.count(nm->second[visual]);
+  }
+};
+
+void read_shapes(const urdf::Link& link, const std::string& source, const MaterialColors& colors,
+                 ChainLink& out) {
+  for (size_t k = 0; k < link.visual_array.size(); ++k) {
+    const auto& visual = link.visual_array[k];
     if (!visual || !visual->geometry) continue;
     LinkShape shape = to_shape(*visual->geometry, visual->origin, source);
-    if (visual->material) {
+    if (visual->material && colors.has_color(link.name, k)) {
       const urdf::Color& c = visual->material->color;
       shape.rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
+      shape.has_material = true;
     }
     out.visuals.push_back(shape);
   }
@@ -196,6 +319,15 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
                                         const std::string& base_link, const std::string& tip_link) {
   const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, source);
   const urdf::ModelInterface& m = *urdf_model;
+
+  // A <mimic> must name a joint of the robot, on the chain or not.
+  for (const auto& [name, uj] : m.joints_) {
+    if (uj->mimic && !m.getJoint(uj->mimic->joint_name)) {
+      throw Error(source + ": joint '" + name + "' mimics joint '" + uj->mimic->joint_name +
+                  "', which the URDF does not have");
+    }
+  }
+  const MaterialColors colors(xml);
 
   RobotModel robot;
   robot.name_ = m.getName();
@@ -230,40 +362,59 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
                   "' on the chain is floating or planar; only revolute, continuous, prismatic "
                   "and fixed joints are supported");
     }
-    if (uj->mimic) {
-      throw Error(source + ": joint '" + uj->name +
-                  "' on the chain mimics another joint; mimic joints are not supported");
+    // A mimic joint is not a variable of its own: it moves by multiplier * q + offset, q the
+    // value of the joint it mimics (followed through mimics of mimics). That joint's value is
+    // the chain's variable here, with its limits; it must lie off the chain (a Panda's second
+    // finger follows the first, on a sibling branch).
+    urdf::JointConstSharedPtr variable = uj;
+    double multiplier = 1.0, offset = 0.0;
+    for (int hops = 0; variable->mimic; ++hops) {
+      const urdf::JointConstSharedPtr master = m.getJoint(variable->mimic->joint_name);
+      if (hops > static_cast<int>(m.joints_.size()) || master == uj) {
+        throw Error(source + ": joint '" + uj->name + "': its <mimic> joints form a loop");
+      }
+      offset = variable->mimic->multiplier * offset + variable->mimic->offset;
+      multiplier *= variable->mimic->multiplier;
+      variable = master;
     }
-    Joint joint;
-    joint.name = uj->name;
-    joint.child_link = uj->child_link_name;
-    joint.origin = pending * origin;
-    pending = Eigen::Isometry3d::Identity();
-    joint.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
-    if (joint.axis.norm() < 1e-12)
-      throw Error(source + ": joint '" + uj->name + "' has a zero axis");
-    joint.axis.normalize();
-    joint.origin_is_translation = joint.origin.linear().isIdentity(0.0);
-    for (int k = 0; k < 3; ++k) {
-      if (std::abs(std::abs(joint.axis[k]) - 1.0) == 0.0) joint.principal_axis = k;
+    if (variable != uj) {
+      for (const auto& other : path) {
+        if (other == variable) {
+          throw Error(source + ": joint '" + uj->name + "' mimics joint '" + variable->name +
+                      "' on the same chain; only a mimic joint whose source joint lies off the "
+                      "chain is followed (choose another base or tip link)");
+        }
+      }
     }
-    if (uj->type == urdf::Joint::CONTINUOUS) {
-      joint.type = JointType::kContinuous;
+    if (variable != uj) {
+      joint.mimics = variable->name;
+      joint.multiplier = multiplier;
+      const Eigen::Isometry3d rest =
+          uj->type == urdf::Joint::PRISMATIC
+              ? Eigen::Isometry3d(Eigen::Translation3d(offset * joint.axis))
+              : Eigen::Isometry3d(Eigen::AngleAxisd(offset, joint.axis));
+      joint.origin = joint.origin * rest;
+      joint.origin_is_translation = joint.origin.linear().isIdentity(0.0);
+    }
+    if (variable->type == urdf::Joint::CONTINUOUS) {
+      joint.type =
+          uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kContinuous;
       joint.lower = -std::numeric_limits<double>::infinity();
       joint.upper = std::numeric_limits<double>::infinity();
     } else {
       joint.type =
           uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
-      if (!uj->limits) throw Error(source + ": joint '" + uj->name + "' has no <limit>");
-      joint.lower = uj->limits->lower;
-      joint.upper = uj->limits->upper;
+      if (!variable->limits)
+        throw Error(source + ": joint '" + variable->name + "' has no <limit>");
+      joint.lower = variable->limits->lower;
+      joint.upper = variable->limits->upper;
       if (!(joint.lower <= joint.upper)) {
-        throw Error(source + ": joint '" + uj->name + "' has lower limit above upper limit");
+        throw Error(source + ": joint '" + variable->name + "' has lower limit above upper limit");
       }
     }
-    if (uj->limits) {
-      joint.velocity = uj->limits->velocity;
-      joint.effort = uj->limits->effort;
+    if (variable->limits) {
+      joint.velocity = variable->limits->velocity;
+      joint.effort = variable->limits->effort;
     }
     robot.joints_.push_back(joint);
   }
@@ -280,7 +431,7 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
   std::function<void(const urdf::Link&, int, const Eigen::Isometry3d&)> attach =
       [&](const urdf::Link& link, int joint, const Eigen::Isometry3d& offset) {
         ChainLink chain_link{link.name, joint, offset, {}, {}};
-        read_shapes(link, source, chain_link);
+        read_shapes(link, source, colors, chain_link);
         robot.links_.push_back(std::move(chain_link));
         for (const auto& uj : link.child_joints) {
           const urdf::Link& child = *m.getLink(uj->child_link_name);

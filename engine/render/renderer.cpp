@@ -54,15 +54,19 @@ GLuint link(std::initializer_list<std::pair<GLenum, const char*>> stages) {
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ebo = 0;
   GLsizei count = 0;
+  bool has_colors = false;  // per-vertex colours of the file's own materials
 };
 
 GpuMesh upload(const TriangleMesh& mesh) {
   GpuMesh g;
+  g.has_colors = !mesh.colors.empty();
+  const int stride = g.has_colors ? 10 : 6;
   std::vector<float> data;
-  data.reserve(mesh.positions.size() * 6);
+  data.reserve(mesh.positions.size() * stride);
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
     data.insert(data.end(), {mesh.positions[i].x(), mesh.positions[i].y(), mesh.positions[i].z(),
                              mesh.normals[i].x(), mesh.normals[i].y(), mesh.normals[i].z()});
+    if (g.has_colors) data.insert(data.end(), mesh.colors[i].data(), mesh.colors[i].data() + 4);
   }
   glGenVertexArrays(1, &g.vao);
   glBindVertexArray(g.vao);
@@ -74,10 +78,15 @@ GpuMesh upload(const TriangleMesh& mesh) {
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(std::uint32_t),
                mesh.indices.data(), GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride * sizeof(float), nullptr);
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride * sizeof(float),
                         reinterpret_cast<void*>(3 * sizeof(float)));
+  if (g.has_colors) {
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride * sizeof(float),
+                          reinterpret_cast<void*>(6 * sizeof(float)));
+  }
   glBindVertexArray(0);
   g.count = static_cast<GLsizei>(mesh.indices.size());
   return g;
@@ -186,13 +195,17 @@ struct Renderer::Impl {
     return meshes.emplace(key, upload(m)).first->second;
   }
 
-  void draw_mesh(const GpuMesh& m, const Eigen::Isometry3d& pose, const Eigen::Vector4f& color) {
+  // With `mesh_colors`, a mesh that has colours of its own draws them (alpha times color's).
+  void draw_mesh(const GpuMesh& m, const Eigen::Isometry3d& pose, const Eigen::Vector4f& color,
+                 bool mesh_colors = false) {
     const Eigen::Matrix4f model = pose.matrix().cast<float>();
     const Eigen::Matrix3f normal_matrix = model.topLeftCorner<3, 3>().inverse().transpose();
     glUniformMatrix4fv(glGetUniformLocation(mesh_program, "model"), 1, GL_FALSE, model.data());
     glUniformMatrix3fv(glGetUniformLocation(mesh_program, "normal_matrix"), 1, GL_FALSE,
                        normal_matrix.data());
     glUniform4fv(glGetUniformLocation(mesh_program, "color"), 1, color.data());
+    glUniform1i(glGetUniformLocation(mesh_program, "use_vertex_color"),
+                mesh_colors && m.has_colors ? 1 : 0);
     glBindVertexArray(m.vao);
     glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
   }
@@ -225,10 +238,11 @@ struct Renderer::Impl {
       const bool hit = i < pose.highlighted_links.size() && pose.highlighted_links[i];
       const Eigen::Isometry3d T = link_pose(ws, links[i]);
       for (const LinkShape& s : links[i].visuals) {
+        // The URDF's material, else the mesh's own colours, else the neutral grey of rgba.
         Eigen::Vector4f color = s.rgba.cast<float>();
         if (hit) color = Eigen::Vector4f(0.9f, 0.1f, 0.1f, 1.0f);
         color[3] *= pose.alpha;
-        draw_mesh(mesh(s), T * s.origin, color);
+        draw_mesh(mesh(s), T * s.origin, color, !hit && !s.has_material);
       }
     }
   }
