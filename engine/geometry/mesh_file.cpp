@@ -33,9 +33,11 @@ bool material_color(const aiMaterial* material, Eigen::Vector4f& out) {
       material->GetTextureCount(aiTextureType_DIFFUSE) > 0) {
     return false;
   }
+  // Exporters disagree on Collada's transparency convention; a fully clear material is
+  // read as an inverted one, opaque.
   float opacity = 1.f;
-  if (material->Get(AI_MATKEY_OPACITY, opacity) != AI_SUCCESS) opacity = c.a;
-  out = Eigen::Vector4f(c.r, c.g, c.b, std::clamp(std::min(c.a, opacity), 0.f, 1.f));
+  if (material->Get(AI_MATKEY_OPACITY, opacity) != AI_SUCCESS || !(opacity > 0.f)) opacity = 1.f;
+  out = Eigen::Vector4f(c.r, c.g, c.b, std::min(opacity, 1.f));
   return true;
 }
 

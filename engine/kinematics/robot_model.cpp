@@ -386,6 +386,19 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
         }
       }
     }
+    Joint joint;
+    joint.name = uj->name;
+    joint.child_link = uj->child_link_name;
+    joint.origin = pending * origin;
+    pending = Eigen::Isometry3d::Identity();
+    joint.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
+    if (joint.axis.norm() < 1e-12)
+      throw Error(source + ": joint '" + uj->name + "' has a zero axis");
+    joint.axis.normalize();
+    joint.origin_is_translation = joint.origin.linear().isIdentity(0.0);
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(std::abs(joint.axis[k]) - 1.0) == 0.0) joint.principal_axis = k;
+    }
     if (variable != uj) {
       joint.mimics = variable->name;
       joint.multiplier = multiplier;

@@ -19,6 +19,7 @@ struct Case {
   double unit;
   Eigen::Vector3d node_offset;
 };
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class ColladaObstacle : public ::testing::TestWithParam<Case> {};
 

@@ -18,6 +18,7 @@ struct Case {
   double unit;
   Eigen::Vector3d node_offset;
 };
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class ColladaBoxLands : public ::testing::TestWithParam<Case> {};
 

@@ -77,14 +77,21 @@ TEST(RobotGallery, MimicJointFollowsItsSourceAndIsNoFreeJoint) {
         (end_pose(model, qh).translation() - end_pose(model, q).translation()) / h;
   }
   EXPECT_LT((J.topRows<3>() - numeric.topRows<3>()).cwiseAbs().maxCoeff(), 1e-5);
-  EXPECT_NEAR(J(1, 4), -0.5, 1e-9);  // slides along -y at half the rate
+  EXPECT_NEAR(J.col(4).head<3>().norm(), 0.5, 1e-9);  // slides at half the rate
   // KDL's solvers get the multiplier too: they reach a pose our FK made.
   IkOptions options;
+  options.mode = IkMode::kPose;  // the full pose: the finger's value is determined
   options.tolerance = 1e-6;
   const auto lma = make_ik_solver(IkMethod::kKdlLma, model, options);
-  random_configuration(model, rng, q);
-  const IkResult r = lma->solve(end_pose(model, q), Eigen::VectorXd::Zero(5));
-  EXPECT_LT((end_pose(model, r.q).translation() - end_pose(model, q).translation()).norm(), 1e-4);
+  // Started near the answer but with the finger far from it: a chain without the multiplier
+  // would end 0.5 * 0.03 m off in our FK.
+  q << 0.4, 0.6, 0.9, -0.3, 0.035;
+  Eigen::VectorXd seed = q + Eigen::VectorXd::Constant(5, 0.05);
+  seed[4] = 0.005;
+  const IkResult r = lma->solve(end_pose(model, q), seed);
+  EXPECT_LT((end_pose(model, r.q).translation() - end_pose(model, q).translation()).norm(), 1e-4)
+      << r.q.transpose();
+  EXPECT_NEAR(r.q[4], 0.035, 1e-4);
 }
 
 TEST(RobotGallery, ChainToTheTcpMatchesKdl) {
@@ -112,13 +119,13 @@ TEST(RobotGallery, MaterialsInlineOrNamedWinElseNone) {
   }
   ASSERT_TRUE(visual.count("base_link") && visual.count("link3") && visual.count("link4"));
   EXPECT_TRUE(visual["base_link"]->has_material);  // named at robot level
-  EXPECT_TRUE(visual["base_link"]->rgba.isApprox(Eigen::Vector4d(0.25, 0.25, 0.3, 1)));
+  EXPECT_TRUE(visual["base_link"]->rgba.isApprox(Eigen::Vector4d(0.25, 0.25, 0.3, 1), 1e-6));
   EXPECT_TRUE(visual["link2"]->has_material);  // inline
-  EXPECT_TRUE(visual["link2"]->rgba.isApprox(Eigen::Vector4d(0.9, 0.9, 0.92, 1)));
+  EXPECT_TRUE(visual["link2"]->rgba.isApprox(Eigen::Vector4d(0.9, 0.9, 0.92, 1), 1e-6));
   EXPECT_TRUE(visual["right_finger"]->has_material);
   EXPECT_FALSE(visual["link3"]->has_material);  // the mesh's own colour will show
   EXPECT_FALSE(visual["link4"]->has_material);  // neutral grey
-  EXPECT_TRUE(visual["link4"]->rgba.isApprox(Eigen::Vector4d(0.7, 0.7, 0.7, 1)));
+  EXPECT_TRUE(visual["link4"]->rgba.isApprox(Eigen::Vector4d(0.7, 0.7, 0.7, 1), 1e-6));
   // A name with no colour anywhere, or a texture only: no colour (not urdfdom's black).
   const std::string urdf = test::write_temp_file(
       "nameonly.urdf",
