@@ -94,7 +94,9 @@ Convex hull(const std::string& file, const Eigen::Vector3d& scale, const Eigen::
   shape->recalcLocalAabb();
   shape->optimizeConvexHull();
   shape->setMargin(kMargin);
-  return make_convex(shape, 0.0, local);
+  // Bullet inflates a hull by its margin (a box keeps it inside): a radius of -kMargin puts
+  // the surface back on the mesh, where the same box as a primitive has it.
+  return make_convex(shape, -kMargin, local);
 }
 
 // World bounding box of a convex at `pose` (already including its local placement).

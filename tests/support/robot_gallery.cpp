@@ -141,9 +141,9 @@ Gallery write_gallery(const std::string& root) {
       {"base_link", {0.2, 0.2, 0.1}, {0, 0, 0.05}, collada("Z_UP", 1.0, none), "dark"},
       {"link1", {0.08, 0.08, 0.3}, {0, 0, 0.15}, collada("Z_UP", 0.001, none), "orange"},
       {"link2",
-       {0.06, 0.06, 0.35},
-       {0, 0, 0.175},
-       collada("Z_UP", 1.0, {0.05, 0, 0.1}),
+       {0.0625, 0.0625, 0.375},  // binary fractions: the node offset adds without rounding
+       {0, 0, 0.1875},
+       collada("Z_UP", 1.0, {0.0625, 0, 0.125}),
        "rgba 0.9 0.9 0.92 1"},
       {"link3",
        {0.05, 0.05, 0.3},

@@ -53,19 +53,26 @@ TEST_P(ColladaObstacle, SignedDistancesEqualThoseToTheSameBox) {
   // Points around the box: in front of faces, off edges and corners, and inside.
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-0.6, 0.6);
-  double worst_stl = 0, worst_box = 0;
-  for (int i = 0; i < 200; ++i) {
+  double worst_stl = 0, worst_face = 0, worst_edge = 0;
+  int faces = 0;
+  for (int i = 0; i < 400; ++i) {
     const Eigen::Vector3d p = box.centre + Eigen::Vector3d(u(rng), u(rng), u(rng));
     const double d_dae = with_dae.point_distance(p).distance;
     worst_stl = std::max(worst_stl, std::abs(d_dae - with_stl.point_distance(p).distance));
-    worst_box = std::max(worst_box, std::abs(d_dae - with_box.point_distance(p).distance));
+    // In front of a face the distance is exact; nearest an edge or corner the primitive's
+    // edges are rounded by 0.1 um (collision_world.h), the mesh's are sharp.
+    const Eigen::Vector3d outside = ((p - box.centre).cwiseAbs() - 0.5 * box.size).cwiseMax(0.0);
+    const bool face = (outside.array() > 0.0).count() == 1;
+    faces += face ? 1 : 0;
+    double& worst = face ? worst_face : worst_edge;
+    worst = std::max(worst, std::abs(d_dae - with_box.point_distance(p).distance));
   }
   EXPECT_LT(worst_stl, 1e-9) << "Collada against STL";
-  EXPECT_LT(worst_box, c.unit == 1.0 ? 1e-9 : 1e-7) << "Collada against the primitive box";
+  EXPECT_GE(faces, 40);
+  EXPECT_LT(worst_face, 1e-9) << "Collada against the primitive box, in front of a face";
+  EXPECT_LT(worst_edge, 2e-7) << "Collada against the primitive box, off an edge or corner";
 }
 
-// In millimetres the file's numbers pass through assimp's float unit scale: within float
-// precision of the box (1e-7 m), not bit for bit.
 INSTANTIATE_TEST_SUITE_P(UpAxisUnitOffset, ColladaObstacle,
                          ::testing::Values(Case{"z_up", "Z_UP", 1.0, Eigen::Vector3d::Zero()},
                                            Case{"y_up", "Y_UP", 1.0, Eigen::Vector3d::Zero()},
