@@ -35,10 +35,10 @@ Renderer* ColladaRender::renderer_ = nullptr;
 
 OrbitCamera gallery_camera() {
   OrbitCamera c;
-  c.azimuth = 40 * M_PI / 180;
-  c.elevation = 15 * M_PI / 180;
-  c.distance = 2.6;
-  c.target = Eigen::Vector3d(0.15, 0, 0.5);
+  c.azimuth = -60 * M_PI / 180;
+  c.elevation = 20 * M_PI / 180;
+  c.distance = 1.7;
+  c.target = Eigen::Vector3d(0.2, 0, 0.45);
   return c;
 }
 
@@ -46,7 +46,7 @@ RenderFrame gallery_frame(const std::string& urdf) {
   RenderFrame frame;
   frame.robot = std::make_shared<RobotModel>(RobotModel::from_urdf_file(urdf, "", "right_finger"));
   Eigen::VectorXd q(5);
-  q << 0.6, 0.5, 0.9, 0.8, 0.03;
+  q << -0.5, 0.45, 1.1, 0.8, 0.03;
   frame.poses.push_back({q, 1.0f, {}});
   return frame;
 }
