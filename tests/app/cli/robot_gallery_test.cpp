@@ -169,7 +169,7 @@ TEST(RobotGalleryCli, RenderDrawsTheSceneChainWithColladaVisuals) {
   const std::string png = isoemp::test::temp_path("gallery_render.png");
   std::string err;
   ASSERT_EQ(run_isoemp("render " + write_scene("gallery_render", gallery().urdf, "right_finger") +
-                           " --png " + png + " --size 480x360 --camera 40,15,2.6,0.15,0,0.5",
+                           " --png " + png + " --size 480x360 --camera -60,20,2.6,0.2,0,0.6",
                        &err),
             0)
       << err;
