@@ -187,7 +187,11 @@ std::string resolve_mesh(const std::string& uri, const std::string& source) {
     const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
     const std::vector<std::string> ros = split_path_list(std::getenv("ROS_PACKAGE_PATH"));
     for (const std::string& dir : ros) {
-      const std::string folder = find_ros_package(dir, package, 6);
+      // The usual layout first (share/NAME, src/NAME), without reading any manifest.
+      std::error_code ec;
+      const fs::path direct = fs::path(dir) / package;
+      const std::string folder =
+          fs::is_directory(direct, ec) ? direct.string() : find_ros_package(dir, package, 6);
       if (!folder.empty() && found(fs::path(folder) / inside)) {
         return (fs::path(folder) / inside).lexically_normal().string();
       }
