@@ -24,6 +24,11 @@ struct Joint {
   // kAccelerationPerVelocity * velocity (full speed in 0.2 s) unless a scene overrides it.
   double acceleration = 0.0;
   static constexpr double kAccelerationPerVelocity = 5.0;
+  // A URDF <mimic> joint on the chain: it turns (or slides) by multiplier * q, q being the
+  // value of joint `mimics` (off the chain), whose limits above are; the mimic offset is
+  // folded into `origin`. Empty and 1 for an ordinary joint.
+  std::string mimics;
+  double multiplier = 1.0;
   // Derived at load, for fast forward kinematics: the origin has no rotation; the axis is
   // +-x, +-y or +-z (principal_axis 0, 1, 2; -1 otherwise).
   bool origin_is_translation = false;
