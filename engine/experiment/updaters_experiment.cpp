@@ -69,7 +69,8 @@ std::string run_updaters_experiment(const ExperimentContext& cx) {
      << " per update down to min_sigma_fraction = " << OptimizerSettings{}.min_sigma_fraction
      << "; \"reps-adapted\" also adapts the covariance by weighted maximum likelihood; "
         "CMA-ES controls its own step size. The delivered cost never rises, so the curves "
-        "fall monotonically; the question is how low and how fast.\n\n"
+        "fall monotonically; the question is how low and how fast. `reps` is the paper's "
+        "Algorithm 2 (with delivery of the best).\n\n"
      << "| scene | method | final mean | final std | updates to 1.1x final | seconds per run |\n"
      << "| --- | --- | ---: | ---: | ---: | ---: |\n";
   table << "scene method final_mean final_std updates_to_1.1x seconds\n";

@@ -114,6 +114,27 @@ TEST(ExperimentCommand, SpeedsReportsOffsetAndSpeeds) {
   }
 }
 
+TEST(ExperimentCommand, UpdatersCompareTheSearchMethods) {
+  const auto r = quick("updaters", {"report.md", "results.json", "updaters.png"});
+  EXPECT_EQ(r["methods"],
+            nlohmann::json({"reps", "reps-decay", "reps-adapted", "pi2", "pi2-decay", "cma-es"}));
+  EXPECT_EQ(r["scenes"], nlohmann::json({"letter_a_planar3r", "golf_lwr4", "golf_irb140"}));
+  for (const char* key : {"final_mean", "final_std", "updates_to_1p1", "seconds"}) {
+    ASSERT_TRUE(r.contains(key)) << key;
+    for (const auto& scene : r["scenes"]) {
+      for (const auto& method : r["methods"]) {
+        EXPECT_TRUE(r[key][scene.get<std::string>()].contains(method.get<std::string>()))
+            << key << " " << scene << " " << method;
+      }
+    }
+  }
+  // The delivered cost never exceeds the first clean roll-out's, so no method ends above
+  // where it started; CMA-ES and REPS share their first clean roll-out.
+  for (const auto& scene : r["scenes"]) {
+    EXPECT_GT(r["final_mean"][scene.get<std::string>()]["cma-es"].get<double>(), 0.0);
+  }
+}
+
 TEST(ExperimentCommand, UnknownNameIsOneLineAndStatus2) {
   std::string err;
   EXPECT_EQ(isoemp::test::run_isoemp(

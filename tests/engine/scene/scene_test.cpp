@@ -101,7 +101,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"{" + kBase + ", \"optimizer\": {\"rollouts\": 1}}",
                  "optimizer.rollouts: expected an integer in [2, 100000]"},
         BadScene{"{" + kBase + ", \"optimizer\": {\"method\": \"cma\"}}",
-                 "optimizer.method: expected \"reps\" or \"pi2\""},
+                 "optimizer.method: expected \"reps\", \"pi2\" or \"cma-es\""},
         BadScene{"{\"demonstration\": {\"file\": \"d.csv\"}}", "robot: missing"},
         BadScene{"{" + kBase + ", \"collision\": {\"mode\": \"links\"}}",
                  "collision.mode: expected \"path\""},
@@ -165,6 +165,8 @@ TEST(Scene, DemonstrationOriginIsReadWrittenAndScaledAbout) {
               std::string::npos)
         << e.what();
   }
+}
+
 TEST(Scene, LimitsBlockAndTimeScale) {
   const std::string robots = test::asset("robots/planar3r.urdf");
   const std::string demo = test::asset("demos/letter_a.csv");
@@ -226,6 +228,54 @@ TEST(Scene, LimitsBlockAndTimeScale) {
   EXPECT_NE(message(", \"limits\": {\"speed\": 1}").find("limits.speed: unknown key"),
             std::string::npos);
   EXPECT_NE(message("", ", \"time_scale\": 0").find("demonstration.time_scale: expected"),
+            std::string::npos);
+}
+
+TEST(Scene, SearchSettingsAreReadAndBadOnesNamed) {
+  const std::string robots = test::asset("robots/planar3r.urdf");
+  const std::string demo = test::asset("demos/letter_a.csv");
+  auto scene_with = [&](const std::string& optimizer) {
+    return test::write_temp_file("search.json", "{\"robot\": {\"urdf\": \"" + robots +
+                                                    "\"}, \"demonstration\": {\"file\": \"" + demo +
+                                                    "\"}, \"optimizer\": {" + optimizer + "}}");
+  };
+  const Scene s = load_scene(scene_with(
+      "\"method\": \"cma-es\", \"deliver\": \"last\", \"decay\": 0.9, \"min_sigma_fraction\": "
+      "0.2, \"covariance\": \"adapted\", \"covariance_rate\": 0.3, \"tolerance\": 0.01, "
+      "\"patience\": 5"));
+  EXPECT_EQ(s.optimizer.method, UpdaterMethod::kCmaes);
+  EXPECT_EQ(s.optimizer.deliver, Delivery::kLast);
+  EXPECT_EQ(s.optimizer.decay, 0.9);
+  EXPECT_EQ(s.optimizer.min_sigma_fraction, 0.2);
+  EXPECT_EQ(s.optimizer.covariance, CovarianceUpdate::kAdapted);
+  EXPECT_EQ(s.optimizer.covariance_rate, 0.3);
+  EXPECT_EQ(s.optimizer.tolerance, 0.01);
+  EXPECT_EQ(s.optimizer.patience, 5);
+  const Scene back = parse_scene(scene_to_json(s), s.path);
+  EXPECT_EQ(scene_to_json(back), scene_to_json(s));
+
+  const auto message = [&](const std::string& optimizer) {
+    try {
+      load_scene(scene_with(optimizer));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  for (const char* decay : {"0", "-0.5", "1.5"}) {
+    EXPECT_NE(message(std::string("\"decay\": ") + decay)
+                  .find("optimizer.decay: expected a number in (0, 1]"),
+              std::string::npos)
+        << decay;
+  }
+  EXPECT_NE(message("\"tolerance\": -1").find("optimizer.tolerance: expected a number >= 0"),
+            std::string::npos);
+  EXPECT_NE(message("\"method\": \"sgd\"")
+                .find("optimizer.method: expected \"reps\", \"pi2\" or \"cma-es\""),
+            std::string::npos);
+  EXPECT_NE(message("\"deliver\": \"first\"").find("optimizer.deliver: expected"),
+            std::string::npos);
+  EXPECT_NE(message("\"covariance\": \"full\"").find("optimizer.covariance: expected"),
             std::string::npos);
 }
 
