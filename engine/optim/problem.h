@@ -23,7 +23,7 @@ enum class Delivery { kBest, kLast };
 enum class CovarianceUpdate { kFixed, kAdapted };
 
 struct OptimizerSettings {
-  UpdaterMethod method = UpdaterMethod::kCmaes;  // the best of the updaters study (README)
+  UpdaterMethod method = UpdaterMethod::kReps;  // the paper's; see README "The search"
   double epsilon = 0.5;  // REPS KL bound
   double h = 10.0;       // PI^2 eliteness
   int rollouts = 30;     // noisy roll-outs per update

@@ -502,7 +502,7 @@ Scene parse_scene(const std::string& content, const std::string& path, const std
     n.expect_object({"method", "epsilon", "h", "rollouts", "updates", "seed", "min_total_cost",
                      "deliver", "decay", "min_sigma_fraction", "covariance", "covariance_rate",
                      "tolerance", "patience"});
-    const std::string method = n.string("method", "cma-es");
+    const std::string method = n.string("method", "reps");
     if (method == "reps") {
       s.optimizer.method = UpdaterMethod::kReps;
     } else if (method == "pi2") {

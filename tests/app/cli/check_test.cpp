@@ -29,8 +29,10 @@ TEST(CheckCommand, ReplaysAResultAndWritesDynamicsCsv) {
   const std::string out = isoemp::test::temp_path("check_result");
   std::filesystem::remove_all(out);
   std::string err, text;
+  // The letter with its limits on (the shipped scene turns them off).
+  const std::string scene = planar_scene("check_letter", "");
   ASSERT_EQ(isoemp::test::run_isoemp(
-                "run " + kLetter + " --updates 2 --rollouts 4 --quiet --out " + out, &err),
+                "run " + scene + " --updates 2 --rollouts 4 --quiet --out " + out, &err),
             0)
       << err;
   // The verdict and the limits column.
