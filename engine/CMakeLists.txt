@@ -96,6 +96,7 @@ add_library(libisoemp_experiment
   experiment/golf_scale_experiment.cpp
   experiment/robots_experiment.cpp
   experiment/speeds_experiment.cpp
+  experiment/scaling_study.cpp
 )
 target_include_directories(libisoemp_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_experiment

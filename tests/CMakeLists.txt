@@ -13,10 +13,12 @@ function(isoemp_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+isoemp_test(common_test engine/common/random_stream_test.cpp)
 isoemp_test(kinematics_test
   engine/kinematics/robot_model_test.cpp
   engine/kinematics/forward_kinematics_test.cpp
-  engine/kinematics/geometric_jacobian_test.cpp)
+  engine/kinematics/geometric_jacobian_test.cpp
+  engine/kinematics/fast_sincos_test.cpp)
 isoemp_test(ik_test
   engine/ik/levenberg_marquardt_ik_test.cpp
   engine/ik/paper_algorithm1_ik_test.cpp
@@ -40,7 +42,8 @@ isoemp_test(optim_test
   engine/optim/exploration_noise_test.cpp
   engine/optim/policy_updater_test.cpp
   engine/optim/isoemp_optimizer_test.cpp
-  engine/optim/stomp_optimizer_test.cpp)
+  engine/optim/stomp_optimizer_test.cpp
+  engine/optim/worker_pool_test.cpp)
 isoemp_test(scene_test engine/scene/scene_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp)
 isoemp_test(render_test

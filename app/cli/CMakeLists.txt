@@ -12,6 +12,7 @@ add_executable(isoemp
   experiment_command.cpp
   edit_command.cpp
   bench_edit_command.cpp
+  bench_scaling_command.cpp
   headless_pictures.cpp
 )
 target_link_libraries(isoemp PRIVATE libisoemp libisoemp_render libisoemp_experiment libisoemp_editor nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -8,6 +8,7 @@ void add_bench_command(CLI::App& app) {
   add_bench_ik_command(*bench);
   add_bench_run_command(*bench);
   add_bench_edit_command(*bench);
+  add_bench_scaling_command(*bench);
 }
 
 }  // namespace isoemp::cli

@@ -1,5 +1,6 @@
 // isoemp bench run: the scene's optimization with our IK, with KDL's in its place, and with
 // the paper's Algorithm 1, in one process.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -7,6 +8,7 @@
 #include "commands.h"
 #include "cost/cost_model.h"
 #include "ik/ik_solver.h"
+#include "kinematics/forward_kinematics.h"
 #include "optim/isoemp_optimizer.h"
 #include "scene/problem_builder.h"
 #include "scene/scene.h"
@@ -69,6 +71,23 @@ void add_bench_run_command(CLI::App& bench) {
       scene.ik.method = method;
       rows.push_back(time_run(ik_method_name(method), build_problem(scene), opt->threads));
     }
+    // Ours on one thread against ours on all: medians of three runs each, interleaved so that
+    // the machine's other load weighs on both alike. The same seed must give the same result
+    // on any number of threads.
+    scene.ik.method = IkMethod::kLevenbergMarquardt;
+    const auto ours = build_problem(scene);
+    std::vector<double> one, all;
+    bool same_result = true;
+    for (int i = 0; i < 3; ++i) {
+      const Timed a = time_run("", ours, 1);
+      const Timed b = i == 0 ? rows[0] : time_run("", ours, opt->threads);
+      one.push_back(a.seconds);
+      all.push_back(b.seconds);
+      same_result =
+          same_result && a.final_cost == rows[0].final_cost && b.final_cost == rows[0].final_cost;
+    }
+    std::sort(one.begin(), one.end());
+    std::sort(all.begin(), all.end());
     // Whole-arm against end-effector-path collision: both cost models evaluated on the same
     // roll-outs (the final one of our run, repeated), so that the figure measures the check
     // itself and not the different paths two searches would take.
@@ -87,7 +106,14 @@ void add_bench_run_command(CLI::App& bench) {
       const std::shared_ptr<const Snapshot> last = optimizer.run();
       const double path_seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const TrajectoryView view{path_problem->X_H, last->X_D, last->X_W, last->q, last->e};
+      // The joint frames of every step, as the IK tracking keeps them for arm mode.
+      std::vector<Eigen::Isometry3d> frames;
+      KinematicsWorkspace ws(*arm_problem->model);
+      for (Eigen::Index t = 0; t < last->q.rows(); ++t) {
+        forward_kinematics(*arm_problem->model, last->q.row(t).transpose(), ws);
+        frames.insert(frames.end(), ws.joint_frames.begin(), ws.joint_frames.end());
+      }
+      const TrajectoryView view{path_problem->X_H, last->X_D, last->X_W, last->q, last->e, &frames};
       auto seconds_per_evaluation = [&](const Problem& p) {
         const int repeats = 200;
         const auto t0 = std::chrono::steady_clock::now();
@@ -118,6 +144,9 @@ void add_bench_run_command(CLI::App& bench) {
                   r.mean_ik_error);
     }
     std::printf("%s", arm_line.c_str());
+    std::printf("threads: 1 -> %d speed-up %.2fx (medians of 3: %.3f s -> %.3f s; %s)\n", threads,
+                one[1] / all[1], one[1], all[1],
+                same_result ? "same final cost" : "FINAL COSTS DIFFER");
     std::printf("ratio kdl=%.2f paper=%.2f threads=%d\n", rows[1].seconds / rows[0].seconds,
                 rows[2].seconds / rows[0].seconds, threads);
   });

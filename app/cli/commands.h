@@ -17,5 +17,6 @@ void add_edit_command(CLI::App& app);
 void add_bench_ik_command(CLI::App& bench);
 void add_bench_run_command(CLI::App& bench);
 void add_bench_edit_command(CLI::App& bench);
+void add_bench_scaling_command(CLI::App& bench);
 
 }  // namespace isoemp::cli

@@ -2,11 +2,34 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "ik/pose_error.h"
 #include "kinematics/forward_kinematics.h"
 
 namespace isoemp {
+namespace {
+
+// Per-thread scratch for the hot path (every roll-out's cost), so that evaluate() does not
+// allocate once a thread has run it; rebuilt when a thread meets another robot.
+struct Scratch {
+  const RobotModel* model = nullptr;
+  std::optional<KinematicsWorkspace> ws;
+  Eigen::VectorXd q_t;
+  std::vector<CollisionWorld::LinkClearance> clearances;
+};
+
+Scratch& scratch(const RobotModel& model) {
+  thread_local Scratch s;
+  if (s.model != &model || !s.ws || static_cast<int>(s.ws->joint_frames.size()) != model.dof()) {
+    s.model = &model;
+    s.ws.emplace(model);
+    s.q_t.resize(model.dof());
+  }
+  return s;
+}
+
+}  // namespace
 
 CostModel::CostModel(const CostWeights& weights, std::shared_ptr<const CollisionWorld> world,
                      const CollisionSettings& collision, std::vector<ViaPoint> via_points,
@@ -17,6 +40,11 @@ CostModel::CostModel(const CostWeights& weights, std::shared_ptr<const Collision
       via_points_(std::move(via_points)),
       dt_(dt),
       model_(std::move(model)) {}
+
+bool CostModel::needs_joint_frames() const {
+  return collision_.mode == CollisionSettings::Mode::kArm && weights_.v2 != 0.0 &&
+         !world_->obstacles().empty();
+}
 
 int CostModel::step_at(double time, int T) const {
   const int t = static_cast<int>(std::lround(time / dt_));
@@ -42,14 +70,18 @@ CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
     const double margin = collision_.margin;
     double penalty = 0.0;
     if (collision_.mode == CollisionSettings::Mode::kArm) {
-      KinematicsWorkspace ws(*model_);
-      std::vector<CollisionWorld::LinkClearance> clearances;
-      Eigen::VectorXd q_t(x.q.cols());  // a row of q is strided: copied, not allocated per step
+      Scratch& s = scratch(*model_);
+      const int n = model_->dof();
       for (int t = 0; t < T; ++t) {
-        q_t = x.q.row(t).transpose();
-        forward_kinematics(*model_, q_t, ws);
-        world_->link_clearances(ws, margin, clearances);
-        for (const auto& link : clearances) {
+        if (x.joint_frames) {  // the IK's own kinematics at q_t: copied, not recomputed
+          const auto first = x.joint_frames->begin() + static_cast<std::ptrdiff_t>(t) * n;
+          std::copy(first, first + n, s.ws->joint_frames.begin());
+        } else {
+          s.q_t = x.q.row(t).transpose();  // a row of q is strided
+          forward_kinematics(*model_, s.q_t, *s.ws);
+        }
+        world_->link_clearances(*s.ws, margin, s.clearances);
+        for (const auto& link : s.clearances) {
           if (link.distance < margin) penalty += margin - link.distance;
         }
       }
@@ -69,8 +101,10 @@ CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
       const int t = step_at(via.time, T);
       miss += (x.X_W.row(t).transpose() - via.position).norm();
       if (via.orientation) {
-        const Eigen::Isometry3d reached = end_pose(*model_, x.q.row(t).transpose());
-        miss += rotation_error(*via.orientation, reached.linear()).norm();
+        Scratch& s = scratch(*model_);
+        s.q_t = x.q.row(t).transpose();
+        forward_kinematics(*model_, s.q_t, *s.ws);
+        miss += rotation_error(*via.orientation, s.ws->end.linear()).norm();
       }
       if (via.speed) miss += std::abs(horizontal_speed(x.X_W, t) - *via.speed);
     }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "collision/collision_world.h"
 #include "cost/cost_breakdown.h"
@@ -35,6 +36,9 @@ struct TrajectoryView {
   const Eigen::MatrixXd& X_W;  // T x 3, the adapted trajectory in W
   const Eigen::MatrixXd& q;    // T x dof, the IK joint path
   const Eigen::VectorXd& e;    // T, IK residual norms
+  // Optional: the joint frames at every q_t (TrajectoryIkResult::joint_frames), which arm
+  // collision then uses instead of its own forward kinematics.
+  const std::vector<Eigen::Isometry3d>* joint_frames = nullptr;
 };
 
 // The ISOEMP cost (paper eqs. 5-7):
@@ -50,7 +54,11 @@ class CostModel {
             const CollisionSettings& collision, std::vector<ViaPoint> via_points, double dt,
             std::shared_ptr<const RobotModel> model);
 
+  // Allocation-free after a thread's first call.
   CostBreakdown evaluate(const TrajectoryView& trajectory) const;
+  // Whether evaluate() places the links (arm collision), so that TrajectoryView's
+  // joint_frames would save it a forward kinematics pass per step.
+  bool needs_joint_frames() const;
 
   const CostWeights& weights() const { return weights_; }
   void set_weights(const CostWeights& weights) { weights_ = weights; }

@@ -9,6 +9,7 @@
 
 #include "ik/ik_options.h"
 #include "ik/ik_result.h"
+#include "kinematics/kinematics_workspace.h"
 #include "kinematics/robot_model.h"
 
 namespace isoemp {
@@ -29,6 +30,9 @@ class IkSolver {
   // Restarts the stream of random restart configurations (solvers without restarts ignore
   // it), so that a caller can make results independent of the solver's history.
   virtual void reseed(std::uint64_t /*seed*/) {}
+  // The kinematics at the last solve's result.q when the solver still holds them (so that a
+  // caller needing the links' frames saves a forward kinematics pass), else nullptr.
+  virtual const KinematicsWorkspace* result_kinematics() const { return nullptr; }
 
   IkResult solve(const Eigen::Isometry3d& target, const Eigen::Ref<const Eigen::VectorXd>& seed) {
     IkResult result;

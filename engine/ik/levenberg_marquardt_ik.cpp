@@ -25,6 +25,36 @@ constexpr int kStallStepsWithRestarts = 2;
 constexpr double kStallImprovementLast = 1e-3;
 constexpr int kStallStepsLast = 2;
 
+// A y = e for a symmetric positive definite 3x3 A, by its adjugate: a closed form without
+// the branches and square roots of a Cholesky factorization (position mode's every step).
+inline Eigen::Vector3d solve_spd3(const Eigen::Matrix3d& A, const Eigen::Vector3d& e) {
+  const double a = A(0, 0), b = A(1, 0), c = A(2, 0), d = A(1, 1), f = A(2, 1), g = A(2, 2);
+  const double c00 = d * g - f * f, c01 = c * f - b * g, c02 = b * f - c * d;
+  const double c11 = a * g - c * c, c12 = b * c - a * f, c22 = a * d - b * b;
+  const double inv_det = 1.0 / (a * c00 + b * c01 + c * c02);
+  return inv_det * Eigen::Vector3d(c00 * e[0] + c01 * e[1] + c02 * e[2],
+                                   c01 * e[0] + c11 * e[1] + c12 * e[2],
+                                   c02 * e[0] + c12 * e[1] + c22 * e[2]);
+}
+
+// The rows of the geometric Jacobian that the task error has (M = 3: position only), the
+// orientation rows scaled by the orientation weight w: one pass over the joint frames.
+template <int M>
+void task_jacobian(const RobotModel& model, const KinematicsWorkspace& ws, double w, Jacobian& J) {
+  const Eigen::Vector3d p_end = ws.end.translation();
+  const auto& joints = model.joints();
+  for (int i = 0; i < model.dof(); ++i) {
+    const Eigen::Vector3d& z = ws.axes[i];
+    if (joints[i].is_revolute()) {
+      J.col(i).head<3>() = z.cross(p_end - ws.joint_frames[i].translation());
+      if constexpr (M == 6) J.col(i).tail<3>() = w * z;
+    } else {
+      J.col(i).head<3>() = z;
+      if constexpr (M == 6) J.col(i).tail<3>().setZero();
+    }
+  }
+}
+
 // dq = J^T (J J^T + lambda I)^-1 e: the damped least-squares step in its m x m form, written
 // column by column so that every product has a fixed size (Eigen's dynamic-width products
 // cost more than the arithmetic here).
@@ -36,7 +66,12 @@ void damped_step(const JacobianRows& J, const Eigen::Matrix<double, M, 1>& e, do
     const Eigen::Matrix<double, M, 1> c = J.col(j);
     A.noalias() += c * c.transpose();
   }
-  const Eigen::Matrix<double, M, 1> y = A.llt().solve(e);
+  Eigen::Matrix<double, M, 1> y;
+  if constexpr (M == 3) {
+    y = solve_spd3(A, e);
+  } else {
+    y = A.llt().solve(e);
+  }
   for (int j = 0; j < J.cols(); ++j) dq[j] = J.col(j).dot(y);
 }
 
@@ -73,8 +108,7 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last,
   int slow_steps = 0;
   for (int it = 0; it < options_.max_iterations && E >= tolerance_sq; ++it) {
     ++iterations;
-    geometric_jacobian(model_, ws_, J_);
-    if constexpr (M == 6) J_.bottomRows<3>() *= w;
+    task_jacobian<M>(model_, ws_, w, J_);
     auto Jm = J_.topRows<M>();
     damped_step<M>(Jm, e, lambda, dq_);
     // Joints resting on a limit that the step pushes further out would only be clamped back
@@ -118,6 +152,7 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
   int iterations = 0;
   double best = std::numeric_limits<double>::infinity();
   int restarts = 0;
+  int best_round = 0;
   for (int round = 0; round <= options_.restarts; ++round) {
     if (round > 0) {
       random_configuration(model_, rng_, q_);
@@ -130,11 +165,13 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
       best = E;
       best_q_ = q_;
       best_end_ = ws_.end;  // attempt() leaves ws_ at q_
+      best_round = round;
     }
     if (best < tolerance_sq) break;
   }
   ws_q_ = q_;  // ws_ holds the kinematics of the last attempt's q_
   ws_valid_ = true;
+  ws_is_result_ = best_round == restarts;
   fill_ik_result(options_, target, best_q_, best_end_, result);
   result.iterations = iterations;
   result.restarts = restarts;

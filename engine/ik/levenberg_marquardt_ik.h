@@ -1,7 +1,6 @@
 #pragma once
 
-#include <random>
-
+#include "common/random_stream.h"
 #include "ik/ik_solver.h"
 #include "kinematics/geometric_jacobian.h"
 #include "kinematics/kinematics_workspace.h"
@@ -26,6 +25,9 @@ class LevenbergMarquardtIk : public IkSolver {
              IkResult& result) override;
   std::unique_ptr<IkSolver> clone() const override;
   void reseed(std::uint64_t seed) override { rng_.seed(seed); }
+  const KinematicsWorkspace* result_kinematics() const override {
+    return ws_is_result_ ? &ws_ : nullptr;
+  }
 
  private:
   // One attempt from q_; leaves the best configuration in q_, returns ||e||^2.
@@ -39,7 +41,8 @@ class LevenbergMarquardtIk : public IkSolver {
   Eigen::Isometry3d best_end_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd ws_q_;  // the configuration ws_ was computed for
   bool ws_valid_ = false;
-  std::mt19937_64 rng_;
+  bool ws_is_result_ = false;  // ws_q_ is the last result's q (the best attempt was the last)
+  RandomStream rng_;           // restarts; reseeded per roll-out, so its seeding must be cheap
 };
 
 }  // namespace isoemp

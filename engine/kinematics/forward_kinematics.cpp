@@ -3,13 +3,15 @@
 #include <cassert>
 #include <cmath>
 
+#include "kinematics/fast_sincos.h"
+
 namespace isoemp {
 namespace {
 
 // Rotation by angle about a unit axis (Rodrigues).
 Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& a, double angle) {
-  const double s = std::sin(angle);
-  const double c = std::cos(angle);
+  double s, c;
+  fast_sincos(angle, s, c);
   const double v = 1.0 - c;
   Eigen::Matrix3d r;
   r << c + a.x() * a.x() * v, a.x() * a.y() * v - a.z() * s, a.x() * a.z() * v + a.y() * s,
@@ -26,8 +28,8 @@ void rotate_about_joint_axis(const Joint& joint, double angle, const Eigen::Matr
     out.noalias() = R * axis_rotation(joint.axis, angle);
     return;
   }
-  const double s = std::sin(angle * joint.axis[k]);  // axis[k] is +1 or -1
-  const double c = std::cos(angle * joint.axis[k]);
+  double s, c;
+  fast_sincos(angle * joint.axis[k], s, c);  // axis[k] is +1 or -1
   const int a = (k + 1) % 3;
   const int b = (k + 2) % 3;
   out.col(k) = R.col(k);

@@ -46,11 +46,12 @@ void ExplorationNoise::sample(std::mt19937_64& rng, LocationParameters& eps_L,
     const double z = normal(rng);  // drawn even when locked: the stream stays the same
     eps_L[i] = settings_.locked[i] ? 0.0 : settings_.sigma_L[i] * z;
   }
-  Eigen::MatrixXd z(shape_factor_.rows(), eps_S.cols());
+  thread_local Eigen::MatrixXd z;  // per-thread scratch: sampling allocates nothing
+  z.resize(shape_factor_.rows(), eps_S.cols());
   for (int c = 0; c < z.cols(); ++c) {
     for (int r = 0; r < z.rows(); ++r) z(r, c) = normal(rng);
   }
-  eps_S = shape_factor_ * z;
+  eps_S.noalias() = shape_factor_ * z;
 }
 
 }  // namespace isoemp

@@ -31,8 +31,7 @@ void IsoempOptimizer::adopt(std::shared_ptr<const Problem> problem) {
 
 void IsoempOptimizer::set_problem(std::shared_ptr<const Problem> problem) {
   if (problem->model->dof() != problem_->model->dof() ||
-      problem->X_H.rows() != problem_->X_H.rows() ||
-      problem->basis.N() != problem_->basis.N()) {
+      problem->X_H.rows() != problem_->X_H.rows() || problem->basis.N() != problem_->basis.N()) {
     throw Error("the new problem has another robot, length or basis count: restart the search");
   }
   adopt(std::move(problem));
@@ -84,7 +83,7 @@ bool IsoempOptimizer::step() {
     eps.theta_S.resize(theta_.theta_S.rows(), theta_.theta_S.cols());
     noise_->sample(rng, eps.theta_L, eps.theta_S);
     const PolicyParameters sample{theta_.theta_L + eps.theta_L, theta_.theta_S + eps.theta_S};
-    Rollout r;
+    Rollout& r = workspaces_[worker]->rollout;
     run_rollout(p, sample, rng(), *workspaces_[worker], r);
     costs[i] = r.cost.total;
   });

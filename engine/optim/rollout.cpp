@@ -43,9 +43,10 @@ void run_rollout(const Problem& problem, const PolicyParameters& theta, std::uin
   const int T = static_cast<int>(problem.X_H.rows());
   out.theta = theta;
   out.T_WD = location_to_transform(theta.theta_L);
-  out.X_D = problem.basis.reconstruct(theta.theta_S);
-  out.X_W =
-      (out.X_D * out.T_WD.linear().transpose()).rowwise() + out.T_WD.translation().transpose();
+  // Into out's storage: a reused Rollout allocates nothing.
+  out.X_D.noalias() = problem.basis.Phi() * theta.theta_S;
+  out.X_W.noalias() = out.X_D * out.T_WD.linear().transpose();
+  out.X_W.rowwise() += out.T_WD.translation().transpose();
   const Eigen::Matrix3d orientation_W = out.T_WD.linear() * problem.orientation_D;
   for (int t = 0; t < T; ++t) {
     ws.targets[t].linear() = orientation_W;
@@ -54,8 +55,11 @@ void run_rollout(const Problem& problem, const PolicyParameters& theta, std::uin
   // Step 1 from q0 (restarting only if q0 cannot reach it), then warm starts.
   ws.first_step->reseed(seed);
   ws.first_step->solve(ws.targets[0], problem.q0, ws.step);
-  track_trajectory(*ws.tracker, ws.targets, ws.step.q, out.ik, ws.step);
-  out.cost = problem.cost.evaluate({problem.X_H, out.X_D, out.X_W, out.ik.q, out.ik.e});
+  // Arm collision places every link at every step: keep the tracker's own kinematics for it.
+  const bool arm = problem.cost.needs_joint_frames();
+  track_trajectory(*ws.tracker, ws.targets, ws.step.q, out.ik, ws.step, arm);
+  out.cost = problem.cost.evaluate(
+      {problem.X_H, out.X_D, out.X_W, out.ik.q, out.ik.e, arm ? &out.ik.joint_frames : nullptr});
 }
 
 }  // namespace isoemp

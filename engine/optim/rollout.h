@@ -33,10 +33,12 @@ class RolloutWorkspace {
   std::unique_ptr<IkSolver> first_step;  // step 1 from q0, with restarts
   IkResult step;
   std::vector<Eigen::Isometry3d> targets;
+  Rollout rollout;  // a noisy roll-out's result, reused: after the first nothing allocates
 };
 
 // X_D = Phi theta_S, X_W = T_WD(theta_L) X_D, IK tracking from q0, then the cost. A pure
-// function of (problem, theta, seed): `seed` drives the first step's random restarts.
+// function of (problem, theta, seed): `seed` drives the first step's random restarts. With
+// a workspace and an `out` that have run once, allocation-free.
 void run_rollout(const Problem& problem, const PolicyParameters& theta, std::uint64_t seed,
                  RolloutWorkspace& workspace, Rollout& out);
 

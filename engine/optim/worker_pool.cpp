@@ -1,9 +1,12 @@
 #include "optim/worker_pool.h"
 
+#include <algorithm>
+
 namespace isoemp {
 
 WorkerPool::WorkerPool(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  blocks_ = std::make_unique<Block[]>(threads);
   for (int i = 1; i < threads; ++i) threads_.emplace_back([this, i] { work(i); });
 }
 
@@ -17,12 +20,16 @@ WorkerPool::~WorkerPool() {
 }
 
 void WorkerPool::drain(int worker) {
-  std::unique_lock<std::mutex> lock(mutex_);
-  while (next_ < count_) {
-    const int index = next_++;
-    lock.unlock();
-    (*job_)(index, worker);
-    lock.lock();
+  const int n = size();
+  // Its own block first, then the others' in turn.
+  for (int k = 0; k < n; ++k) {
+    Block& block = blocks_[(worker + k) % n];
+    for (;;) {
+      const unsigned long long range = block.range.fetch_add(1);
+      const unsigned long long index = range & 0xffffffffull;
+      if (index >= (range >> 32)) break;
+      (*job_.load())(static_cast<int>(index), worker);
+    }
   }
 }
 
@@ -46,18 +53,22 @@ void WorkerPool::work(int worker) {
 }
 
 void WorkerPool::parallel_for(int count, const std::function<void(int, int)>& job) {
+  const int n = size();
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    job_ = &job;
-    count_ = count;
-    next_ = 0;
+    job_.store(&job);
+    for (int w = 0; w < n; ++w) {  // contiguous blocks as even as integers allow
+      const unsigned long long begin = static_cast<unsigned long long>(count) * w / n;
+      const unsigned long long end = static_cast<unsigned long long>(count) * (w + 1) / n;
+      blocks_[w].range.store(end << 32 | begin);
+    }
     ++generation_;
   }
   wake_.notify_all();
   drain(0);
   std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [&] { return next_ >= count_ && running_ == 0; });
-  job_ = nullptr;
+  // Every index is taken once drain(0) returns; wait for the ones still running.
+  done_.wait(lock, [&] { return running_ == 0; });
 }
 
 }  // namespace isoemp

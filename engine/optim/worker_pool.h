@@ -1,15 +1,20 @@
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 namespace isoemp {
 
-// A fixed set of threads that run parallel_for jobs; the calling thread works too. Which
-// worker runs which index varies, so a job must write only its own index's slot.
+// A fixed set of threads that run parallel_for jobs; the calling thread works too. Each
+// worker owns a contiguous block of the indices (so that it walks its own workspace over
+// neighbouring roll-outs) and, once its block is done, helps with the others' from their
+// fronts, so that a worker the machine holds back does not hold up the whole job. Which
+// worker runs which index therefore varies: a job must write only its own index's slot.
 class WorkerPool {
  public:
   // threads <= 0: one per hardware core.
@@ -23,15 +28,23 @@ class WorkerPool {
   void parallel_for(int count, const std::function<void(int index, int worker)>& job);
 
  private:
+  // One worker's block [next, end) as one word (end in the high half, next in the low half,
+  // so that taking an index reads both at once, even by a worker that woke late), alone on
+  // its cache line: workers taking from their own blocks never write a line another reads.
+  struct alignas(64) Block {
+    std::atomic<unsigned long long> range{0};
+  };
+
   void work(int worker);
   void drain(int worker);
 
   std::vector<std::thread> threads_;
+  std::unique_ptr<Block[]> blocks_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  const std::function<void(int, int)>* job_ = nullptr;
-  int count_ = 0;
-  int next_ = 0;
+  // Atomic, as are the blocks: a worker that wakes late may still be draining when the next
+  // job is set up.
+  std::atomic<const std::function<void(int, int)>*> job_{nullptr};
   int running_ = 0;
   long generation_ = 0;
   bool stop_ = false;

@@ -2,6 +2,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -106,6 +107,41 @@ TEST(BenchRun, PrintsThreeWaysAndTheRatioLine) {
   EXPECT_GT(kdl, 0);
   EXPECT_GT(paper, 0);
   EXPECT_GE(threads, 1);
+  // One thread against all: the same seed gives the same result on any number of threads.
+  const size_t at = out.find("threads: 1 -> ");
+  ASSERT_NE(at, std::string::npos) << out;
+  int J = 0;
+  double speedup = 0;
+  ASSERT_EQ(std::sscanf(out.c_str() + at, "threads: 1 -> %d speed-up %lfx", &J, &speedup), 2)
+      << out;
+  EXPECT_EQ(J, threads);
+  EXPECT_GT(speedup, 0);
+  EXPECT_NE(out.find("same final cost"), std::string::npos) << out;
+}
+
+TEST(BenchScaling, PrintsTheSweepsAndWritesTheCsvAndThePlot) {
+  const std::string dir = isoemp::test::temp_path("bench_scaling");
+  std::filesystem::remove_all(dir);
+  std::string out, err;
+  ASSERT_EQ(isoemp::test::run_isoemp("bench scaling --quick --updates 1 --out " + dir, &err, &out),
+            0)
+      << err;
+  for (const char* sweep : {"\nT ", "\nN ", "\nrollouts ", "\nrobot "}) {
+    EXPECT_NE(out.find(sweep), std::string::npos) << sweep << "\n" << out;
+  }
+  double kT = 0, kN = 0, kK = 0;
+  const std::string last = out.substr(out.rfind("exponents"));
+  EXPECT_EQ(
+      std::sscanf(last.c_str(), "exponents (time ~ x^k) T=%lf N=%lf rollouts=%lf", &kT, &kN, &kK),
+      3)
+      << last;
+  const std::string csv = isoemp::test::read_text_file(dir + "/scaling.csv");
+  EXPECT_EQ(csv.rfind("sweep,robot,T,N,rollouts,dof,seconds", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 + 2 + 2 + 2) << csv;
+  EXPECT_NE(csv.find("T,lwr4,90,20,30,7,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("N,lwr4,361,40,30,7,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("robot,planar3r,"), std::string::npos) << csv;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/scaling.png"));
 }
 
 }  // namespace
