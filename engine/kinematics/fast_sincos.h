@@ -21,7 +21,11 @@ inline void fast_sincos(double x, double& s, double& c) {
   constexpr double kPio2Hi = 0x1.921fb54400000p+0;    // 33 bits of pi/2
   constexpr double kPio2Mid = 0x1.0b4611a600000p-34;  // the next 33
   constexpr double kPio2Lo = 0x1.3198a2e037073p-69;   // the rest
-  const double n = std::nearbyint(x * kTwoOverPi);
+  // Round to nearest by adding and subtracting 1.5 * 2^52 (exact for |x| < 2^51; IEEE
+  // arithmetic, which the project never relaxes, keeps it from being folded away): inline,
+  // where std::nearbyint is a libm call without SSE 4.1.
+  constexpr double kRound = 0x1.8p52;
+  const double n = (x * kTwoOverPi + kRound) - kRound;
   const double r = ((x - n * kPio2Hi) - n * kPio2Mid) - n * kPio2Lo;
   const double z = r * r;
   // sin r = r + r z (-1/3! + z/5! - ...) and cos r = 1 - z/2 + z^2 (1/4! - z/6! + ...), the
