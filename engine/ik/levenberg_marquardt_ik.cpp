@@ -106,9 +106,11 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last,
   const double stall_improvement = last ? kStallImprovementLast : kStallImprovementWithRestarts;
   const int stall_steps = last ? kStallStepsLast : kStallStepsWithRestarts;
   int slow_steps = 0;
+  bool J_current = false;  // J_ holds the Jacobian at q_ (a rejected step leaves q_ as it was)
   for (int it = 0; it < options_.max_iterations && E >= tolerance_sq; ++it) {
     ++iterations;
-    task_jacobian<M>(model_, ws_, w, J_);
+    if (!J_current) task_jacobian<M>(model_, ws_, w, J_);
+    J_current = true;
     auto Jm = J_.topRows<M>();
     damped_step<M>(Jm, e, lambda, dq_);
     // Joints resting on a limit that the step pushes further out would only be clamped back
@@ -119,6 +121,7 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last,
       if ((q_[j] <= joint.lower && dq_[j] < 0.0) || (q_[j] >= joint.upper && dq_[j] > 0.0)) {
         Jm.col(j).setZero();
         locked = true;
+        J_current = false;
       }
     }
     if (locked) damped_step<M>(Jm, e, lambda, dq_);
@@ -131,6 +134,7 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last,
       slow_steps = (E - E_try < stall_improvement * E) ? slow_steps + 1 : 0;
       q_.swap(q_try_);
       std::swap(ws_, ws_try_);
+      J_current = false;
       e = e_try;
       E = E_try;
       lambda = std::max(lambda * 0.1, kLambdaMin);

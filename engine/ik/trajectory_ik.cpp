@@ -1,7 +1,6 @@
 #include "ik/trajectory_ik.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <optional>
 
 #include <Eigen/Cholesky>
@@ -24,8 +23,7 @@ struct Scratch {
 // step to step (nothing in a minimum-norm correction stops it) and drift the arm into its
 // limits. mu keeps the projection bounded (eigenvalues s^2 / (s^2 + mu) <= 1) at singularities.
 template <int M>
-void task_projection(const RobotModel& model, const KinematicsWorkspace& ws, double w,
-                     Scratch& s) {
+void task_projection(const RobotModel& model, const KinematicsWorkspace& ws, double w, Scratch& s) {
   constexpr double kMu = 1e-9;
   geometric_jacobian(model, ws, s.J);
   if constexpr (M == 6) s.J.bottomRows<3>() *= w;
@@ -44,7 +42,7 @@ void task_projection(const RobotModel& model, const KinematicsWorkspace& ws, dou
 
 void track_trajectory(IkSolver& solver, const std::vector<Eigen::Isometry3d>& targets,
                       const Eigen::Ref<const Eigen::VectorXd>& q0, TrajectoryIkResult& result,
-                      IkResult& step, bool keep_frames) {
+                      IkResult& step, const TrackingOptions& options) {
   const int T = static_cast<int>(targets.size());
   const RobotModel& model = solver.model();
   const int n = model.dof();
@@ -52,6 +50,7 @@ void track_trajectory(IkSolver& solver, const std::vector<Eigen::Isometry3d>& ta
   result.e.resize(T);
   result.converged_steps = 0;
   result.iterations = 0;
+  const bool keep_frames = options.keep_frames;
   if (keep_frames) result.joint_frames.resize(static_cast<size_t>(T) * n);
   thread_local Scratch s;
   s.J.resize(6, n);
@@ -61,9 +60,8 @@ void track_trajectory(IkSolver& solver, const std::vector<Eigen::Isometry3d>& ta
   bool extrapolate = false;     // steps t-1 and t-2 converged
   bool last_converged = false;  // step t-1 converged
   for (int t = 0; t < T; ++t) {
-    static const bool off = std::getenv("ISOEMP_NO_EXTRAPOLATE") != nullptr;  // TEMP
     const KinematicsWorkspace* at_last = solver.result_kinematics();
-    if (extrapolate && !off && at_last) {
+    if (extrapolate && options.extrapolate && at_last) {
       s.v = step.q - result.q.row(t - 2).transpose();
       if (solver.options().mode == IkMode::kPose) {
         task_projection<6>(model, *at_last, solver.options().orientation_weight, s);

@@ -50,6 +50,23 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = joints[i];
     p += R * joint.origin.translation();
+    const int k = joint.principal_axis;
+    if (joint.origin_is_translation && k >= 0 && joint.is_revolute()) {
+      // The common case (every shipped arm): rotate two columns of R in place.
+      const double sign = joint.axis[k];  // +1 or -1
+      ws.axes[i] = sign * R.col(k);
+      double s, c;
+      fast_sincos(q[i] * sign, s, c);
+      const int a = (k + 1) % 3;
+      const int b = (k + 2) % 3;
+      const Eigen::Vector3d r_a = R.col(a);
+      const Eigen::Vector3d r_b = R.col(b);
+      R.col(a) = c * r_a + s * r_b;
+      R.col(b) = c * r_b - s * r_a;
+      ws.joint_frames[i].linear() = R;
+      ws.joint_frames[i].translation() = p;
+      continue;
+    }
     Eigen::Matrix3d R_joint;
     if (joint.origin_is_translation) {
       R_joint = R;

@@ -56,10 +56,11 @@ void run_rollout(const Problem& problem, const PolicyParameters& theta, std::uin
   ws.first_step->reseed(seed);
   ws.first_step->solve(ws.targets[0], problem.q0, ws.step);
   // Arm collision places every link at every step: keep the tracker's own kinematics for it.
-  const bool arm = problem.cost.needs_joint_frames();
-  track_trajectory(*ws.tracker, ws.targets, ws.step.q, out.ik, ws.step, arm);
-  out.cost = problem.cost.evaluate(
-      {problem.X_H, out.X_D, out.X_W, out.ik.q, out.ik.e, arm ? &out.ik.joint_frames : nullptr});
+  TrackingOptions tracking;
+  tracking.keep_frames = problem.cost.needs_joint_frames();
+  track_trajectory(*ws.tracker, ws.targets, ws.step.q, out.ik, ws.step, tracking);
+  out.cost = problem.cost.evaluate({problem.X_H, out.X_D, out.X_W, out.ik.q, out.ik.e,
+                                    tracking.keep_frames ? &out.ik.joint_frames : nullptr});
 }
 
 }  // namespace isoemp

@@ -44,6 +44,42 @@ TEST(TrackTrajectory, WarmStartedSmoothPathSucceedsAtEveryStep) {
   }
 }
 
+// The extrapolated seed needs fewer iterations on a smooth path, and its projection keeps a
+// redundant arm from drifting: the joint path stays as close to the plain warm start's.
+TEST(TrackTrajectory, ExtrapolatedSeedsSaveIterationsWithoutDrift) {
+  const RobotModel model = RobotModel::from_urdf_file(test::asset("robots/lwr4.urdf"));
+  IkOptions options;
+  options.tolerance = 1e-4;
+  LevenbergMarquardtIk ik(model, options);
+  const auto path = circle(Eigen::Vector3d(0.5, 0.0, 0.6), 0.15, 360);
+  IkOptions first_options = options;
+  first_options.restarts = 20;
+  LevenbergMarquardtIk first(model, first_options);
+  const IkResult start = first.solve(path[0], Eigen::VectorXd::Constant(model.dof(), 0.3));
+  ASSERT_TRUE(start.converged);
+  TrajectoryIkResult plain, extrapolated;
+  IkResult step;
+  track_trajectory(ik, path, start.q, plain, step);
+  TrackingOptions tracking;
+  tracking.extrapolate = true;
+  tracking.keep_frames = true;
+  track_trajectory(ik, path, start.q, extrapolated, step, tracking);
+  EXPECT_EQ(extrapolated.converged_steps, 360);
+  EXPECT_LT(extrapolated.iterations, plain.iterations);
+  EXPECT_LT((extrapolated.q - plain.q).rowwise().norm().maxCoeff(), 0.05);
+  // The kept frames are the kinematics of each step's answer.
+  ASSERT_EQ(extrapolated.joint_frames.size(), 360u * model.dof());
+  KinematicsWorkspace ws(model);
+  for (int t : {0, 100, 359}) {
+    forward_kinematics(model, extrapolated.q.row(t).transpose(), ws);
+    for (int i = 0; i < model.dof(); ++i) {
+      EXPECT_TRUE(
+          extrapolated.joint_frames[t * model.dof() + i].isApprox(ws.joint_frames[i], 1e-12))
+          << "step " << t << " joint " << i;
+    }
+  }
+}
+
 TEST(TrackTrajectory, UnreachableStepsKeepTheirBestResidualAndNeverNaN) {
   const RobotModel model = RobotModel::from_urdf_file(test::asset("robots/planar3r.urdf"));
   IkOptions options;
