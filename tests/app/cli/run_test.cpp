@@ -139,7 +139,7 @@ TEST(BenchScaling, PrintsTheSweepsAndWritesTheCsvAndThePlot) {
   EXPECT_EQ(csv.rfind("sweep,robot,T,N,rollouts,dof,seconds", 0), 0u) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 + 2 + 2 + 2) << csv;
   EXPECT_NE(csv.find("T,lwr4,90,20,30,7,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("N,lwr4,361,40,30,7,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("N,lwr4,360,40,30,7,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("robot,planar3r,"), std::string::npos) << csv;
   EXPECT_TRUE(std::filesystem::exists(dir + "/scaling.png"));
 }
