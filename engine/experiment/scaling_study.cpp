@@ -170,7 +170,7 @@ ScalingStudy run_scaling_study(const ScalingOptions& options) {
       dat << "\n\n";
     }
     char title[200];
-    std::snprintf(title, sizeof title, "T^%.2f, N^%.2f, roll-outs^%.2f", study.k_T, study.k_N,
+    std::snprintf(title, sizeof title, "T^{%.2f}, N^{%.2f}, roll-outs^{%.2f}", study.k_T, study.k_N,
                   study.k_rollouts);
     plot_png(o.out + "/scaling.png",
              std::string("set title 'golf\\_lwr4 search time, each sweep against its smallest "
