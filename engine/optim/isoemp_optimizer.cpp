@@ -128,7 +128,7 @@ bool IsoempOptimizer::step() {
     distribution_->sample(rng, z[i], y[i]);
     noise_->map(y[i], eps.theta_L, eps.theta_S);
     const PolicyParameters sample{theta_.theta_L + eps.theta_L, theta_.theta_S + eps.theta_S};
-    Rollout r;
+    Rollout& r = workspaces_[worker]->rollout;
     run_rollout(p, sample, rng(), *workspaces_[worker], r);
     costs[i] = r.cost.total;
   });
