@@ -11,6 +11,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
 
 option(ISOEMP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ISOEMP_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+set(ISOEMP_SANITIZE "" CACHE STRING "Sanitizers for the whole build: address,undefined or thread")
+include(cmake/sanitizers.cmake)
 
 # Dependencies: Debian 12 packages only (scripts/setup.sh installs them).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,4 +40,7 @@ add_subdirectory(app)
 if(ISOEMP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ISOEMP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -36,6 +36,7 @@ add_library(libisoemp
   report/atomic_file.cpp
   report/result_writer.cpp
   report/result_reader.cpp
+  report/output_folder.cpp
 )
 target_include_directories(libisoemp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp

@@ -16,7 +16,10 @@ endfunction()
 isoemp_test(kinematics_test
   engine/kinematics/robot_model_test.cpp
   engine/kinematics/forward_kinematics_test.cpp
-  engine/kinematics/geometric_jacobian_test.cpp)
+  engine/kinematics/geometric_jacobian_test.cpp
+  engine/kinematics/robot_model_input_test.cpp)
+target_compile_definitions(kinematics_test PRIVATE
+  ISOEMP_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
 isoemp_test(ik_test
   engine/ik/levenberg_marquardt_ik_test.cpp
   engine/ik/paper_algorithm1_ik_test.cpp
@@ -40,7 +43,8 @@ isoemp_test(optim_test
   engine/optim/exploration_noise_test.cpp
   engine/optim/policy_updater_test.cpp
   engine/optim/isoemp_optimizer_test.cpp
-  engine/optim/stomp_optimizer_test.cpp)
+  engine/optim/stomp_optimizer_test.cpp
+  engine/optim/worker_pool_race_test.cpp)
 isoemp_test(scene_test engine/scene/scene_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp)
 isoemp_test(render_test
@@ -55,8 +59,11 @@ target_link_libraries(window_test PRIVATE isoemp_test_support GTest::gtest_main 
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME GlfwWindowContext.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:window_test>)
 
-# Counts heap allocations by interposing malloc: its own executable.
-isoemp_test(allocation_test engine/kinematics/allocation_test.cpp)
+# Counts heap allocations by interposing malloc: its own executable. Not with a sanitizer,
+# whose runtime owns malloc.
+if(NOT ISOEMP_SANITIZE)
+  isoemp_test(allocation_test engine/kinematics/allocation_test.cpp)
+endif()
 
 # The editor's state, worker and view math, without a window.
 isoemp_test(editor_test
@@ -75,13 +82,27 @@ target_link_libraries(editor_window_test PRIVATE isoemp_test_support GTest::gtes
                                                  libisoemp_editor)
 add_test(NAME EditorWindow.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:editor_window_test>)
 
-foreach(name cli_test run_test import_test experiment_test edit_test)
+foreach(name cli_test run_test import_test experiment_test edit_test bad_input_test
+             concurrent_run_test degenerate_input_test)
   isoemp_test(${name} app/cli/${name}.cpp support/cli_runner.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(${name} isoemp)
 endforeach()
 target_sources(import_test PRIVATE engine/demonstration/c3d_writer.cpp)
+target_compile_definitions(bad_input_test PRIVATE
+  ISOEMP_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
 target_sources(edit_test PRIVATE support/golden_image.cpp)
 target_link_libraries(edit_test PRIVATE libisoemp_render)
 target_compile_definitions(edit_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+
+# Every fuzz target's regression inputs (inputs that once crashed, minimized) and seeds,
+# replayed without libFuzzer (tests/fuzz/replay_main.cpp).
+foreach(target c3d trc bvh csv scene urdf mesh)
+  add_executable(fuzz_replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+  target_link_libraries(fuzz_replay_${target} PRIVATE libisoemp)
+  target_compile_definitions(fuzz_replay_${target} PRIVATE ISOEMP_ASSETS_DIR="${ISOEMP_ASSETS_DIR}")
+  add_test(NAME FuzzReplay.${target}
+           COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/${target})
+endforeach()

@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "editor_loop.h"
 #include "headless_pictures.h"
+#include "report/output_folder.h"
 #include "scene/scene.h"
 
 namespace isoemp::cli {
@@ -52,6 +53,7 @@ void add_edit_command(CLI::App& app) {
       if (!launch.options.interactive) load_scene(opt->scene);
       launch.options.scene = opt->scene;
     }
+    if (!opt->png.empty()) check_output_file(opt->png, "--png");
     try {
       editor::run_editor(launch);
     } catch (const Error& e) {

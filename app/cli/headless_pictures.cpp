@@ -20,6 +20,11 @@ void parse_size(const std::string& text, PictureOptions& options) {
       h <= 0 || w > 16384 || h > 16384) {
     throw Error("--size: expected WIDTHxHEIGHT in pixels (e.g. 1280x960), got '" + text + "'");
   }
+  if (static_cast<long long>(w) * h > kMaxPicturePixels) {
+    throw Error("--size: " + text + " is " + std::to_string(static_cast<long long>(w) * h) +
+                " pixels, above the limit of " + std::to_string(kMaxPicturePixels) +
+                " (e.g. 4096x4096): the multisampled buffer would exhaust memory");
+  }
   options.width = w;
   options.height = h;
 }

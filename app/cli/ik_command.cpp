@@ -32,7 +32,9 @@ void add_ik_command(CLI::App& app) {
                   "kdl-nrjl or kdl-lma (orocos-kdl)")
       ->capture_default_str();
   cmd->add_option("--tolerance", opt->ik.tolerance, "stop when ||e|| is below this [m]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finite_number())
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--max-iterations", opt->ik.max_iterations, "iteration cap per attempt")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -42,6 +44,7 @@ void add_ik_command(CLI::App& app) {
   cmd->add_option("--orientation-weight", opt->ik.orientation_weight,
                   "metres per radian of orientation error in pose mode")
       ->capture_default_str()
+      ->check(finite_number())
       ->check(CLI::PositiveNumber);
   cmd->callback([opt] {
     const RobotModel model = RobotModel::from_urdf_file(opt->urdf, opt->base, opt->tip);

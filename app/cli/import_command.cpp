@@ -10,6 +10,7 @@
 #include "demonstration/demonstration_preparation.h"
 #include "number_list.h"
 #include "report/atomic_file.h"
+#include "report/output_folder.h"
 
 namespace isoemp::cli {
 namespace {
@@ -71,11 +72,13 @@ void add_import_command(CLI::App& app) {
   cmd->add_option("--units", opt->units, "m, cm or mm: overrides the file's (BVH: cm assumed)");
   auto* resample =
       cmd->add_option("--resample", opt->resample, "resample to N samples over the same time");
-  auto* rate = cmd->add_option("--rate", opt->rate, "resample to this rate [Hz]");
+  auto* rate =
+      cmd->add_option("--rate", opt->rate, "resample to this rate [Hz]")->check(finite_number());
   resample->excludes(rate);
   cmd->add_option("--trim", opt->trim, "keep the times a,b [s from the first frame]");
   cmd->add_option("--max-gap", opt->max_gap,
-                  "longest run of invalid samples to fill by interpolation [s] (default 0.1)");
+                  "longest run of invalid samples to fill by interpolation [s] (default 0.1)")
+      ->check(finite_number());
   cmd->add_option("--smooth", opt->smooth, "centred moving average over W samples (odd)");
   cmd->callback([opt] {
     DemonstrationOptions o;
@@ -125,6 +128,7 @@ void add_import_command(CLI::App& app) {
     }
     o.smooth = opt->smooth;
     const Demonstration d = load_demonstration(opt->file, o);
+    check_output_file(opt->out, "--out");
     write_file_atomically(opt->out, demonstration_csv(d));
     std::printf("%s: %d samples over %.6g s (file rate %.6g Hz, units %s), %d invalid filled\n",
                 opt->out.c_str(), d.samples(), d.duration(), d.rate, d.units.c_str(),

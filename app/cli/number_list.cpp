@@ -37,4 +37,17 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   return values;
 }
 
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+          return "expected a finite number, got '" + text + "'";
+        return "";
+      },
+      "FINITE");
+}
+
 }  // namespace isoemp::cli

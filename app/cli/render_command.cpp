@@ -1,7 +1,9 @@
 // isoemp render: a picture of a scene, or of a result, without any display (OSMesa).
 #include "commands.h"
 #include "headless_pictures.h"
+#include "number_list.h"
 #include "optim/rollout.h"
+#include "report/output_folder.h"
 #include "report/result_reader.h"
 #include "scene/problem_builder.h"
 #include "scene/scene.h"
@@ -22,7 +24,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--result", opt->result,
                   "results folder of isoemp run to draw (default: the scene's initial guess, one "
                   "clean roll-out)");
-  cmd->add_option("--time", opt->time, "pose the robot at this time [s] (default: the end)");
+  cmd->add_option("--time", opt->time, "pose the robot at this time [s] (default: the end)")
+      ->check(finite_number());
   cmd->add_option("--size", opt->size, "image size WIDTHxHEIGHT (default 1280x960)");
   cmd->add_option("--camera", opt->camera,
                   "azimuth,elevation,distance[,tx,ty,tz] in degrees and metres (default: frame "
@@ -32,6 +35,7 @@ void add_render_command(CLI::App& app) {
   cmd->callback([opt] {
     const Scene scene = load_scene(opt->scene);
     const auto problem = build_problem(scene);
+    check_output_file(opt->png, "--png");  // before the drawing, after the inputs
     PictureOptions options;
     if (!opt->size.empty()) parse_size(opt->size, options);
     if (!opt->camera.empty()) options.camera = parse_camera(opt->camera);

@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "headless_pictures.h"
 #include "optim/isoemp_optimizer.h"
+#include "report/output_folder.h"
 #include "report/result_writer.h"
 #include "scene/problem_builder.h"
 #include "scene/scene.h"
@@ -87,6 +88,9 @@ void add_run_command(CLI::App& app) {
     const std::string out = opt->out.empty() ? "results/" + scene.name : opt->out;
     PictureOptions pictures;  // checked before the run, not after it
     if (!opt->size.empty()) parse_size(opt->size, pictures);
+    // Before the search: a --out that cannot take results, or is being written by another
+    // run, fails now rather than after minutes of work (the lock is held until we are done).
+    const OutputFolderLock lock(out);
 
     const auto start = std::chrono::steady_clock::now();
     IsoempOptimizer optimizer(problem, opt->threads);

@@ -2,6 +2,8 @@
 
 #include <cctype>
 #include <filesystem>
+#include <new>
+#include <stdexcept>
 
 #include "common/error.h"
 #include "demonstration/bvh_reader.h"
@@ -11,6 +13,24 @@
 #include "demonstration/trc_reader.h"
 
 namespace isoemp {
+namespace {
+
+// A reader's own checks throw Error; anything else thrown while reading outside bytes (an
+// allocation the file's sizes asked for, a dependency's exception) is still the file's fault.
+template <class Read>
+auto guarded(const std::string& path, Read read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw Error(path + ": too large to read (its sizes ask for more memory than there is)");
+  } catch (const std::exception& e) {
+    throw Error(path + ": cannot read (" + e.what() + ")");
+  }
+}
+
+}  // namespace
 
 std::string demonstration_format(const std::string& path, const std::string& format,
                                  const std::string& where) {
@@ -31,13 +51,17 @@ std::string demonstration_format(const std::string& path, const std::string& for
 
 CaptureInfo inspect_capture(const std::string& path, const DemonstrationOptions& o) {
   const std::string format = demonstration_format(path, o.format, path);
-  if (format == "c3d") return read_c3d_info(path);
-  if (format == "trc") return read_trc_info(path);
-  if (format == "bvh") return read_bvh_info(path);
-  return read_csv_info(path, o.rate);
+  return guarded(path, [&] {
+    if (format == "c3d") return read_c3d_info(path);
+    if (format == "trc") return read_trc_info(path);
+    if (format == "bvh") return read_bvh_info(path);
+    return read_csv_info(path, o.rate);
+  });
 }
 
-CaptureTrack read_capture_track(const std::string& path, const DemonstrationOptions& o) {
+namespace {
+
+CaptureTrack read_track(const std::string& path, const DemonstrationOptions& o) {
   const std::string format = demonstration_format(path, o.format, path);
   if (format == "bvh") {
     if (!o.markers.empty())
@@ -53,8 +77,15 @@ CaptureTrack read_capture_track(const std::string& path, const DemonstrationOpti
   return read_csv_track(path, o.rate);
 }
 
+}  // namespace
+
+CaptureTrack read_capture_track(const std::string& path, const DemonstrationOptions& o) {
+  return guarded(path, [&] { return read_track(path, o); });
+}
+
 Demonstration load_demonstration(const std::string& path, const DemonstrationOptions& options) {
-  return prepare_demonstration(read_capture_track(path, options), options);
+  const CaptureTrack track = read_capture_track(path, options);
+  return guarded(path, [&] { return prepare_demonstration(track, options); });
 }
 
 }  // namespace isoemp

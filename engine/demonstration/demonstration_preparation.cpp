@@ -33,6 +33,32 @@ struct Interpolator {
 
 }  // namespace
 
+void check_capture_track(const CaptureTrack& track) {
+  const std::string& file = track.source;
+  const int T = static_cast<int>(track.t.size());
+  if (track.position.rows() != T || track.position.cols() != 3 ||
+      (!track.valid.empty() && static_cast<int>(track.valid.size()) != T) ||
+      (!track.orientation.empty() && static_cast<int>(track.orientation.size()) != T)) {
+    throw Error(file + ": the reader returned inconsistent sizes");  // a reader's bug
+  }
+  for (int i = 0; i < T; ++i) {
+    const std::string frame = file + ": frame " + std::to_string(i + 1) + ": ";
+    if (!std::isfinite(track.t[i])) throw Error(frame + "the time is not a finite number");
+    if (i > 0 && !(track.t[i] > track.t[i - 1])) {
+      throw Error(frame + "the time " + number_text(track.t[i]) +
+                  " s does not increase (expected times after " + number_text(track.t[i - 1]) +
+                  " s)");
+    }
+    const bool valid = track.valid.empty() || track.valid[i];
+    if (valid && !track.position.row(i).allFinite()) {
+      throw Error(frame + "a coordinate is not a finite number");
+    }
+    if (!track.orientation.empty() && !track.orientation[i].coeffs().allFinite()) {
+      throw Error(frame + "the orientation is not a finite quaternion");
+    }
+  }
+}
+
 double metres_per_unit(const std::string& units, const std::string& where) {
   std::string u;
   for (char c : units) u += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -56,6 +82,7 @@ Eigen::Matrix3d up_axis_rotation(const std::string& axis, const std::string& whe
 Demonstration prepare_demonstration(const CaptureTrack& track, const DemonstrationOptions& o) {
   const std::string& file = track.source;
   const int T0 = static_cast<int>(track.t.size());
+  check_capture_track(track);
   const bool oriented = !track.orientation.empty();
 
   // Units and axes.
@@ -165,10 +192,20 @@ Demonstration prepare_demonstration(const CaptureTrack& track, const Demonstrati
   Eigen::VectorXd tau = t;
   if (rs.rate) {
     if (!(*rs.rate > 0)) throw Error(file + ": resample rate must be positive");
-    N = static_cast<int>(std::floor(t[T - 1] * *rs.rate + 1e-9)) + 1;
+    const double samples = std::floor(t[T - 1] * *rs.rate + 1e-9) + 1;
+    if (!(samples <= kMaxDemonstrationSamples)) {
+      throw Error(file + ": resampling at " + number_text(*rs.rate) + " Hz gives " +
+                  number_text(samples) + " samples (at most " +
+                  std::to_string(kMaxDemonstrationSamples) + " allowed)");
+    }
+    N = static_cast<int>(samples);
     tau = Eigen::VectorXd::LinSpaced(N, 0.0, (N - 1) / *rs.rate);
   } else if (rs.samples) {
     N = *rs.samples;
+    if (N > kMaxDemonstrationSamples) {
+      throw Error(file + ": " + std::to_string(N) + " samples after resampling (at most " +
+                  std::to_string(kMaxDemonstrationSamples) + " allowed)");
+    }
     tau = Eigen::VectorXd::LinSpaced(N, 0.0, t[T - 1]);
   }
   if (N < 2) {
@@ -189,6 +226,11 @@ Demonstration prepare_demonstration(const CaptureTrack& track, const Demonstrati
     d.position = position;
     d.orientation = orientation;
   }
+  if (d.samples() > kMaxDemonstrationSamples) {
+    throw Error(file + ": " + std::to_string(d.samples()) + " samples (at most " +
+                std::to_string(kMaxDemonstrationSamples) + " allowed; resample to fewer)");
+  }
+  if (!d.position.allFinite()) throw Error(file + ": a coordinate overflows in metres");
   return d;
 }
 

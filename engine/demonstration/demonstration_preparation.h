@@ -17,6 +17,12 @@ namespace isoemp {
 // file for what cannot be done (unknown units, a gap longer than max_gap, a trim outside the
 // file, fewer than 2 samples left).
 Demonstration prepare_demonstration(const CaptureTrack& track, const DemonstrationOptions& options);
+// The most samples a prepared demonstration may have (after trim and resampling): beyond it
+// the search's matrices would exhaust memory (README "Limits").
+constexpr int kMaxDemonstrationSamples = 1000000;
+// Refuses a track whose times are not finite and strictly increasing or whose valid samples
+// hold a non-finite coordinate, naming the file and the frame (from 1).
+void check_capture_track(const CaptureTrack& track);
 
 // Metres per unit for "m", "cm", "mm" (case-insensitive; also the spelled-out names).
 // Throws Error naming `where` for anything else.

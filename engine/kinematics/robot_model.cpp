@@ -61,6 +61,21 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
     throw Error(source + ": not a valid URDF" + (why.empty() ? "" : " (" + why + ")"));
   }
+  // urdfdom accepts joints that close a loop (a link its own ancestor) as long as some other
+  // link is the root; walking up from such a link would never end. Its child lists then hold
+  // each other: cut them, or the model would never be freed.
+  for (const auto& [name, link] : model->links_) {
+    urdf::LinkConstSharedPtr up = link;
+    for (size_t steps = 0; up && steps <= model->links_.size(); ++steps) up = up->getParent();
+    if (up) {
+      for (auto& [other, l] : model->links_) {
+        l->child_links.clear();
+        l->child_joints.clear();
+      }
+      throw Error(source + ": the joints form a loop through link '" + name +
+                  "' (a URDF is a tree)");
+    }
+  }
   return model;
 }
 
@@ -221,6 +236,9 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();  // fixed joints not yet folded
   for (const auto& uj : path) {
     const Eigen::Isometry3d origin = to_isometry(uj->parent_to_joint_origin_transform);
+    if (!origin.matrix().allFinite()) {
+      throw Error(source + ": joint '" + uj->name + "': <origin> is not finite");
+    }
     if (uj->type == urdf::Joint::FIXED) {
       pending = pending * origin;
       continue;
@@ -240,6 +258,9 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
     joint.origin = pending * origin;
     pending = Eigen::Isometry3d::Identity();
     joint.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
+    if (!joint.axis.allFinite() || joint.axis.norm() > 1e150) {
+      throw Error(source + ": joint '" + uj->name + "': <axis> is not finite");
+    }
     if (joint.axis.norm() < 1e-12)
       throw Error(source + ": joint '" + uj->name + "' has a zero axis");
     joint.axis.normalize();
@@ -257,6 +278,9 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
       if (!uj->limits) throw Error(source + ": joint '" + uj->name + "' has no <limit>");
       joint.lower = uj->limits->lower;
       joint.upper = uj->limits->upper;
+      if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper)) {
+        throw Error(source + ": joint '" + uj->name + "': <limit> lower and upper must be finite");
+      }
       if (!(joint.lower <= joint.upper)) {
         throw Error(source + ": joint '" + uj->name + "' has lower limit above upper limit");
       }
@@ -264,6 +288,10 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
     if (uj->limits) {
       joint.velocity = uj->limits->velocity;
       joint.effort = uj->limits->effort;
+      if (!std::isfinite(joint.velocity) || !std::isfinite(joint.effort)) {
+        throw Error(source + ": joint '" + uj->name +
+                    "': <limit> velocity and effort must be finite");
+      }
     }
     robot.joints_.push_back(joint);
   }

@@ -1,5 +1,6 @@
 #include "report/result_reader.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -40,6 +41,10 @@ std::vector<std::vector<double>> read_table(const std::string& path, size_t colu
         if (used != cell.size()) throw std::invalid_argument(cell);
       } catch (const std::exception&) {
         throw Error(path + ":" + std::to_string(number) + ": '" + cell + "' is not a number");
+      }
+      if (!std::isfinite(row.back())) {
+        throw Error(path + ":" + std::to_string(number) + ": '" + cell +
+                    "' is not a finite number");
       }
     }
     if (!line.empty() && line.back() == ',') row.push_back(0.0);  // an empty last label

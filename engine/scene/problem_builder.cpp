@@ -6,6 +6,23 @@
 
 namespace isoemp {
 
+void check_problem_size(const std::string& where, long long T, long long basis, long long rollouts,
+                        long long updates) {
+  const auto refuse = [&](const std::string& field, const std::string& product, long long value,
+                          long long limit) {
+    throw Error(where + ": " + field + ": " + product + " = " + std::to_string(value) +
+                " is above the limit of " + std::to_string(limit) +
+                " (it would exhaust memory; see README \"Limits\")");
+  };
+  if (basis * T > kMaxBasisTimesSamples)
+    refuse("shape.basis", "basis N x samples T", basis * T, kMaxBasisTimesSamples);
+  if (rollouts * T > kMaxRolloutsTimesSamples)
+    refuse("optimizer.rollouts", "roll-outs x samples T", rollouts * T, kMaxRolloutsTimesSamples);
+  if ((updates + 1) * T > kMaxUpdatesTimesSamples)
+    refuse("optimizer.updates", "(updates + 1) x samples T", (updates + 1) * T,
+           kMaxUpdatesTimesSamples);
+}
+
 std::shared_ptr<Problem> build_problem(const Scene& scene) {
   const std::string where = scene.path.empty() ? "scene" : scene.path;
   auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(
@@ -23,6 +40,8 @@ std::shared_ptr<Problem> build_problem(const Scene& scene) {
                 " basis functions (the demonstration's samples), got " +
                 std::to_string(scene.shape.basis));
   }
+  check_problem_size(where, T, scene.shape.basis, scene.optimizer.rollouts,
+                     scene.optimizer.updates);
   GaussianBasis basis(T, scene.shape.basis, scene.shape.width);
 
   auto world = std::make_shared<CollisionWorld>();

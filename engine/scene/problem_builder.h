@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "optim/problem.h"
 #include "scene/scene.h"
@@ -11,5 +12,14 @@ namespace isoemp {
 // theta_S0 = fit(scaled X_H), theta_L0 from "location", q0 (zeros clamped when absent).
 // Throws Error naming the scene's field for anything inconsistent (e.g. q0's length).
 std::shared_ptr<Problem> build_problem(const Scene& scene);
+
+// Limits that keep a run's memory bounded (README "Limits"): Phi is T x N, every update keeps
+// its clean roll-out (T rows), and the noisy roll-outs of one update live at once.
+constexpr long long kMaxBasisTimesSamples = 10000000;     // 80 MB of Phi
+constexpr long long kMaxRolloutsTimesSamples = 10000000;  // per update
+constexpr long long kMaxUpdatesTimesSamples = 10000000;   // the history of clean roll-outs
+// Throws Error naming `where` and the scene field when a product is above its limit.
+void check_problem_size(const std::string& where, long long T, long long basis, long long rollouts,
+                        long long updates);
 
 }  // namespace isoemp

@@ -240,7 +240,93 @@ json obstacle_json(const Obstacle& o) {
   return j;
 }
 
+// Follows the parse through a SAX pass to say where the first error is: its byte and
+// the JSON path of the value being read (nlohmann names neither for a number overflow).
+class JsonPathFinder : public nlohmann::json_sax<json> {
+ public:
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_array() override { return close(); }
+  bool key(string_t& k) override {
+    stack_.back().key = k;
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string& last_token,
+                   const nlohmann::detail::exception&) override {
+    position_ = position;
+    token_size_ = last_token.size();
+    for (const Frame& f : stack_) {
+      if (f.array) {
+        path_ += "[" + std::to_string(f.index) + "]";
+      } else if (!f.key.empty()) {
+        path_ += (path_.empty() ? "" : ".") + f.key;
+      }
+    }
+    return false;
+  }
+  std::size_t position() const { return position_; }  // just after the last token read
+  std::size_t token_size() const { return token_size_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;
+    std::string key;
+  };
+  bool value() {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+    return true;
+  }
+  bool open(bool array) {
+    stack_.push_back({array, 0, ""});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return value();
+  }
+  std::vector<Frame> stack_;
+  std::size_t position_ = 0;
+  std::size_t token_size_ = 0;
+  std::string path_;
+};
+
 }  // namespace
+
+std::string json_error_text(const std::string& file, const std::string& content,
+                            const std::exception& error) {
+  JsonPathFinder finder;
+  json::sax_parse(content, &finder);
+  std::string why = error.what();
+  const bool overflow = why.find("number overflow") != std::string::npos;
+  // Name the line and column of the byte the parse stopped at (of a number: its first).
+  const size_t stop = finder.position() > 0 ? finder.position() - 1 : 0;
+  const size_t start = overflow && finder.position() >= finder.token_size()
+                           ? finder.position() - finder.token_size()
+                           : stop;
+  const size_t at = std::min(start, content.size());
+  const size_t line = 1 + std::count(content.begin(), content.begin() + at, '\n');
+  const size_t line_start = at == 0 ? std::string::npos : content.rfind('\n', at - 1);
+  const size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+  const auto colon = why.rfind(overflow ? "] " : ": ");
+  if (colon != std::string::npos) why = why.substr(colon + 2);
+  const std::string where = file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+  if (overflow) {
+    return where + (finder.path().empty() ? "(top level)" : finder.path()) +
+           ": expected a finite number (" + why + ")";
+  }
+  return where + (finder.path().empty() ? "" : finder.path() + ": ") + "not valid JSON (" + why +
+         ")";
+}
 
 std::string Scene::resolve(const std::string& relative) const {
   if (relative.empty() || relative[0] == '/' || path.empty()) return relative;
@@ -264,6 +350,10 @@ Scene relocated(const Scene& scene, const std::string& new_path) {
   return out;
 }
 
+namespace {
+Scene scene_from_json(const json& root, const std::string& file);
+}  // namespace
+
 Scene load_scene(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw Error(file + ": cannot open scene file");
@@ -273,19 +363,21 @@ Scene load_scene(const std::string& file) {
   json root;
   try {
     root = json::parse(content);
-  } catch (const json::parse_error& e) {
-    // Name the line and column of the byte nlohmann points at.
-    const size_t at = std::min(static_cast<size_t>(e.byte > 0 ? e.byte - 1 : 0), content.size());
-    const size_t line = 1 + std::count(content.begin(), content.begin() + at, '\n');
-    const size_t line_start = content.rfind('\n', at == 0 ? 0 : at - 1);
-    const size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
-    std::string why = e.what();
-    const auto colon = why.rfind(": ");
-    if (colon != std::string::npos) why = why.substr(colon + 2);
-    throw Error(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                ": not valid JSON (" + why + ")");
+  } catch (const json::exception& e) {
+    throw Error(json_error_text(file, content, e));
   }
 
+  try {
+    return scene_from_json(root, file);
+  } catch (const json::exception& e) {
+    // Our reading checks every type first; whatever nlohmann still finds is the file's fault.
+    throw Error(file + ": " + e.what());
+  }
+}
+
+namespace {
+
+Scene scene_from_json(const json& root, const std::string& file) {
   Scene s;
   s.path = file;
   const Node top(root, "", file);
@@ -487,6 +579,8 @@ Scene load_scene(const std::string& file) {
   }
   return s;
 }
+
+}  // namespace
 
 std::string scene_to_json(const Scene& s) {
   auto vec = [](const Eigen::VectorXd& v) {

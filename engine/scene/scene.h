@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <exception>
 #include <optional>
 #include <string>
 #include <vector>
@@ -85,6 +86,10 @@ struct Scene {
 
 // Reads and checks a scene file. Throws Error "FILE: json.path: what was expected".
 Scene load_scene(const std::string& path);
+// The one-line message for a JSON text that nlohmann refused: file, line, column and, where
+// it helps (a number overflow such as 1e999), the JSON path of the value.
+std::string json_error_text(const std::string& file, const std::string& content,
+                            const std::exception& error);
 // The same scene to be stored at `new_path`: its relative file paths (URDF, demonstration,
 // meshes) rewritten to point at the same files from there; absolute paths stay.
 Scene relocated(const Scene& scene, const std::string& new_path);

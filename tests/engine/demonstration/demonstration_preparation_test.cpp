@@ -1,5 +1,8 @@
 #include "demonstration/demonstration_preparation.h"
 
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "common/error.h"
@@ -134,6 +137,36 @@ TEST(DemonstrationPreparation, SmoothingKeepsLinesAndEndsAndDampsNoise) {
   EXPECT_NEAR(d.position(5, 0), 0.5 + 0.01, 1e-12);
   o.smooth = 4;
   EXPECT_NE(error_of(t, o).find("odd"), std::string::npos);
+}
+
+TEST(DemonstrationPreparation, RefusesNonFiniteNumbersAndTimesThatDoNotIncrease) {
+  CaptureTrack t = line_track();
+  t.position(4, 1) = std::numeric_limits<double>::infinity();
+  EXPECT_NE(error_of(t, {}).find("line.c3d: frame 5: a coordinate is not a finite number"),
+            std::string::npos)
+      << error_of(t, {});
+  t.valid[4] = false;  // an invalid sample may hold anything: it is filled
+  EXPECT_EQ(error_of(t, {}), "");
+  t = line_track();
+  t.t[3] = t.t[2];
+  EXPECT_NE(error_of(t, {}).find("frame 4: the time 0.2 s does not increase"), std::string::npos)
+      << error_of(t, {});
+  t = line_track();
+  t.t[0] = std::nan("");
+  EXPECT_NE(error_of(t, {}).find("frame 1: the time is not a finite number"), std::string::npos);
+}
+
+TEST(DemonstrationPreparation, RefusesMoreSamplesThanTheLimit) {
+  DemonstrationOptions o;
+  o.resample.samples = kMaxDemonstrationSamples + 1;
+  EXPECT_NE(error_of(line_track(), o).find("samples after resampling (at most 1000000 allowed)"),
+            std::string::npos);
+  o.resample.samples.reset();
+  o.resample.rate = 1e300;  // would overflow an int
+  EXPECT_NE(error_of(line_track(), o).find("Hz gives"), std::string::npos)
+      << error_of(line_track(), o);
+  o.resample.rate = kMaxDemonstrationSamples - 1;  // 1 s of track: just within
+  EXPECT_EQ(prepare_demonstration(line_track(), o).samples(), kMaxDemonstrationSamples);
 }
 
 }  // namespace

@@ -77,6 +77,13 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, SceneErrors,
     ::testing::Values(
         BadScene{"{", "not valid JSON"},
+        // nlohmann refuses 1e999 while parsing; the message still names the field and line.
+        BadScene{"{" + kBase + ",\n \"weights\": {\"w\": 1e999}}",
+                 ":2:19: weights.w: expected a finite number"},
+        BadScene{"{" + kBase + ", \"location\": {\"xyz\": [0, -1e400, 0]}}",
+                 "location.xyz[1]: expected a finite number"},
+        BadScene{"{" + kBase + ", \"obstacles\": [{}, {\"radius\": 1e999}]}",
+                 "obstacles[1].radius: expected a finite number"},
         BadScene{"{\n  \"robot\": {\"urdf\": \"x\"},\n  \"demonstration\": {\"file\": 3}\n}",
                  "demonstration.file: expected a string, got 3"},
         BadScene{"{" + kBase + ", \"wieghts\": {}}", "wieghts: unknown key"},

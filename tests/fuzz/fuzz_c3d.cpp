@@ -1,0 +1,6 @@
+// libFuzzer target: the C3D reader, through load_demonstration.
+#include "fuzz_capture.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return isoemp::fuzz::fuzz_capture("c3d", data, size);
+}
