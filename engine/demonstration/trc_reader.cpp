@@ -1,5 +1,6 @@
 #include "demonstration/trc_reader.h"
 
+#include <cmath>
 #include <fstream>
 #include <map>
 
@@ -55,8 +56,18 @@ Trc parse(const std::string& path) {
   };
   trc.rate = value("DataRate");
   if (!(trc.rate > 0)) throw Error(path + ":3: DataRate must be positive");
-  trc.declared_frames = static_cast<int>(value("NumFrames"));
-  const int marker_count = static_cast<int>(value("NumMarkers"));
+  // Counts: whole numbers an int holds (found by fuzzing: NumFrames 2.4e11 overflowed the
+  // conversion).
+  auto count = [&](const char* key) {
+    const double v = value(key);
+    if (!(v >= 0 && v <= 1e9) || v != std::floor(v)) {
+      throw Error(path + ":3: header " + key + ": expected a whole number in [0, 1e9], got '" +
+                  header[key] + "'");
+    }
+    return static_cast<int>(v);
+  };
+  trc.declared_frames = count("NumFrames");
+  const int marker_count = count("NumMarkers");
   trc.units = header.count("Units") ? header["Units"] : "";
   if (trc.units.empty()) throw Error(path + ":3: header has no Units");
 

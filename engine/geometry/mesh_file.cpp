@@ -1,5 +1,7 @@
 #include "geometry/mesh_file.h"
 
+#include <cctype>
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 
@@ -40,6 +42,13 @@ void check_indices(const aiScene& scene, const std::string& path) {
 }  // namespace
 
 TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scale) {
+  // Only the formats we document reach assimp: its readers of the others crash on malformed
+  // files (found by fuzzing: the OFF reader reads out of bounds on a face line "3 0 1 2v").
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".stl" && extension != ".obj" && extension != ".dae" && extension != ".ply") {
+    throw Error(path + ": not a supported mesh format (expected .stl, .obj, .dae or .ply)");
+  }
   Assimp::Importer importer;
   const aiScene* scene = nullptr;
   try {

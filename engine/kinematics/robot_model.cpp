@@ -64,16 +64,22 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
   // urdfdom accepts joints that close a loop (a link its own ancestor) as long as some other
   // link is the root; walking up from such a link would never end. Its child lists then hold
   // each other: cut them, or the model would never be freed.
+  // A link that is a child of two joints keeps only its last parent but stays in both child
+  // lists, so also every child must name its parent as that parent.
   for (const auto& [name, link] : model->links_) {
     urdf::LinkConstSharedPtr up = link;
     for (size_t steps = 0; up && steps <= model->links_.size(); ++steps) up = up->getParent();
-    if (up) {
+    bool consistent = true;
+    for (const auto& child : link->child_links) {
+      consistent = consistent && child && child->getParent() == link;
+    }
+    if (up || !consistent) {
       for (auto& [other, l] : model->links_) {
         l->child_links.clear();
         l->child_joints.clear();
       }
       throw Error(source + ": the joints form a loop through link '" + name +
-                  "' (a URDF is a tree)");
+                  "' (a URDF is a tree: every link the child of one joint at most)");
     }
   }
   return model;

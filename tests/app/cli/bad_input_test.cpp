@@ -256,6 +256,13 @@ const std::vector<Case>& cases() {
            csv += std::to_string(i * 0.01) + (i > 10 && i < 60 ? ",,," : ",0,0,0") + "\n";
          return f.run(f.scene_with_demo("demo.csv", csv));
        }},
+      {"D11", "header NumMarkers: expected a whole number in [0, 1e9], got '242949672971'",
+       [](const Fixture& f) {
+         // Found by fuzzing: the count overflowed its conversion to int.
+         return f.run(
+             f.scene_with_demo("demo.trc", read_text_file(std::string(ISOEMP_FUZZ_REGRESSIONS) +
+                                                          "/trc/numframes_overflows_int.trc")));
+       }},
       // Meshes.
       {"M01", "cannot read mesh",
        [](const Fixture& f) {
@@ -270,9 +277,10 @@ const std::vector<Case>& cases() {
            s["obstacles"] = {{{"type", "mesh"}, {"file", mesh}}};
          }));
        }},
-      {"M03", "face 2 refers to vertex",
+      {"M03", "mesh.off: not a supported mesh format",
        [](const Fixture& f) {
-         // Found by fuzzing: assimp's post-processing aborted the process on this OFF file.
+         // Found by fuzzing: assimp aborted the process on this OFF file (and read out of bounds
+         // on another): OFF is not handed over.
          std::string off = read_text_file(std::string(ISOEMP_FUZZ_REGRESSIONS) +
                                           "/mesh/off_face_beyond_vertices");
          const std::string mesh = f.write("mesh.off", off.substr(1));  // byte 0: the format
