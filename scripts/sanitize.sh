@@ -28,7 +28,9 @@ if [ "$which" = all ] || [ "$which" = address ]; then
   stage "asan configure" cmake -S . -B build-asan "${build_type[@]}" \
     -DISOEMP_SANITIZE=address,undefined ${ISOEMP_SANITIZE_CMAKE_ARGS:-} >/dev/null
   stage "asan build" cmake --build build-asan -j "$jobs"
-  export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0"
+  # allocator_may_return_null: a huge allocation a file asks for throws bad_alloc as without
+  # ASan (the readers turn it into an Error), instead of ending the process.
+  export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:allocator_may_return_null=1:strict_string_checks=1"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
   stage "asan ctest" ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1500
