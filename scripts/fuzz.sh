@@ -64,7 +64,7 @@ for t in "${targets[@]}"; do
   # shellcheck disable=SC2046
   if ${ISOEMP_FUZZ_NICE:-} "$build/tests/fuzz/fuzz_$t" "${args[@]}" "$corpus" $(seeds_of "$t") \
     "tests/fuzz/regressions/$t" 2>"$build/fuzz_$t.log"; then
-    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$build/fuzz_$t.log" | grep -o '[0-9]*$' || echo "?")
+    runs=$(grep -ao 'stat::number_of_executed_units: *[0-9]*' "$build/fuzz_$t.log" | grep -o '[0-9]*$' || echo "?")
     echo "fuzz $t: ok, $runs executions in ${seconds} s"
   else
     status=1
