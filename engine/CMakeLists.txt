@@ -45,6 +45,7 @@ add_library(libisoemp
   report/result_writer.cpp
   report/result_reader.cpp
   report/dynamics_check.cpp
+  report/output_folder.cpp
 )
 target_include_directories(libisoemp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp

@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "optim/isoemp_optimizer.h"
+#include "report/output_folder.h"
 #include "report/result_writer.h"
 #include "scene/problem_builder.h"
 
@@ -14,6 +15,9 @@ SceneRunResult run_scene(const Scene& scene, const std::string& out,
   SceneRunResult result;
   const std::shared_ptr<Problem> problem = build_problem(scene);
   result.problem = problem;
+  // Before the search: an `out` that cannot take results, or that another run is writing,
+  // fails now rather than after minutes of work; the lock is held until the files are written.
+  const OutputFolderLock lock(out);
   const auto start = std::chrono::steady_clock::now();
   IsoempOptimizer optimizer(problem, options.threads);
   for (OptimizationObserver* o : options.observers) optimizer.add_observer(o);

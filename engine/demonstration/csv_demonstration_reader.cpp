@@ -48,7 +48,7 @@ CaptureTrack read_csv_track(const std::string& path, std::optional<double> rate)
   if (header.empty()) throw Error(path + ": empty file, expected a header row t,x,y,z");
   auto missing = [&](const char* name) {
     return Error(path + ":" + std::to_string(line_number) + ": header has no column '" + name +
-                 "' (expected t,x,y,z)");
+                 "' (expected t,x,y,z, or t,x,y for planar data)");
   };
   const int t_column = find_column(header, "t");
   if (t_column < 0 && !rate) throw missing("t");

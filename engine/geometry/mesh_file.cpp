@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
+#include <stdexcept>
 
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -56,6 +58,31 @@ double decimal_unit(float unit) {
   return std::strtod(text, nullptr);
 }
 
+// Every face and node index in range, every face with at least one index: what the
+// post-processing steps take for granted.
+void check_indices(const aiScene& scene, const std::string& path) {
+  if (scene.mNumMeshes > 0 && !scene.mMeshes) throw Error(path + ": the mesh list is missing");
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    if (!mesh || (mesh->mNumVertices > 0 && !mesh->mVertices) ||
+        (mesh->mNumFaces > 0 && !mesh->mFaces)) {
+      throw Error(path + ": mesh " + std::to_string(m) + " is incomplete");
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || !face.mIndices)
+        throw Error(path + ": face " + std::to_string(f + 1) + " has no vertex");
+      for (unsigned i = 0; i < face.mNumIndices; ++i) {
+        if (face.mIndices[i] >= mesh->mNumVertices) {
+          throw Error(path + ": face " + std::to_string(f + 1) + " refers to vertex " +
+                      std::to_string(face.mIndices[i]) + " of " +
+                      std::to_string(mesh->mNumVertices));
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool is_collada_file(const std::string& path) {
@@ -67,9 +94,31 @@ bool is_collada_file(const std::string& path) {
 }
 
 TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scale) {
+  // Only the formats we document reach assimp: its readers of the others crash on malformed
+  // files (found by fuzzing: the OFF reader reads out of bounds on a face line "3 0 1 2v").
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".stl" && extension != ".obj" && extension != ".dae" && extension != ".zae" &&
+      extension != ".ply") {
+    throw Error(path + ": not a supported mesh format (expected .stl, .obj, .dae, .zae or .ply)");
+  }
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices);
+  const aiScene* scene = nullptr;
+  try {
+    // First only the import, then our check of what its
+    // post-processing steps index: on a malformed file (e.g. an OFF face naming a vertex the
+    // file does not have) those steps abort the process instead of failing.
+    scene = importer.ReadFile(path, 0);
+    if (scene && scene->mRootNode) check_indices(*scene, path);
+    if (scene && scene->mRootNode) {
+      scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_GenSmoothNormals |
+                                           aiProcess_JoinIdenticalVertices);
+    }
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {  // assimp's own exceptions, or an allocation it asked for
+    throw Error(path + ": cannot read mesh (" + e.what() + ")");
+  }
   if (!scene || !scene->mRootNode) {
     std::string why = importer.GetErrorString();
     std::replace(why.begin(), why.end(), '\n', ' ');  // one line
@@ -91,10 +140,13 @@ TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scal
   TriangleMesh out;
   bool any_color = false;
   std::vector<Eigen::Vector4f> colors;  // per vertex, grey where a mesh has none
-  std::function<void(const aiNode*, const Eigen::Matrix4d&)> visit =
-      [&](const aiNode* node, const Eigen::Matrix4d& world) {
+  std::function<void(const aiNode*, const Eigen::Matrix4d&, int)> visit =
+      [&](const aiNode* node, const Eigen::Matrix4d& world, int depth) {
+        if (depth > 1000) throw Error(path + ": the node tree is deeper than 1000 levels");
         const Eigen::Matrix3d normal_matrix = world.topLeftCorner<3, 3>().inverse().transpose();
         for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+          if (node->mMeshes[k] >= scene->mNumMeshes)
+            throw Error(path + ": a node refers to a mesh the file does not have");
           const aiMesh* mesh = scene->mMeshes[node->mMeshes[k]];
           Eigen::Vector4f color = TriangleMesh::kNeutralGrey;
           if (mesh->mMaterialIndex < scene->mNumMaterials &&
@@ -116,16 +168,24 @@ TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scal
           for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
             const aiFace& face = mesh->mFaces[f];
             if (face.mNumIndices != 3) continue;  // points and lines
-            for (int i = 0; i < 3; ++i) out.indices.push_back(base + face.mIndices[i]);
+            for (int i = 0; i < 3; ++i) {
+              if (face.mIndices[i] >= mesh->mNumVertices)
+                throw Error(path + ": a face refers to a vertex the mesh does not have");
+              out.indices.push_back(base + face.mIndices[i]);
+            }
           }
         }
         for (unsigned c = 0; c < node->mNumChildren; ++c) {
-          visit(node->mChildren[c], world * to_eigen(node->mChildren[c]->mTransformation));
+          visit(node->mChildren[c], world * to_eigen(node->mChildren[c]->mTransformation),
+                depth + 1);
         }
       };
-  visit(scene->mRootNode, root);
+  visit(scene->mRootNode, root, 0);
   if (out.indices.empty()) throw Error(path + ": the mesh has no triangles");
   if (any_color) out.colors = std::move(colors);
+  for (const Eigen::Vector3f& p : out.positions) {
+    if (!p.allFinite()) throw Error(path + ": a vertex is not finite (or overflows once placed)");
+  }
   return out;
 }
 

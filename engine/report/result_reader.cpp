@@ -43,6 +43,10 @@ std::vector<std::vector<double>> read_table(const std::string& path, size_t colu
       } catch (const std::exception&) {
         throw Error(path + ":" + std::to_string(number) + ": '" + cell + "' is not a number");
       }
+      if (!std::isfinite(row.back())) {
+        throw Error(path + ":" + std::to_string(number) + ": '" + cell +
+                    "' is not a finite number");
+      }
     }
     if (!line.empty() && line.back() == ',') row.push_back(0.0);  // an empty last label
     if (row.size() != columns) {
