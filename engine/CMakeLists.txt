@@ -25,6 +25,7 @@ add_library(libisoemp
   dynamics/joint_limits.cpp
   dynamics/inverse_dynamics.cpp
   dynamics/limits_verdict.cpp
+  dynamics/cubic_hermite.cpp
   dynamics/dynamics_replay.cpp
   cost/cost_model.cpp
   demonstration/csv_demonstration_reader.cpp
@@ -45,6 +46,9 @@ add_library(libisoemp
   report/result_writer.cpp
   report/result_reader.cpp
   report/dynamics_check.cpp
+  report/joint_trajectory.cpp
+  report/ros_joint_trajectory.cpp
+  report/trajectory_export.cpp
 )
 target_include_directories(libisoemp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp

@@ -52,7 +52,7 @@ isoemp_test(optim_test
   engine/optim/isoemp_optimizer_test.cpp
   engine/optim/stomp_optimizer_test.cpp)
 isoemp_test(scene_test engine/scene/scene_test.cpp)
-isoemp_test(report_test engine/report/atomic_file_test.cpp)
+isoemp_test(report_test engine/report/atomic_file_test.cpp engine/report/joint_trajectory_test.cpp)
 isoemp_test(batch_test engine/batch/batch_manifest_test.cpp)
 target_link_libraries(batch_test PRIVATE libisoemp_batch)
 isoemp_test(render_test
@@ -90,7 +90,7 @@ target_link_libraries(editor_window_test PRIVATE isoemp_test_support GTest::gtes
 add_test(NAME EditorWindow.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:editor_window_test>)
 
 foreach(name cli_test run_test import_test experiment_test edit_test batch_command_test check_test
-             robot_gallery_test)
+             robot_gallery_test export_test)
   isoemp_test(${name} app/cli/${name}.cpp support/cli_runner.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
@@ -104,3 +104,9 @@ target_link_libraries(robot_gallery_test PRIVATE libisoemp_render)
 target_compile_definitions(robot_gallery_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 target_link_libraries(edit_test PRIVATE libisoemp_render)
 target_compile_definitions(edit_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+
+# ROS: joint_trajectory.yaml read as `ros2 topic pub` reads it (PyYAML of Debian's python3).
+find_program(ISOEMP_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME RosExport.PyYamlReadsTheJointTrajectoryMessage
+         COMMAND ${ISOEMP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/app/ros/joint_trajectory_layout_test.py
+                 $<TARGET_FILE:isoemp> ${ISOEMP_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ros_layout)

@@ -12,6 +12,7 @@ add_executable(isoemp
   experiment_command.cpp
   edit_command.cpp
   check_command.cpp
+  export_command.cpp
   bench_edit_command.cpp
   headless_pictures.cpp
   batch_command.cpp

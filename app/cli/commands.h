@@ -17,6 +17,7 @@ void add_experiment_command(CLI::App& app);
 void add_edit_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
 void add_check_command(CLI::App& app);
+void add_export_command(CLI::App& app);
 // The check command's work: replay RESULT_DIR in Bullet, print the dynamics line.
 void check_dynamics_of(const std::string& dir, double rate, const std::string& out);
 // Subcommands of `bench`.

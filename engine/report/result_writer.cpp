@@ -12,6 +12,8 @@
 #include "dynamics/limits_verdict.h"
 #include "kinematics/forward_kinematics.h"
 #include "report/atomic_file.h"
+#include "report/ros_joint_trajectory.h"
+#include "report/trajectory_export.h"
 
 namespace isoemp {
 namespace {
@@ -158,6 +160,9 @@ void write_results(const std::string& dir, const RunRecord& run) {
   write_file_atomically(base + "joints.csv", joints.str());
   write_file_atomically(base + "trajectory.csv", trajectory.str());
   write_file_atomically(base + "costs.csv", costs.str());
+  // The same joint path with its rates as ROS takes it (README "ROS").
+  write_file_atomically(base + "joint_trajectory.yaml",
+                        ros_joint_trajectory_yaml(result_joint_trajectory(*p.model, last.q, p.dt)));
   // The inputs used, with file paths made absolute so that the copy works from here.
   Scene used = run.scene;
   used.robot.urdf = std::filesystem::absolute(run.scene.resolve(run.scene.robot.urdf)).string();
