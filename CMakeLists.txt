@@ -33,6 +33,7 @@ set(ISOEMP_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
 
 add_subdirectory(engine)
 add_subdirectory(app)
+include(cmake/install.cmake)
 
 if(ISOEMP_BUILD_TESTS)
   enable_testing()

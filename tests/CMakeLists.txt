@@ -110,3 +110,13 @@ find_program(ISOEMP_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME RosExport.PyYamlReadsTheJointTrajectoryMessage
          COMMAND ${ISOEMP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/app/ros/joint_trajectory_layout_test.py
                  $<TARGET_FILE:isoemp> ${ISOEMP_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ros_layout)
+
+# Install: a temporary prefix, a shipped scene from another folder, an outside find_package
+# project; and the Debian package (label "package").
+add_test(NAME Install.PrefixSceneAndFindPackage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/install/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+add_test(NAME Install.DebianPackage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/install/deb_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/deb_test)
+set_tests_properties(Install.DebianPackage PROPERTIES LABELS package)

@@ -3,6 +3,7 @@
 
 #include "commands.h"
 #include "experiment/experiment.h"
+#include "shipped_assets.h"
 
 namespace isoemp::cli {
 
@@ -12,7 +13,7 @@ void add_experiment_command(CLI::App& app) {
       "Run an experiment: the paper's letter-a, golf-scale, robots, speeds, or updaters");
   auto opt = std::make_shared<ExperimentOptions>();
   auto name = std::make_shared<std::string>();
-  opt->assets = ISOEMP_ASSETS_DIR;
+  opt->assets = shipped_assets_dir();
   cmd->add_option("name", *name, "letter-a | golf-scale | robots | speeds | updaters")->required();
   cmd->add_option("--out", opt->out, "results folder (default: results/experiment_<name>/)");
   cmd->add_option("--seed", opt->seed, "random seed (default 1)");
@@ -22,7 +23,7 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--threads", opt->threads, "worker threads (default: one per core)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--assets", opt->assets,
-                  "the shipped assets folder (default: the source tree's)");
+                  "the shipped assets folder (default: beside the executable, ../share/isoemp)");
   cmd->add_flag("!--no-pictures", opt->pictures, "skip the solution snapshots (renderer)");
   cmd->callback([opt, name] {
     const std::string table = run_experiment(*name, *opt);

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# cmake --install into a temporary prefix; a shipped scene run from another folder; the
+# completion and desktop files; an outside project built against the installed package.
+# usage: install_test.sh BUILD_DIR SOURCE_DIR WORK_DIR
+set -euo pipefail
+build=$(realpath "$1") source=$(realpath "$2") work=$(realpath -m "$3")
+rm -rf "$work" && mkdir -p "$work/elsewhere"
+prefix="$work/prefix"
+cmake --install "$build" --prefix "$prefix" >"$work/install.log"
+for f in bin/isoemp share/isoemp/scenes/golf_lwr4.json share/isoemp/robots/lwr4.urdf \
+         share/isoemp/demos/golf_swing.csv share/isoemp/batches/golf_robots.json \
+         include/isoemp/kinematics/robot_model.h include/isoemp/common/error.h \
+         lib/cmake/isoemp/isoempConfig.cmake share/applications/isoemp.desktop \
+         share/icons/hicolor/scalable/apps/isoemp.svg share/bash-completion/completions/isoemp; do
+  [ -e "$prefix/$f" ] || { echo "missing after install: $f"; exit 1; }
+done
+ls "$prefix"/lib/libisoemp.* >/dev/null
+grep -q '^Exec=isoemp edit' "$prefix/share/applications/isoemp.desktop"
+
+# A shipped scene by its path inside share/isoemp, and by its name relative to the assets,
+# from a folder that has nothing of isoemp.
+cd "$work/elsewhere"
+"$prefix/bin/isoemp" run "$prefix/share/isoemp/scenes/letter_a_planar3r.json" --updates 1 \
+  --rollouts 4 --quiet --out by_path
+"$prefix/bin/isoemp" run scenes/letter_a_planar3r.json --updates 1 --rollouts 4 --quiet --out by_name
+cmp by_path/joints.csv by_name/joints.csv
+grep -q "$prefix/share/isoemp/robots/planar3r.urdf" by_name/scene.json
+[ -s by_name/joint_trajectory.yaml ]
+
+# Bash completion lists the subcommands and a command's options from the installed binary.
+PATH="$prefix/bin:$PATH" bash -c '
+  source "$1"
+  COMP_WORDS=(isoemp ex); COMP_CWORD=1; _isoemp
+  [ "$(printf "%s\n" "${COMPREPLY[@]}" | sort | tr "\n" " ")" = "experiment export " ] || { echo "completion: ${COMPREPLY[*]}"; exit 1; }
+  COMP_WORDS=(isoemp export --fo); COMP_CWORD=2; _isoemp
+  [ "${COMPREPLY[*]}" = "--format" ] || { echo "completion: ${COMPREPLY[*]}"; exit 1; }' \
+  _ "$prefix/share/bash-completion/completions/isoemp"
+
+# find_package(isoemp) and isoemp::engine from a project outside the tree.
+cmake -S "$source/tests/app/install/consumer" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" >"$work/consumer.log"
+cmake --build "$work/consumer" >>"$work/consumer.log"
+out=$("$work/consumer/consumer")
+echo "$out"
+[ "$out" = "consumer: 3 joints, tip at 1.200 0.000 0.000" ]
+echo "install test passed"
