@@ -1,0 +1,248 @@
+// _isoemp: the engine for Python (pybind11). Thin: converts numpy and dicts, calls the
+// engine; the package isoemp/__init__.py adds Scene and Result around it.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+
+#include "common/error.h"
+#include "demonstration/demonstration_loader.h"
+#include "ik/ik_solver.h"
+#include "kinematics/forward_kinematics.h"
+#include "kinematics/robot_model.h"
+#include "optim/isoemp_optimizer.h"
+#include "report/atomic_file.h"
+#include "report/result_writer.h"
+#include "scene/problem_builder.h"
+#include "scene/scene.h"
+
+namespace py = pybind11;
+using namespace isoemp;
+
+namespace {
+
+py::dict breakdown(const CostBreakdown& c) {
+  py::dict d;
+  d["total"] = c.total;
+  d["ik"] = c.ik;
+  d["dissimilarity"] = c.dissimilarity;
+  d["collision"] = c.collision;
+  d["via_point"] = c.via_point;
+  d["joint_acceleration"] = c.joint_acceleration;
+  d["limits"] = c.limits;
+  return d;
+}
+
+Eigen::Matrix4d matrix(const Eigen::Isometry3d& T) { return T.matrix(); }
+
+// The search, as `isoemp run` runs it; the GIL is released while it runs and taken back only
+// for the callback, which may return False to stop.
+py::dict run(const std::string& scene_json, const std::string& scene_path,
+             std::optional<int> updates, std::optional<int> rollouts,
+             std::optional<std::uint64_t> seed, int threads, const std::string& out,
+             const std::function<py::object(int, py::dict)>& on_update) {
+  Scene scene = parse_scene(scene_json, scene_path);
+  if (seed) scene.optimizer.seed = *seed;
+  if (updates) {
+    if (*updates < 0)
+      throw Error("updates: expected a number >= 0, got " + std::to_string(*updates));
+    scene.optimizer.updates = *updates;
+  }
+  if (rollouts) {
+    if (*rollouts < 2)
+      throw Error("rollouts: expected a number >= 2, got " + std::to_string(*rollouts));
+    scene.optimizer.rollouts = *rollouts;
+  }
+  std::shared_ptr<Problem> problem;
+  std::unique_ptr<IsoempOptimizer> optimizer;
+  double seconds = 0.0;
+  bool stopped = false;
+  {
+    py::gil_scoped_release release;
+    problem = build_problem(scene);
+    const auto start = std::chrono::steady_clock::now();
+    optimizer = std::make_unique<IsoempOptimizer>(problem, threads);
+    size_t reported = 0;
+    bool more = true;
+    while (more && !stopped) {
+      more = optimizer->step();
+      if (!on_update) continue;
+      const auto& history = optimizer->history();
+      py::gil_scoped_acquire acquire;
+      for (; reported < history.size() && !stopped; ++reported) {
+        const py::object answer =
+            on_update(history[reported]->update, breakdown(history[reported]->cost));
+        stopped = answer.is(py::bool_(false));
+      }
+    }
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!out.empty()) {
+      write_results(out, {scene, *problem, optimizer->history(), *optimizer->result(), seconds});
+    }
+  }
+  const auto& history = optimizer->history();
+  const Snapshot& result = *optimizer->result();
+  const RunRecord record{scene, *problem, history, result, seconds};
+  py::dict r;
+  const Eigen::Index T = result.q.rows();
+  r["t"] = Eigen::VectorXd(Eigen::VectorXd::LinSpaced(T, 0.0, problem->dt * (T - 1)));
+  r["q"] = result.q;
+  r["X_W"] = result.X_W;
+  r["X_D"] = result.X_D;
+  r["X_H"] = problem->X_H;
+  r["e"] = result.e;
+  r["T_WD"] = matrix(result.T_WD);
+  r["initial"] = breakdown(history.front()->cost);
+  r["result"] = breakdown(result.cost);
+  r["summary_json"] = summary_json(record);
+  r["stopped"] = stopped;
+  std::vector<std::string> names;
+  for (const Joint& j : problem->model->joints()) names.push_back(j.name);
+  r["joint_names"] = names;
+  Eigen::MatrixXd costs(static_cast<Eigen::Index>(history.size()), 9);
+  for (size_t k = 0; k < history.size(); ++k) {
+    const CostBreakdown& c = history[k]->cost;
+    costs.row(static_cast<Eigen::Index>(k)) << history[k]->update, c.total, c.ik, c.dissimilarity,
+        c.collision, c.via_point, c.joint_acceleration, c.limits, history[k]->seconds;
+  }
+  r["costs"] = costs;
+  return r;
+}
+
+RobotModel robot(const std::string& urdf, const std::string& base, const std::string& tip) {
+  return RobotModel::from_urdf_file(urdf, base, tip);
+}
+
+py::object fk(const std::string& urdf, const Eigen::MatrixXd& q, bool many, const std::string& base,
+              const std::string& tip) {
+  const RobotModel model = robot(urdf, base, tip);
+  if (!many) {
+    const Eigen::VectorXd v = q.reshaped();
+    model.check_configuration(v, "q");
+    return py::cast(matrix(end_pose(model, v)));
+  }
+  if (q.cols() != model.dof()) {
+    throw Error("q: expected " + std::to_string(model.dof()) + " columns (one per joint), got " +
+                std::to_string(q.cols()));
+  }
+  std::vector<Eigen::Matrix4d> poses;
+  for (Eigen::Index t = 0; t < q.rows(); ++t) {
+    const Eigen::VectorXd v = q.row(t).transpose();
+    model.check_configuration(v, "q row " + std::to_string(t));
+    poses.push_back(matrix(end_pose(model, v)));
+  }
+  return py::cast(poses);
+}
+
+py::dict ik(const std::string& urdf, const Eigen::Vector3d& position,
+            std::optional<Eigen::Vector3d> rpy, std::optional<Eigen::VectorXd> seed,
+            const std::string& base, const std::string& tip, const std::string& method,
+            double tolerance, int max_iterations, int restarts, double orientation_weight) {
+  const RobotModel model = robot(urdf, base, tip);
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  target.translation() = position;
+  IkOptions options;
+  options.tolerance = tolerance;
+  options.max_iterations = max_iterations;
+  options.restarts = restarts;
+  options.orientation_weight = orientation_weight;
+  options.mode = IkMode::kPosition;
+  if (rpy) {
+    const Eigen::Vector3d r = *rpy;
+    target.linear() = (Eigen::AngleAxisd(r[2], Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(r[1], Eigen::Vector3d::UnitY()) *
+                       Eigen::AngleAxisd(r[0], Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix();
+    options.mode = IkMode::kPose;
+  }
+  Eigen::VectorXd start = Eigen::VectorXd::Zero(model.dof());
+  if (seed) {
+    start = *seed;
+    model.check_configuration(start, "seed");
+  }
+  model.clamp(start);
+  const auto solver = make_ik_solver(ik_method_from_name(method, "method"), model, options);
+  const IkResult result = solver->solve(target, start);
+  py::dict d;
+  d["q"] = result.q;
+  d["error"] = result.error_norm;
+  d["iterations"] = result.iterations;
+  d["converged"] = result.converged;
+  return d;
+}
+
+template <class T>
+T option(const py::handle& value, const std::string& key) {
+  try {
+    return value.cast<T>();
+  } catch (const py::cast_error&) {
+    throw Error("load_demonstration: " + key + ": expected a " +
+                (std::is_same_v<T, std::string> ? "string" : "number") + ", got " +
+                std::string(py::str(value)));
+  }
+}
+
+py::tuple load_demo(const std::string& path, const py::dict& options) {
+  DemonstrationOptions o;
+  for (const auto& [k, v] : options) {
+    const std::string key = py::str(k);
+    if (key == "format")
+      o.format = option<std::string>(v, key);
+    else if (key == "marker")
+      o.markers = {option<std::string>(v, key)};
+    else if (key == "markers")
+      o.markers = option<std::vector<std::string>>(v, key);
+    else if (key == "joint")
+      o.joint = option<std::string>(v, key);
+    else if (key == "up_axis")
+      o.up_axis = option<std::string>(v, key);
+    else if (key == "units")
+      o.units = option<std::string>(v, key);
+    else if (key == "rate")
+      o.rate = option<double>(v, key);
+    else if (key == "origin")
+      o.origin = option<std::string>(v, key);
+    else if (key == "max_gap")
+      o.max_gap = option<double>(v, key);
+    else if (key == "smooth")
+      o.smooth = option<int>(v, key);
+    else if (key == "trim") {
+      const auto ab = option<std::pair<double, double>>(v, key + " (start, end) in seconds");
+      o.trim.start = ab.first;
+      o.trim.end = ab.second;
+    } else if (key == "resample_samples")
+      o.resample.samples = option<int>(v, key);
+    else if (key == "resample_rate")
+      o.resample.rate = option<double>(v, key);
+    else
+      throw Error("load_demonstration: unknown option '" + key +
+                  "' (format, marker, markers, joint, up_axis, units, rate, trim, "
+                  "resample_samples, resample_rate, max_gap, smooth, origin)");
+  }
+  const Demonstration d = load_demonstration(path, o);
+  return py::make_tuple(d.t, d.position);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_isoemp, m) {
+  m.doc() = "isoemp engine (see the isoemp package)";
+  py::register_exception<Error>(m, "Error", PyExc_ValueError);
+  m.def("scene_json", [](const std::string& path) { return scene_to_json(load_scene(path)); });
+  m.def("check_scene", [](const std::string& text, const std::string& path) {
+    return scene_to_json(parse_scene(text, path));
+  });
+  m.def("save_scene", [](const std::string& text, const std::string& from, const std::string& to) {
+    const std::string saved = scene_to_json(relocated(parse_scene(text, from), to));
+    write_file_atomically(to, saved);
+    return saved;
+  });
+  m.def("run", &run, py::arg("scene_json"), py::arg("scene_path"), py::arg("updates"),
+        py::arg("rollouts"), py::arg("seed"), py::arg("threads"), py::arg("out"),
+        py::arg("on_update"));
+  m.def("fk", &fk);
+  m.def("ik", &ik);
+  m.def("load_demonstration", &load_demo);
+}
