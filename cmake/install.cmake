@@ -32,6 +32,18 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/isoempConfigVersion.cmake
 install(FILES ${CMAKE_BINARY_DIR}/isoempConfig.cmake ${CMAKE_BINARY_DIR}/isoempConfigVersion.cmake
         DESTINATION ${ISOEMP_CMAKE_DIR})
 
+# The man page, from --help by help2man (when installed; scripts/setup.sh installs it).
+find_program(HELP2MAN_EXECUTABLE help2man)
+if(HELP2MAN_EXECUTABLE)
+  set(ISOEMP_MAN_PAGE ${CMAKE_BINARY_DIR}/isoemp.1)
+  add_custom_command(OUTPUT ${ISOEMP_MAN_PAGE}
+    COMMAND bash ${CMAKE_SOURCE_DIR}/packaging/make_man.sh $<TARGET_FILE:isoemp> ${ISOEMP_MAN_PAGE}
+    DEPENDS isoemp ${CMAKE_SOURCE_DIR}/packaging/make_man.sh
+    COMMENT "Writing the man page isoemp.1 (help2man)")
+  add_custom_target(isoemp_man ALL DEPENDS ${ISOEMP_MAN_PAGE})
+  install(FILES ${ISOEMP_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endif()
+
 # The desktop's menu and shell.
 install(FILES ${CMAKE_SOURCE_DIR}/packaging/isoemp.desktop
         DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
@@ -53,7 +65,8 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")
+# The Python module needs Debian's python3 (3.11, the ABI it is built for) and numpy.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
 # cpack and `make install` install what is built; they never build (the test suite runs cpack
 # beside other tests; build first: cmake --build build).
 set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE)

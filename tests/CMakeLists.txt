@@ -120,3 +120,17 @@ add_test(NAME Install.DebianPackage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/install/deb_test.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/deb_test)
 set_tests_properties(Install.DebianPackage PROPERTIES LABELS package)
+
+# The Python module under Debian's interpreter it was built for, through pytest.
+if(TARGET isoemp_python)
+  add_test(NAME Python.Module
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.Module PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${ISOEMP_PYTHON_DIR};ISOEMP_CLI=$<TARGET_FILE:isoemp>;ISOEMP_ASSETS_SOURCE=${ISOEMP_ASSETS_DIR};ISOEMP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()
+
+# README's command list against --help; defaults and examples; the man page (help2man).
+add_test(NAME Help.ReadmeCommandsMatchHelp
+         COMMAND ${ISOEMP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/app/cli/help_test.py
+                 $<TARGET_FILE:isoemp> ${CMAKE_SOURCE_DIR}/README.md ${ISOEMP_MAN_PAGE})

@@ -48,7 +48,6 @@ void add_edit_command(CLI::App& app) {
     launch.options.interactive = opt->png.empty();
     launch.options.fast_motion = opt->png.empty();  // screenshots are always smooth
     launch.options.assets_dir = shipped_assets_dir();
-    opt->scene = shipped_or_given(opt->scene);
     if (!opt->scene.empty()) {
       // A screenshot of a scene that cannot be read is an error, not a picture of one.
       if (!launch.options.interactive) load_scene(opt->scene);

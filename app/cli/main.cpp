@@ -2,11 +2,15 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "common/error.h"
+#include "help_text.h"
+#include "shipped_assets.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"isoemp: maps a human demonstration onto a robot arm (ISOEMP, Maeda et al. 2016)"};
@@ -22,6 +26,8 @@ int main(int argc, char** argv) {
   isoemp::cli::add_fk_command(app);
   isoemp::cli::add_ik_command(app);
   isoemp::cli::add_bench_command(app);
+  isoemp::cli::complete_help(app);
+  app.set_version_flag("--version", "isoemp " ISOEMP_VERSION);
   // CLI11 would only say "a subcommand is required" for a mistyped command.
   bool known = argc < 2 || argv[1][0] == '-';
   for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
@@ -32,10 +38,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    app.parse(argc, argv);
+    // A file argument that is not there is looked up among the shipped assets
+    // (`isoemp run scenes/golf_lwr4.json` from any folder); CLI11 takes the words reversed.
+    std::vector<std::string> args;
+    for (int i = argc - 1; i >= 1; --i) args.push_back(isoemp::cli::shipped_or_given(argv[i]));
+    app.name("isoemp");
+    app.parse(args);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();  // a command that ran and says how it went (batch: a job failed)

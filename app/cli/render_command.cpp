@@ -5,7 +5,6 @@
 #include "report/result_reader.h"
 #include "scene/problem_builder.h"
 #include "scene/scene.h"
-#include "shipped_assets.h"
 
 namespace isoemp::cli {
 
@@ -31,7 +30,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--ghosts", opt->ghosts, "semi-transparent robot poses spread over the motion")
       ->check(CLI::Range(0, 100));
   cmd->callback([opt] {
-    const Scene scene = load_scene(shipped_or_given(opt->scene));
+    const Scene scene = load_scene(opt->scene);
     const auto problem = build_problem(scene);
     PictureOptions options;
     if (!opt->size.empty()) parse_size(opt->size, options);

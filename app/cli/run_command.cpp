@@ -10,7 +10,6 @@
 #include "dynamics/limits_verdict.h"
 #include "headless_pictures.h"
 #include "scene/scene.h"
-#include "shipped_assets.h"
 
 namespace isoemp::cli {
 namespace {
@@ -94,7 +93,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--size", opt->size,
                   "picture size WIDTHxHEIGHT for --png and --frames (default 1280x960)");
   cmd->callback([opt] {
-    Scene scene = load_scene(shipped_or_given(opt->scene));
+    Scene scene = load_scene(opt->scene);
     if (opt->seed) scene.optimizer.seed = *opt->seed;
     if (opt->updates) scene.optimizer.updates = *opt->updates;
     if (opt->rollouts) scene.optimizer.rollouts = *opt->rollouts;

@@ -17,6 +17,13 @@ for f in ./usr/bin/isoemp ./usr/share/isoemp/scenes/golf_lwr4.json \
          ./usr/share/bash-completion/completions/isoemp; do
   grep -qxF "$f" "$work/contents.txt" || { echo "not in the package: $f"; exit 1; }
 done
+if command -v help2man >/dev/null; then
+  grep -qxF ./usr/share/man/man1/isoemp.1 "$work/contents.txt" || { echo "no man page"; exit 1; }
+fi
+if [ -d "$build/app/python/isoemp" ]; then
+  grep -q '^./usr/lib/python3/dist-packages/isoemp/_isoemp.*\.so$' "$work/contents.txt" ||
+    { echo "no Python module in the package"; exit 1; }
+fi
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
 for p in libc6 libstdc++6 liburdfdom-model libassimp5 libosmesa6 libglfw3; do

@@ -15,6 +15,17 @@ for f in bin/isoemp share/isoemp/scenes/golf_lwr4.json share/isoemp/robots/lwr4.
   [ -e "$prefix/$f" ] || { echo "missing after install: $f"; exit 1; }
 done
 ls "$prefix"/lib/libisoemp.* >/dev/null
+if command -v help2man >/dev/null; then
+  man -l "$prefix/share/man/man1/isoemp.1" 2>/dev/null | grep -q "isoemp export" ||
+    grep -q '^.SS isoemp export' "$prefix/share/man/man1/isoemp.1"
+fi
+if [ -d "$build/app/python/isoemp" ]; then
+  # The module from the prefix, with Debian's interpreter, outside the build tree.
+  (cd "$work/elsewhere" && PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
+    "import isoemp, os; assert isoemp.__file__.startswith('$prefix'), isoemp.__file__; \
+assert isoemp.assets_dir() == os.path.normpath('$prefix/share/isoemp'), isoemp.assets_dir(); \
+print('python:', isoemp.fk('robots/planar3r.urdf', [0, 0, 0])[0, 3])")
+fi
 grep -q '^Exec=isoemp edit' "$prefix/share/applications/isoemp.desktop"
 
 # A shipped scene by its path inside share/isoemp, and by its name relative to the assets,
