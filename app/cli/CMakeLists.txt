@@ -16,6 +16,7 @@ add_executable(isoemp
   shipped_assets.cpp
   help_text.cpp
   bench_edit_command.cpp
+  bench_scaling_command.cpp
   headless_pictures.cpp
   batch_command.cpp
   bench_batch_command.cpp

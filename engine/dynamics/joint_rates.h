@@ -10,4 +10,8 @@ namespace isoemp {
 Eigen::MatrixXd joint_velocities(const Eigen::MatrixXd& q, double dt);
 Eigen::MatrixXd joint_accelerations(const Eigen::MatrixXd& q, double dt);
 
+// The same into a given matrix: once it has the size, nothing allocates (the cost's hot path).
+void joint_velocities(const Eigen::MatrixXd& q, double dt, Eigen::MatrixXd& qd);
+void joint_accelerations(const Eigen::MatrixXd& q, double dt, Eigen::MatrixXd& qdd);
+
 }  // namespace isoemp

@@ -253,5 +253,42 @@ TEST_F(PackagePaths, AMissingMeshIsOneErrorNamingTheUriAndThePlacesSearched) {
             std::string::npos);
 }
 
+// A revolute mimic on the chain (its source on a side branch) turns by multiplier * q +
+// offset, in FK's fast path for principal axes as in the general one: the same arm with the
+// joint free, at the mimic's angle, ends in the same pose.
+std::string two_link_urdf(const std::string& axis, bool mimic, double offset = 0.0) {
+  const std::string joint2 = mimic ? R"(<mimic joint="source" multiplier="0.5" offset=")" +
+                                         std::to_string(offset) + R"("/>)"
+                                   : std::string();
+  return R"(<robot name="m"><link name="base"/><link name="l1"/><link name="l2"/><link name="side"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><origin xyz="0 0 0.3"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="source" type="revolute"><parent link="base"/><child link="side"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0.4 0 0"/>
+    <axis xyz=")" +
+         axis + R"("/><limit lower="-3" upper="3" effort="1" velocity="1"/>)" + joint2 +
+         R"(</joint></robot>)";
+}
+
+TEST(RobotGallery, RevoluteMimicTurnsByItsMultiplierInEveryFkPath) {
+  for (const double offset : {0.0, 0.1}) {
+    for (const std::string axis : {"0 1 0", "0 -1 0", "0.6 0.8 0"}) {  // fast path, then general
+      const RobotModel mimic = RobotModel::from_urdf_file(
+          test::write_temp_file("mimic.urdf", two_link_urdf(axis, true, offset)), "base", "l2");
+      const RobotModel free = RobotModel::from_urdf_file(
+          test::write_temp_file("free.urdf", two_link_urdf(axis, false)), "base", "l2");
+      ASSERT_EQ(mimic.dof(), 2);
+      for (const double q2 : {-1.2, 0.3, 2.0}) {
+        const Eigen::Vector2d q(0.7, q2), q_free(0.7, 0.5 * q2 + offset);
+        EXPECT_LT(
+            (end_pose(mimic, q).matrix() - end_pose(free, q_free).matrix()).cwiseAbs().maxCoeff(),
+            1e-12)
+            << axis << " offset " << offset << " q2 = " << q2;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace isoemp
