@@ -3,6 +3,7 @@
 
 #include "commands.h"
 #include "experiment/scaling_study.h"
+#include "shipped_assets.h"
 
 namespace isoemp::cli {
 
@@ -13,7 +14,7 @@ void add_bench_scaling_command(CLI::App& bench) {
       "(10..80), the roll-outs (10..120) or the robot varies; prints a table and the fitted "
       "exponents (time ~ x^k). Last line: exponents (time ~ x^k) T=<k> N=<k> rollouts=<k>");
   auto opt = std::make_shared<ScalingOptions>();
-  opt->assets = ISOEMP_ASSETS_DIR;
+  opt->assets = shipped_assets_dir();
   opt->out = ".";
   cmd->add_option("--out", opt->out, "folder for scaling.csv and scaling.png")
       ->capture_default_str();
@@ -27,7 +28,7 @@ void add_bench_scaling_command(CLI::App& bench) {
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
   cmd->add_option("--assets", opt->assets,
-                  "the shipped assets folder (default: the source tree's)");
+                  "the shipped assets folder (default: beside the executable, ../share/isoemp)");
   cmd->add_flag("--quick", opt->quick, "two points per sweep, one repeat (a smoke test)");
   cmd->callback([opt] {
     const ScalingStudy study = run_scaling_study(*opt);

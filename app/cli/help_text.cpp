@@ -23,6 +23,7 @@ const std::map<std::string, std::string>& examples() {
       {"bench ik", "isoemp bench ik robots/lwr4.urdf --mode pose --count 200"},
       {"bench run", "isoemp bench run scenes/letter_a_planar3r.json --updates 20"},
       {"bench edit", "isoemp bench edit scenes/letter_a_planar3r.json --frames 30"},
+      {"bench scaling", "isoemp bench scaling --quick --out /tmp"},
       {"bench batch", "isoemp bench batch batches/golf_robots.json --updates 5 --resume-jobs 50"},
   };
   return table;

@@ -95,7 +95,7 @@ def test_the_search_runs_without_the_gil():
         ticks.append(1)  # only runs while the search has let go of the GIL
         done.wait(0.001)
     t.join()
-    assert len(ticks) > 1
+    assert len(ticks) > 5  # a held GIL would allow one or two (before and after)
 
 
 def test_errors_are_exceptions_with_the_cli_message(tmp_path):
