@@ -41,7 +41,12 @@ int main(int argc, char** argv) {
     // A file argument that is not there is looked up among the shipped assets
     // (`isoemp run scenes/golf_lwr4.json` from any folder); CLI11 takes the words reversed.
     std::vector<std::string> args;
-    for (int i = argc - 1; i >= 1; --i) args.push_back(isoemp::cli::shipped_or_given(argv[i]));
+    // Never a file to be written: a shipped one would be overwritten.
+    for (int i = argc - 1; i >= 1; --i) {
+      const std::string before = argv[i - 1];
+      const bool output = before == "--out" || before == "--png" || before == "--work";
+      args.push_back(output ? std::string(argv[i]) : isoemp::cli::shipped_or_given(argv[i]));
+    }
     app.name("isoemp");
     app.parse(args);
   } catch (const CLI::CallForHelp& e) {

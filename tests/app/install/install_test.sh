@@ -37,6 +37,11 @@ cd "$work/elsewhere"
 cmp by_path/joints.csv by_name/joints.csv
 grep -q "$prefix/share/isoemp/robots/planar3r.urdf" by_name/scene.json
 [ -s by_name/joint_trajectory.yaml ]
+# An output named like a shipped file is written here, never over the shipped one.
+before=$(cksum <"$prefix/share/isoemp/demos/letter_a.csv")
+"$prefix/bin/isoemp" import demos/letter_a.csv --resample 50 --out demos/letter_a.csv >/dev/null
+[ "$(wc -l <demos/letter_a.csv)" -eq 51 ]
+[ "$(cksum <"$prefix/share/isoemp/demos/letter_a.csv")" = "$before" ]
 
 # Bash completion lists the subcommands and a command's options from the installed binary.
 PATH="$prefix/bin:$PATH" bash -c '
