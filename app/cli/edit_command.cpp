@@ -7,6 +7,7 @@
 #include "headless_pictures.h"
 #include "report/output_folder.h"
 #include "scene/scene.h"
+#include "shipped_assets.h"
 
 namespace isoemp::cli {
 
@@ -47,7 +48,7 @@ void add_edit_command(CLI::App& app) {
     launch.options.threads = opt->threads;
     launch.options.interactive = opt->png.empty();
     launch.options.fast_motion = opt->png.empty();  // screenshots are always smooth
-    launch.options.assets_dir = ISOEMP_ASSETS_DIR;
+    launch.options.assets_dir = shipped_assets_dir();
     if (!opt->scene.empty()) {
       // A screenshot of a scene that cannot be read is an error, not a picture of one.
       if (!launch.options.interactive) load_scene(opt->scene);
