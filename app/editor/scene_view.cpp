@@ -240,9 +240,9 @@ void SceneView::frame_all(const EditorDocument& document, const SessionView& vie
     const RenderFrame ghosts = make_render_frame(*view.problem, *view.latest(), options);
     all.poses = ghosts.poses;
   }
-  const Eigen::AlignedBox3d box = all.bounds();
-  if (box.isEmpty()) return;
-  camera = OrbitCamera::framing(box, rect.width / rect.height, camera.azimuth, camera.elevation);
+  const std::vector<Eigen::Vector3d> points = all.extent_points();
+  if (points.empty()) return;
+  camera = OrbitCamera::fitting(points, rect.width / rect.height, camera.azimuth, camera.elevation);
   framed = true;
 }
 

@@ -48,7 +48,7 @@ void ExperimentContext::picture(const Problem& problem, const Snapshot& snapshot
   p.frame.ghosts = 4;
   FrameOptions all = p.frame;
   all.ghosts = 8;  // frame the robot over the whole motion
-  p.camera = OrbitCamera::framing(make_render_frame(problem, snapshot, all).bounds(),
+  p.camera = OrbitCamera::fitting(make_render_frame(problem, snapshot, all).extent_points(),
                                   static_cast<double>(p.width) / p.height, 0.6, elevation);
   write_picture(problem, snapshot, p, path(name + ".png"));
 }

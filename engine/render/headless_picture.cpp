@@ -6,24 +6,21 @@
 #include "render/renderer.h"
 
 namespace isoemp {
-namespace {
 
-OrbitCamera camera_for(const Problem& problem, const Snapshot& snapshot,
-                       const PictureOptions& options) {
+OrbitCamera picture_camera(const Problem& problem, const Snapshot& snapshot,
+                           const PictureOptions& options) {
   if (options.camera) return *options.camera;
   FrameOptions all = options.frame;
   all.ghosts = 6;  // frame the robot over the whole motion, not one pose
-  return OrbitCamera::framing(make_render_frame(problem, snapshot, all).bounds(),
+  return OrbitCamera::fitting(make_render_frame(problem, snapshot, all).extent_points(),
                               static_cast<double>(options.width) / options.height);
 }
-
-}  // namespace
 
 void write_picture(const Problem& problem, const Snapshot& snapshot, const PictureOptions& options,
                    const std::string& png) {
   const auto context = make_offscreen_context(options.width, options.height);
   Renderer renderer;
-  const OrbitCamera camera = camera_for(problem, snapshot, options);
+  const OrbitCamera camera = picture_camera(problem, snapshot, options);
   write_png(png, renderer.render_image(make_render_frame(problem, snapshot, options.frame), camera,
                                        options.width, options.height));
 }
@@ -32,8 +29,8 @@ void write_frames(const Problem& problem, const Snapshot& snapshot, const Pictur
                   int count, const std::string& dir) {
   const auto context = make_offscreen_context(options.width, options.height);
   Renderer renderer;
-  write_frames(renderer, problem, snapshot, camera_for(problem, snapshot, options), options.width,
-               options.height, options.frame, count, dir);
+  write_frames(renderer, problem, snapshot, picture_camera(problem, snapshot, options),
+               options.width, options.height, options.frame, count, dir);
 }
 
 void write_frames(Renderer& renderer, const Problem& problem, const Snapshot& snapshot,
@@ -45,9 +42,8 @@ void write_frames(Renderer& renderer, const Problem& problem, const Snapshot& sn
     frame.time = count == 1 ? duration : duration * k / (count - 1);
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%04d.png", k);
-    write_png(dir + name,
-              renderer.render_image(make_render_frame(problem, snapshot, frame), camera, width,
-                                    height));
+    write_png(dir + name, renderer.render_image(make_render_frame(problem, snapshot, frame), camera,
+                                                width, height));
   }
 }
 

@@ -17,6 +17,11 @@ struct PictureOptions {
   FrameOptions frame;
 };
 
+// The camera of a picture: options.camera, else the default one, which fits the robot over
+// the whole motion, the paths, obstacles and via-points tightly (not the grid).
+OrbitCamera picture_camera(const Problem& problem, const Snapshot& snapshot,
+                           const PictureOptions& options);
+
 // Headless pictures through OSMesa (no display needed): one PNG of the snapshot, or `count`
 // frames of the robot executing it (frame_0000.png ...) in `dir` with a fixed camera.
 void write_picture(const Problem& problem, const Snapshot& snapshot, const PictureOptions& options,

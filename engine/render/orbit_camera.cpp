@@ -53,4 +53,48 @@ OrbitCamera OrbitCamera::framing(const Eigen::AlignedBox3d& box, double aspect, 
   return camera;
 }
 
+OrbitCamera OrbitCamera::fitting(const std::vector<Eigen::Vector3d>& points, double aspect,
+                                 double azimuth, double elevation, double fill) {
+  OrbitCamera camera;
+  camera.azimuth = azimuth;
+  camera.elevation = elevation;
+  if (points.empty()) return camera;
+  Eigen::AlignedBox3d box;
+  for (const auto& p : points) box.extend(p);
+  camera.target = box.center();
+  const double ty = std::tan(0.5 * camera.fov_y) * fill, tx = ty * aspect;
+  const Eigen::Vector3d back = (camera.eye() - camera.target).normalized();  // eye direction
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  if (std::abs(back.dot(up)) > 0.999) up = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d side = (-back).cross(up).normalized(), above = side.cross(-back);
+  // Perspective shifts the picture's centre with the distance: alternate the distance that
+  // fits every point and a target that centres their projected extent; a few rounds settle.
+  const auto fit_distance = [&] {
+    double distance = 0.05;
+    for (const auto& p : points) {
+      const Eigen::Vector3d r = p - camera.target;
+      const double toward = r.dot(back);  // nearer the eye: needs more distance
+      distance = std::max(
+          distance, toward + std::max(std::abs(r.dot(side)) / tx, std::abs(r.dot(above)) / ty));
+    }
+    camera.distance = distance;
+  };
+  for (int round = 0; round < 6; ++round) {
+    fit_distance();
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const auto& p : points) {
+      const Eigen::Vector3d r = p - camera.target;
+      const double depth = camera.distance - r.dot(back);
+      x0 = std::min(x0, r.dot(side) / depth);
+      x1 = std::max(x1, r.dot(side) / depth);
+      y0 = std::min(y0, r.dot(above) / depth);
+      y1 = std::max(y1, r.dot(above) / depth);
+    }
+    // Move the target in the view plane (at the target's depth) onto the picture's centre.
+    camera.target += camera.distance * (0.5 * (x0 + x1) * side + 0.5 * (y0 + y1) * above);
+  }
+  fit_distance();
+  return camera;
+}
+
 }  // namespace isoemp

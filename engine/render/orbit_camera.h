@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -21,6 +23,12 @@ struct OrbitCamera {
   // Keeps the direction, moves target and distance so that the box fills the view.
   static OrbitCamera framing(const Eigen::AlignedBox3d& box, double aspect, double azimuth = 0.6,
                              double elevation = 0.45);
+
+  // Keeps the direction, moves target and distance so that the points' perspective picture
+  // is centred and fills `fill` of the view's tighter side: a tight fit, unlike the box's
+  // bounding sphere. No points: the default camera.
+  static OrbitCamera fitting(const std::vector<Eigen::Vector3d>& points, double aspect,
+                             double azimuth = 0.6, double elevation = 0.45, double fill = 0.9);
 };
 
 }  // namespace isoemp

@@ -50,6 +50,59 @@ Eigen::AlignedBox3d RenderFrame::bounds() const {
   return box;
 }
 
+std::vector<Eigen::Vector3d> RenderFrame::extent_points() const {
+  std::vector<Eigen::Vector3d> points;
+  const auto ball = [&points](const Eigen::Vector3d& c, double r) {  // its 6 extreme points
+    for (int axis = 0; axis < 3; ++axis) {
+      points.push_back(c + r * Eigen::Vector3d::Unit(axis));
+      points.push_back(c - r * Eigen::Vector3d::Unit(axis));
+    }
+  };
+  for (const auto& line : lines)
+    points.insert(points.end(), line.points.begin(), line.points.end());
+  for (const auto& o : obstacles) {
+    if (o.type == Obstacle::Type::kPlane) continue;  // unbounded
+    if (o.type == Obstacle::Type::kBox) {
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d unit((corner & 1) ? 0.5 : -0.5, (corner & 2) ? 0.5 : -0.5,
+                                   (corner & 4) ? 0.5 : -0.5);
+        points.push_back(o.pose * Eigen::Vector3d(unit.cwiseProduct(o.size)));
+      }
+    } else if (o.type == Obstacle::Type::kMesh) {
+      ball(o.pose.translation(), 0.05);  // its file is not read here
+    } else {
+      const double half = o.type == Obstacle::Type::kSphere ? 0.0 : 0.5 * o.length;
+      ball(o.pose * Eigen::Vector3d(0, 0, half), o.radius);
+      ball(o.pose * Eigen::Vector3d(0, 0, -half), o.radius);
+    }
+  }
+  for (const auto& m : markers) {
+    ball(m.position, m.radius);
+    if (m.arrow) points.push_back(m.position + *m.arrow);
+  }
+  for (const auto& a : axes) {
+    points.push_back(a.pose.translation());
+    for (int axis = 0; axis < 3; ++axis)
+      points.push_back(a.pose * (a.length * Eigen::Vector3d::Unit(axis)));
+  }
+  if (robot) {
+    KinematicsWorkspace ws(*robot);
+    for (const auto& pose : poses) {
+      forward_kinematics(*robot, pose.q, ws);
+      for (const ChainLink& link : robot->links()) {
+        const Eigen::Isometry3d T = link_pose(ws, link);
+        for (const LinkShape& s : link.visuals) {
+          // A ball around the shape (meshes: their origin, at least 5 cm).
+          const double r = std::max({0.5 * s.size.norm(), std::hypot(s.radius, 0.5 * s.length),
+                                     s.type == LinkShape::Type::kMesh ? 0.05 : 0.0});
+          ball(T * s.origin.translation(), r);
+        }
+      }
+    }
+  }
+  return points;
+}
+
 RenderFrame make_render_frame(const Problem& problem, const Snapshot& s,
                               const FrameOptions& options) {
   RenderFrame frame;

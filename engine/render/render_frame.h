@@ -48,6 +48,9 @@ struct RenderFrame {
 
   // Everything drawn (robot at its poses included), for a camera that frames it all.
   Eigen::AlignedBox3d bounds() const;
+  // Points on the outline of everything drawn but the grid (paths, robot links at every pose,
+  // obstacles, markers, axes), for a camera that fits them tightly (OrbitCamera::fitting).
+  std::vector<Eigen::Vector3d> extent_points() const;
 };
 
 // Colour of an IK residual along the path: green at 0, through yellow, red from `red_at` on.

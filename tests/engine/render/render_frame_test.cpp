@@ -60,6 +60,31 @@ TEST(OrbitCamera, LooksAtItsTargetAndFramesBoxes) {
   }
 }
 
+TEST(OrbitCamera, FitsPointsTightlyAndCentred) {
+  // A long thin bar: its bounding sphere would leave most of the view empty.
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i <= 20; ++i) points.emplace_back(0.1 * i, 0.3, 0.5);
+  const double aspect = 4.0 / 3.0;
+  const OrbitCamera c = OrbitCamera::fitting(points, aspect, 1.2, 0.4, 0.9);
+  const Eigen::Matrix4f vp = c.projection(aspect) * c.view();
+  double x0 = 1, x1 = -1, y0 = 1, y1 = -1;
+  for (const auto& p : points) {
+    const Eigen::Vector4f q = vp * Eigen::Vector4f(p.x(), p.y(), p.z(), 1);
+    x0 = std::min<double>(x0, q.x() / q.w());
+    x1 = std::max<double>(x1, q.x() / q.w());
+    y0 = std::min<double>(y0, q.y() / q.w());
+    y1 = std::max<double>(y1, q.y() / q.w());
+  }
+  EXPECT_NEAR(x0 + x1, 0.0, 1e-3);  // centred
+  EXPECT_NEAR(y0 + y1, 0.0, 1e-3);
+  EXPECT_LE(std::max({-x0, x1, -y0, y1}), 0.9 + 1e-6);   // all in view
+  EXPECT_NEAR(std::max({-x0, x1, -y0, y1}), 0.9, 1e-3);  // and touching the margin
+  const OrbitCamera loose = OrbitCamera::framing(
+      Eigen::AlignedBox3d(Eigen::Vector3d(0, 0.3, 0.5), Eigen::Vector3d(2, 0.3, 0.5)), aspect, 1.2,
+      0.4);
+  EXPECT_LT(c.distance, 0.8 * loose.distance);
+}
+
 TEST(PngImage, RoundTrips) {
   Image image{3, 2, {}};
   for (int i = 0; i < 24; ++i) image.rgba.push_back(static_cast<std::uint8_t>(i * 10));

@@ -1,6 +1,7 @@
 // Screenshot regression tests: the offscreen renderer against tests/golden/, no display.
 #include "render/renderer.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -9,6 +10,7 @@
 #include "optim/isoemp_optimizer.h"
 #include "optim/rollout.h"
 #include "render/gl_context.h"
+#include "render/headless_picture.h"
 #include "scene/problem_builder.h"
 #include "support/golden_image.h"
 #include "support/test_paths.h"
@@ -92,6 +94,48 @@ TEST_F(RendererGolden, GolfSceneWithObstaclesAndAViaPoint) {
       render(make_render_frame(*problem, initial_snapshot(*problem), options),
              camera(-60, 25, 3.2, {0.3, 0, 0.5})),
       "golf_lwr4_initial");
+}
+
+// The bounding box of the pixels that differ from the clear colour: {width, height}.
+std::pair<int, int> drawn_extent(const Image& image) {
+  int x0 = image.width, x1 = -1, y0 = image.height, y1 = -1;
+  const int background[3] = {240, 240, 242};  // the renderer's clear colour
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const size_t i = (static_cast<size_t>(y) * image.width + x) * 4;
+      bool drawn = false;
+      for (int c = 0; c < 3; ++c) drawn |= std::abs(image.rgba[i + c] - background[c]) > 8;
+      if (!drawn) continue;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  return {std::max(0, x1 - x0 + 1), std::max(0, y1 - y0 + 1)};
+}
+
+TEST_F(RendererGolden, DefaultCameraFitsRobotAndPathsNotTheGrid) {
+  // isoemp render's camera: the robot (at its pose) and the paths alone, grid, obstacles and
+  // frames left out of the picture, span at least half of the picture's smaller side.
+  for (const char* name :
+       {"letter_a_planar3r", "golf_lwr4", "golf_lwr4_arm", "golf_irb140", "golf_scara"}) {
+    const auto problem =
+        build_problem(load_scene(test::asset(std::string("scenes/") + name + ".json")));
+    const Snapshot snapshot = initial_snapshot(*problem);
+    PictureOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    const OrbitCamera camera = picture_camera(*problem, snapshot, options);
+    RenderFrame frame = make_render_frame(*problem, snapshot, options.frame);
+    frame.grid = false;
+    frame.obstacles.clear();
+    frame.axes.clear();
+    const auto [w, h] = drawn_extent(render(frame, camera));
+    EXPECT_GE(std::max(w, h), kHeight / 2) << name << ": " << w << " x " << h;
+    EXPECT_LT(std::max(w, h), kWidth) << name << ": nothing may be cut off";
+    std::printf("%s: robot and paths span %d x %d of %d x %d\n", name, w, h, kWidth, kHeight);
+  }
 }
 
 TEST_F(RendererGolden, PixelsAreOpaqueAndRowsTopDown) {
