@@ -1,5 +1,6 @@
 #include "demonstration/bvh_reader.h"
 
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -102,6 +103,11 @@ CaptureInfo read_bvh_info(const std::string& path) {
   info.rate = b.rate;
   info.frames = b.frames;
   info.points = names(b);
+  for (const aiNode* n : b.joints) {
+    const auto parent = std::find(b.joints.begin(), b.joints.end(), n->mParent);
+    info.parents.push_back(parent == b.joints.end() ? -1
+                                                    : static_cast<int>(parent - b.joints.begin()));
+  }
   info.note = "BVH states no unit: cm assumed";
   return info;
 }

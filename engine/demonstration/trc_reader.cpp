@@ -101,6 +101,19 @@ CaptureInfo read_trc_info(const std::string& path) {
   info.rate = trc.rate;
   info.frames = static_cast<int>(trc.rows.size());
   info.points = trc.markers;
+  // A marker is lost in a frame when any of its cells is empty (rows may stop early).
+  for (size_t m = 0; m < trc.markers.size(); ++m) {
+    int valid = 0;
+    for (const auto& cells : trc.rows) {
+      bool ok = true;
+      for (size_t k = 0; k < 3; ++k) {
+        const size_t c = 2 + 3 * m + k;
+        ok = ok && c < cells.size() && !is_missing(cells[c]);
+      }
+      valid += ok ? 1 : 0;
+    }
+    info.valid_fraction.push_back(trc.rows.empty() ? 0.0 : double(valid) / trc.rows.size());
+  }
   return info;
 }
 

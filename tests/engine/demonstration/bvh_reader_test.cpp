@@ -92,6 +92,11 @@ TEST(BvhReader, ListsJointsAndRate) {
   EXPECT_EQ(info.points[0], "Hips");
   EXPECT_EQ(info.points[1], "Arm");
   EXPECT_EQ(info.points[2], "Hand");
+  // The tree the editor's joint picker draws: Hips the root, Arm under Hips, Hand under Arm.
+  ASSERT_EQ(info.parents.size(), info.points.size());
+  EXPECT_EQ(info.parents[0], -1);
+  EXPECT_EQ(info.parents[1], 0);
+  EXPECT_EQ(info.parents[2], 1);
 }
 
 // assimp keeps single-precision floats: positions agree to float accuracy (1e-5 of 100 cm).

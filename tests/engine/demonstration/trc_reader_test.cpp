@@ -41,6 +41,9 @@ TEST(TrcReader, ReadsHeaderMarkersAndPositions) {
   EXPECT_EQ(info.units, "mm");
   EXPECT_EQ(info.frames, 6);
   EXPECT_EQ(info.points, (std::vector<std::string>{"Wrist", "Elbow"}));
+  ASSERT_EQ(info.valid_fraction.size(), 2u);  // what the editor's marker picker shows
+  EXPECT_DOUBLE_EQ(info.valid_fraction[0], 4.0 / 6.0);
+  EXPECT_DOUBLE_EQ(info.valid_fraction[1], 1.0);
 
   const CaptureTrack elbow = read_trc_track(path, {"Elbow"});
   for (int f = 0; f < 6; ++f) {
