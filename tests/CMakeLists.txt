@@ -51,7 +51,7 @@ isoemp_test(optim_test
   engine/optim/search_distribution_test.cpp
   engine/optim/isoemp_optimizer_test.cpp
   engine/optim/stomp_optimizer_test.cpp)
-isoemp_test(scene_test engine/scene/scene_test.cpp)
+isoemp_test(scene_test engine/scene/scene_test.cpp engine/scene/problem_inputs_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp)
 isoemp_test(batch_test engine/batch/batch_manifest_test.cpp)
 target_link_libraries(batch_test PRIVATE libisoemp_batch)

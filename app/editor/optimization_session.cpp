@@ -60,6 +60,7 @@ struct OptimizationSession::Worker {
   std::unique_ptr<IsoempOptimizer> optimizer;
   std::shared_ptr<const Scene> scene;
   std::shared_ptr<const Problem> problem;
+  ProblemInputs inputs;  // the robot and demonstration read, reused while they stay the same
   int revision = -1;
   std::string key, error, message;
   std::deque<std::chrono::steady_clock::time_point> recent_updates;
@@ -77,7 +78,7 @@ void OptimizationSession::Worker::apply(const Scene& next, int next_revision) {
   const std::string next_key = restart_key(next);
   const bool had_progress = optimizer && optimizer->update() > 0;
   try {
-    problem = build_problem(next);
+    problem = build_problem(next, inputs);
     error.clear();
     if (optimizer && next_key == key) {
       try {

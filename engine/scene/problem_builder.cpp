@@ -1,21 +1,75 @@
 #include "scene/problem_builder.h"
 
+#include <filesystem>
+
 #include "common/error.h"
 #include "demonstration/demonstration_loader.h"
 #include "policy/location_transform.h"
 
 namespace isoemp {
+namespace {
+
+// A file as it stands on disk (a stat, no read): its path, size and modification time.
+std::string file_stamp(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  const auto time = std::filesystem::last_write_time(path, ec);
+  return path + "|" + std::to_string(ec ? 0 : size) + "|" +
+         std::to_string(ec ? 0 : time.time_since_epoch().count());
+}
+
+// The scene's fields that decide what is read, as text: the rest of the scene at defaults.
+std::string robot_key(const Scene& scene) {
+  Scene s;
+  s.robot = scene.robot;
+  return file_stamp(scene.resolve(scene.robot.urdf)) + scene_to_json(s);
+}
+
+std::string demonstration_key(const Scene& scene) {
+  Scene s;
+  s.demonstration.file = scene.demonstration.file;
+  s.demonstration.options = scene.demonstration.options;
+  return file_stamp(scene.resolve(scene.demonstration.file)) + scene_to_json(s);
+}
+
+std::shared_ptr<Problem> assemble(const Scene& scene, std::shared_ptr<const RobotModel> model,
+                                  const Demonstration& demo);
+
+}  // namespace
 
 std::shared_ptr<Problem> build_problem(const Scene& scene) {
-  const std::string where = scene.path.empty() ? "scene" : scene.path;
-  auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(
-      scene.resolve(scene.robot.urdf), scene.robot.base_link, scene.robot.tip_link));
-  LocationParameters tool = LocationParameters::Zero();
-  tool << scene.robot.tool_xyz, scene.robot.tool_rpy;
-  model->set_tool(location_to_transform(tool));
+  ProblemInputs inputs;
+  return build_problem(scene, inputs);
+}
 
-  const Demonstration demo =
-      load_demonstration(scene.resolve(scene.demonstration.file), scene.demonstration.options);
+std::shared_ptr<Problem> build_problem(const Scene& scene, ProblemInputs& inputs) {
+  const std::string rk = robot_key(scene), dk = demonstration_key(scene);
+  if (!inputs.model || rk != inputs.robot_key) {
+    inputs.model.reset();
+    auto model = std::make_shared<RobotModel>(RobotModel::from_urdf_file(
+        scene.resolve(scene.robot.urdf), scene.robot.base_link, scene.robot.tip_link));
+    LocationParameters tool = LocationParameters::Zero();
+    tool << scene.robot.tool_xyz, scene.robot.tool_rpy;
+    model->set_tool(location_to_transform(tool));
+    ++inputs.robot_reads;
+    inputs.model = std::move(model);
+    inputs.robot_key = rk;
+  }
+  if (!inputs.demonstration || dk != inputs.demonstration_key) {
+    inputs.demonstration.reset();
+    ++inputs.demonstration_reads;
+    inputs.demonstration = std::make_shared<const Demonstration>(
+        load_demonstration(scene.resolve(scene.demonstration.file), scene.demonstration.options));
+    inputs.demonstration_key = dk;
+  }
+  return assemble(scene, inputs.model, *inputs.demonstration);
+}
+
+namespace {
+
+std::shared_ptr<Problem> assemble(const Scene& scene, std::shared_ptr<const RobotModel> model,
+                                  const Demonstration& demo) {
+  const std::string where = scene.path.empty() ? "scene" : scene.path;
   const Eigen::MatrixXd X_H = demo.position * scene.demonstration.scale.asDiagonal();
   // demonstration.time_scale stretches the prepared capture's clock; via-points keep their
   // phase of the motion (time * s) and ask for the slower speed (speed / s).
@@ -95,4 +149,5 @@ std::shared_ptr<Problem> build_problem(const Scene& scene) {
   return problem;
 }
 
+}  // namespace
 }  // namespace isoemp

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
+#include "demonstration/demonstration.h"
 #include "optim/problem.h"
 #include "scene/scene.h"
 
@@ -11,5 +13,17 @@ namespace isoemp {
 // theta_S0 = fit(scaled X_H), theta_L0 from "location", q0 (zeros clamped when absent).
 // Throws Error naming the scene's field for anything inconsistent (e.g. q0's length).
 std::shared_ptr<Problem> build_problem(const Scene& scene);
+
+// What build_problem read from disk: the robot and the prepared demonstration, with what they
+// were read from (the scene's fields and the files' size and time). The editor keeps one, so
+// that an edit of weights, obstacles, via-points or settings rebuilds without reading files.
+struct ProblemInputs {
+  std::string robot_key, demonstration_key;
+  std::shared_ptr<const RobotModel> model;
+  std::shared_ptr<const Demonstration> demonstration;
+  int robot_reads = 0, demonstration_reads = 0;  // how often the files were read
+};
+// The same, reusing `inputs` when the robot and the demonstration are as they were read.
+std::shared_ptr<Problem> build_problem(const Scene& scene, ProblemInputs& inputs);
 
 }  // namespace isoemp
