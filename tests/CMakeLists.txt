@@ -77,11 +77,15 @@ isoemp_test(editor_test
   app/editor/editor_document_test.cpp
   app/editor/optimization_session_test.cpp
   app/editor/view_math_test.cpp
-  app/editor/user_files_test.cpp)
+  app/editor/user_files_test.cpp
+  app/editor/capture_picker_test.cpp
+  app/editor/typed_path_test.cpp
+  app/editor/placement_test.cpp)
 target_link_libraries(editor_test PRIVATE libisoemp_editor_model)
 # The editor driven frame by frame on OSMesa, with a scripted mouse and keyboard.
 isoemp_test(editor_interaction_test app/editor/editor_interaction_test.cpp
-  app/editor/dynamics_playback_test.cpp)
+  app/editor/dynamics_playback_test.cpp app/editor/editor_capture_test.cpp
+  app/editor/editor_resize_save_test.cpp)
 target_link_libraries(editor_interaction_test PRIVATE libisoemp_editor)
 # The editor in a real window, under a virtual X server.
 add_executable(editor_window_test app/editor/editor_window_test.cpp)

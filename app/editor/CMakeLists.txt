@@ -16,6 +16,10 @@ add_library(libisoemp_editor_model STATIC
   user_files.cpp
   camera_control.cpp
   view_ray.cpp
+  capture_picker.cpp
+  typed_path.cpp
+  placement.cpp
+  resize_handles.cpp
 )
 target_include_directories(libisoemp_editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_editor_model PUBLIC libisoemp libisoemp_render Threads::Threads)
@@ -32,6 +36,7 @@ add_library(libisoemp_editor STATIC
   line_plot.cpp
   file_dialog.cpp
   scene_panel.cpp
+  capture_picker_panel.cpp
   run_panel.cpp
   dynamics_playback.cpp
   scene_view.cpp

@@ -8,7 +8,10 @@
 #include <imgui.h>
 
 #include "camera_control.h"
+#include "capture_picker_panel.h"
 #include "common/error.h"
+#include "demonstration/demonstration_loader.h"
+#include "placement.h"
 #include "render/headless_picture.h"
 #include "render/png_image.h"
 #include "render/renderer.h"
@@ -53,6 +56,7 @@ EditorApp::EditorApp(const EditorOptions& options, UserFiles files)
   }
   // Read once: the welcome screen and the menu draw them every frame.
   recent_ = files_.recent();
+  file_dialog_.set_recent_folders(files_.recent_folders());
   std::error_code ec;
   const std::string dir = options_.assets_dir + "/scenes";
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
@@ -89,12 +93,78 @@ void EditorApp::open_scene(const std::string& path) {
   }
 }
 
+void EditorApp::import_demonstration(const std::string& path) {
+  document_.import_demonstration(path);
+  status_ = "demonstration " + fs::path(path).filename().string() + " placed at frame D";
+  picker_open_ = false;
+  try {  // several markers or joints: the user picks before the search can start
+    if (needs_picker(inspect_capture(path))) open_picker();
+  } catch (const std::exception&) {
+    // the session reports the unreadable file in the view
+  }
+}
+
+void EditorApp::open_picker() {
+  if (!document_.has_scene()) return;
+  try {
+    picker_.load(document_.scene());
+    picker_open_ = true;
+  } catch (const std::exception& e) {
+    show_error(e.what());
+  }
+}
+
+void EditorApp::use_picker() {
+  if (!picker_open_ || !picker_.loaded()) return;
+  const std::vector<std::string> labels = picker_.chosen_labels();
+  std::string names;
+  for (const std::string& l : labels) names += (names.empty() ? "" : ", ") + l;
+  document_.edit(picker_.applied(document_.scene()),
+                 std::string(picker_.joints() ? "pick joint " : "pick markers ") + names);
+  status_ = (picker_.joints()    ? "following joint "
+             : labels.size() > 1 ? "following the mean of "
+                                 : "following marker ") +
+            names;
+  picker_open_ = false;
+}
+
+void EditorApp::place_near_robot() {
+  const Scene& scene = document_.scene();
+  if (!view_ || !view_->problem || !view_->scene ||
+      view_->scene->demonstration.file != scene.demonstration.file ||
+      view_->scene->demonstration.scale != scene.demonstration.scale) {
+    status_ = "place near the robot: the robot and the demonstration are not loaded yet";
+    return;
+  }
+  document_.edit(placed_near_robot(scene, *view_->problem), "place near the robot");
+  document_.end_drag();
+  status_ =
+      "frame D placed near the robot: its demonstration is centred in the reachable "
+      "workspace";
+}
+
 void EditorApp::guard_unsaved(std::function<void()> then) {
   if (document_.has_scene() && document_.dirty()) {
     after_confirm_ = std::move(then);
     confirm_open_ = true;
   } else {
     then();
+  }
+}
+
+void EditorApp::answer_unsaved(const std::string& choice) {
+  auto then = std::move(after_confirm_);
+  after_confirm_ = nullptr;
+  if (choice == "save as" || (choice == "save" && document_.path().empty())) {
+    // Choose a path; the pending quit or open follows once the scene is saved there.
+    after_save_ = std::move(then);
+    save(true);
+  } else if (choice == "save") {
+    save(false);
+    if (!document_.dirty() && then) then();
+  } else if (choice == "discard") {
+    files_.clear_recovery();
+    if (then) then();
   }
 }
 
@@ -127,8 +197,7 @@ void EditorApp::drop_files(const std::vector<std::string>& paths) {
         show_error(p + ": open a scene first, then drop the demonstration on it");
         continue;
       }
-      document_.import_demonstration(p);
-      status_ = "demonstration " + fs::path(p).filename().string() + " placed at frame D";
+      import_demonstration(p);
     } else {
       show_error(p + ": expected a scene (.json) or a demonstration (.csv, .trc, .c3d, .bvh)");
     }
@@ -144,8 +213,12 @@ void EditorApp::use_path(const std::string& purpose, const std::string& path) {
       remember(path);
       files_.clear_recovery();
       status_ = "saved " + path;
+      if (auto then = std::move(after_save_)) {  // the quit or open that asked for the save
+        after_save_ = nullptr;
+        then();
+      }
     } else if (purpose == "demonstration") {
-      document_.import_demonstration(path);
+      import_demonstration(path);
     } else if (purpose == "urdf" || purpose == "mesh") {
       Scene s = document_.scene();
       const std::string base = fs::absolute(s.path.empty() ? "." : s.path).parent_path().string();
@@ -255,6 +328,7 @@ void EditorApp::menu_bar() {
     if (ImGui::MenuItem(("Redo " + h.redo_label()).c_str(), "Ctrl+Y", false, h.can_redo()))
       document_.redo();
     ImGui::Separator();
+    if (ImGui::MenuItem("Place near the robot", nullptr, false, scene)) place_near_robot();
     if (ImGui::MenuItem("Select frame D", nullptr, false, scene))
       document_.selection = {Selection::Kind::kFrameD, -1};
     if (ImGui::MenuItem("Delete selection", "Del", false,
@@ -354,7 +428,11 @@ void EditorApp::status_bar(float y, float height, double frame_seconds) {
 }
 
 void EditorApp::modals() {
-  if (auto chosen = file_dialog_.draw()) use_path(file_dialog_.purpose(), *chosen);
+  if (auto chosen = file_dialog_.draw()) {
+    if (options_.interactive) files_.add_recent_folder(fs::path(*chosen).parent_path().string());
+    use_path(file_dialog_.purpose(), *chosen);
+  }
+  if (after_save_ && !file_dialog_.is_open()) after_save_ = nullptr;  // the Save As was cancelled
 
   if (confirm_open_) {
     ImGui::OpenPopup("Unsaved changes");
@@ -362,31 +440,16 @@ void EditorApp::modals() {
   }
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("Save the changes to %s first?", document_.title().c_str());
-    auto proceed = [this] {
-      auto then = std::move(after_confirm_);
-      after_confirm_ = nullptr;
-      ImGui::CloseCurrentPopup();
-      if (then) then();
-    };
-    if (ImGui::Button("Save", ImVec2(90, 0))) {
-      if (document_.path().empty()) {
-        ImGui::CloseCurrentPopup();
-        save(true);  // choose a path; the pending action waits for another request
-      } else {
-        save(false);
-        if (!document_.dirty()) proceed();
-      }
-    }
+    std::string choice;
+    if (ImGui::Button("Save", ImVec2(90, 0))) choice = "save";
     ImGui::SameLine();
-    if (ImGui::Button("Discard", ImVec2(90, 0))) {
-      files_.clear_recovery();
-      proceed();
-    }
+    if (ImGui::Button("Save as...", ImVec2(90, 0))) choice = "save as";
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(90, 0))) {
-      after_confirm_ = nullptr;
-      ImGui::CloseCurrentPopup();
-    }
+    if (ImGui::Button("Discard", ImVec2(90, 0))) choice = "discard";
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(90, 0))) choice = "cancel";
+    if (!choice.empty()) answer_unsaved(choice);
+    if (!after_confirm_) ImGui::CloseCurrentPopup();  // answered (here or by a script)
     ImGui::EndPopup();
   }
 
@@ -484,6 +547,8 @@ void EditorApp::build_ui(double frame_seconds) {
     if (requests.browse_demonstration)
       file_dialog_.open("Import demonstration", "demonstration", kDemonstrationExtensions,
                         document_.scene().resolve(document_.scene().demonstration.file), false);
+    if (requests.pick_points) open_picker();
+    if (requests.place_near_robot) place_near_robot();
     if (requests.browse_mesh)
       file_dialog_.open("Choose a mesh", "mesh", {".stl", ".obj", ".dae"}, "", false);
     if (requests.add_via_point) {
@@ -526,6 +591,11 @@ void EditorApp::build_ui(double frame_seconds) {
       ImGui::End();
       ImGui::PopStyleColor();
     }
+    // The picker belongs to the capture it listed: undoing the drop closes it.
+    if (picker_open_ && picker_.file() != document_.scene().demonstration.file)
+      picker_open_ = false;
+    if (draw_capture_picker(picker_, picker_open_, view_rect_.x + 10, view_rect_.y + 40))
+      use_picker();
     scene_view_.interact(document_, view, view_rect_);
   } else {
     welcome(view_rect_);
@@ -557,12 +627,23 @@ void EditorApp::draw_view(Renderer& renderer, int framebuffer_width, int framebu
               pose,
               scene_view_.camera.target,
               {w, h, x, y},
-              simulated ? simulated->simulated.get() : nullptr};
+              simulated ? simulated->simulated.get() : nullptr,
+              picker_open_ ? picker_.revision() : -1};
   const bool changed = !(key == last_view_key_);
   const bool smooth = !options_.fast_motion || !changed;
   RenderFrame frame;
   if (changed || (smooth && !view_smooth_) || pending_screenshot_ || pending_frames_) {
     frame = scene_view_.frame(document_, *view_, playback_.time, simulated);
+    if (picker_open_ && !picker_.preview().points.empty()) {
+      // The chosen path before any search: thin teal where the file has it, magenta where
+      // preparation filled a lost sample.
+      const CapturePicker::Preview& p = picker_.preview();
+      RenderFrame::Polyline line{p.points, {}, 2.0f};
+      for (bool filled : p.filled)
+        line.colors.push_back(filled ? Eigen::Vector4f(0.9f, 0.1f, 0.8f, 1.0f)
+                                     : Eigen::Vector4f(0.0f, 0.6f, 0.6f, 1.0f));
+      frame.lines.push_back(std::move(line));
+    }
   }
   if (!changed && view_smooth_ && renderer.redraw(x, y)) {
     // nothing moved since the smooth picture

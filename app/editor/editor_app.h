@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "capture_picker.h"
 #include "editor_document.h"
 #include "file_dialog.h"
 #include "optimization_session.h"
@@ -43,6 +44,10 @@ class EditorApp {
   void use_path(const std::string& purpose, const std::string& path);
   // The window's close button: asks first when there are unsaved changes.
   void request_quit();
+  // What "Unsaved changes" does with its buttons, for tests and scripts: "save", "save as",
+  // "discard" or "cancel" (the next frame draws the dialog it leads to).
+  void answer_unsaved(const std::string& choice);
+  bool asking_unsaved() const { return static_cast<bool>(after_confirm_); }
   bool quit() const { return quit_; }
   std::string title() const { return document_.title(); }
 
@@ -53,9 +58,20 @@ class EditorApp {
   const ViewRect& view_rect() const { return view_rect_; }
   // The last view taken from the search reflects the document as it is now.
   bool caught_up() const;
+  // The marker or joint picker of the scene's capture (Scene tab "Pick...", and a dropped
+  // capture with several markers or joints): open, its state, and its Use button.
+  void open_picker();
+  bool picker_open() const { return picker_open_; }
+  CapturePicker& picker() { return picker_; }
+  FileDialog& file_dialog() { return file_dialog_; }
+  void use_picker();
+  // Edit > Place near the robot: frame D moves so that the demonstration's bounding box is
+  // centred in the robot's reachable workspace (sampled by FK); one undo step.
+  void place_near_robot();
 
  private:
   void open_scene(const std::string& path);
+  void import_demonstration(const std::string& path);
   void guard_unsaved(std::function<void()> then);
   void save(bool choose_path);
   void show_error(const std::string& message);
@@ -80,9 +96,12 @@ class EditorApp {
   ViewRect view_rect_;
   Playback playback_;
   FileDialog file_dialog_;
+  CapturePicker picker_;
+  bool picker_open_ = false;
   std::vector<std::string> recent_, shipped_;
 
   std::function<void()> after_confirm_;
+  std::function<void()> after_save_;  // what waits for a Save As from "Unsaved changes"
   bool confirm_open_ = false;
   std::optional<UserFiles::Recovery> recovery_;
   bool recovery_open_ = false;
@@ -101,10 +120,11 @@ class EditorApp {
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
     Eigen::Vector4i rect = Eigen::Vector4i::Zero();
     const void* simulated = nullptr;  // the Bullet replay shown, if any
+    int preview = -1;                 // the picker's preview shown, if any
     bool operator==(const ViewKey& o) const {
       return view == o.view && revision == o.revision && selection == o.selection &&
-             camera_and_time == o.camera_and_time && target == o.target && rect == o.rect &&
-             simulated == o.simulated;
+             preview == o.preview && camera_and_time == o.camera_and_time && target == o.target &&
+             rect == o.rect && simulated == o.simulated;
     }
   };
   ViewKey last_view_key_;

@@ -6,6 +6,8 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "typed_path.h"
+
 namespace isoemp::editor {
 namespace fs = std::filesystem;
 
@@ -15,8 +17,10 @@ void FileDialog::open(const std::string& title, const std::string& purpose,
   purpose_ = purpose;
   extensions_ = std::move(extensions);
   saving_ = saving;
+  all_files_ = false;
+  message_.clear();
   std::error_code ec;
-  fs::path p = start.empty() ? fs::current_path(ec) : fs::absolute(start, ec);
+  fs::path p = start.empty() ? fs::current_path(ec) : fs::absolute(expand_home(start), ec);
   if (fs::is_directory(p, ec)) {
     list(p.string());
     name_.clear();
@@ -24,14 +28,21 @@ void FileDialog::open(const std::string& title, const std::string& purpose,
     list(p.parent_path().string());
     name_ = p.filename().string();
   }
-  open_ = opening_ = true;
+  open_ = opening_ = focus_ = true;
 }
 
 void FileDialog::list(const std::string& folder) {
-  folder_ = fs::path(folder).lexically_normal().string();
+  std::error_code ec;
+  const std::string wanted = fs::absolute(expand_home(folder), ec).lexically_normal().string();
+  if (!fs::is_directory(wanted, ec)) {
+    message_ = "no such folder: " + wanted;
+    return;
+  }
+  message_.clear();
+  folder_ = wanted;
+  if (folder_.size() > 1 && folder_.back() == '/') folder_.pop_back();
   folders_.clear();
   files_.clear();
-  std::error_code ec;
   for (fs::directory_iterator it(folder_, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (name.empty() || name[0] == '.') continue;
@@ -40,7 +51,7 @@ void FileDialog::list(const std::string& folder) {
     } else {
       std::string ext = it->path().extension().string();
       std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-      if (extensions_.empty() ||
+      if (all_files_ || extensions_.empty() ||
           std::find(extensions_.begin(), extensions_.end(), ext) != extensions_.end())
         files_.push_back(name);
     }
@@ -49,22 +60,69 @@ void FileDialog::list(const std::string& folder) {
   std::sort(files_.begin(), files_.end());
 }
 
+std::optional<std::string> FileDialog::submit(const std::string& typed) {
+  const TypedPath p = resolve_typed_path(folder_, typed, saving_);
+  switch (p.kind) {
+    case TypedPath::Kind::kFolder:
+      list(p.path);
+      name_.clear();
+      focus_ = true;  // Enter let go of the field: give it back for the next name
+      return std::nullopt;
+    case TypedPath::Kind::kFile: {
+      // The folder goes to the front of the recent ones.
+      const std::string parent = fs::path(p.path).parent_path().string();
+      recent_.erase(std::remove(recent_.begin(), recent_.end(), parent), recent_.end());
+      recent_.insert(recent_.begin(), parent);
+      open_ = false;
+      return p.path;
+    }
+    default:
+      message_ = p.message;
+      focus_ = true;
+      return std::nullopt;
+  }
+}
+
 std::optional<std::string> FileDialog::draw() {
-  if (!open_) return std::nullopt;
+  if (!open_ && !closing_) return std::nullopt;
   if (opening_) {
     ImGui::OpenPopup(title_.c_str());
     opening_ = false;
   }
   std::optional<std::string> chosen;
-  ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_Appearing);
-  if (ImGui::BeginPopupModal(title_.c_str(), &open_)) {
-    ImGui::TextUnformatted(folder_.c_str());
+  ImGui::SetNextWindowSize(ImVec2(600, 440), ImGuiCond_Appearing);
+  const bool closing = closing_;
+  closing_ = false;
+  if (ImGui::BeginPopupModal(title_.c_str(), closing ? nullptr : &open_)) {
+    if (closing) {
+      ImGui::CloseCurrentPopup();
+      ImGui::EndPopup();
+      return std::nullopt;
+    }
     if (ImGui::Button("Up")) list(fs::path(folder_).parent_path().string());
     ImGui::SameLine();
     std::string typed = folder_;
     ImGui::SetNextItemWidth(-1);
-    if (ImGui::InputText("##folder", &typed, ImGuiInputTextFlags_EnterReturnsTrue)) list(typed);
-    const float footer = ImGui::GetFrameHeightWithSpacing() * 2.2f;
+    if (ImGui::InputText("##folder", &typed,
+                         ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll))
+      list(typed);
+    if (!recent_.empty()) {
+      ImGui::SetNextItemWidth(260);
+      if (ImGui::BeginCombo("##recent", "Recent folders")) {
+        for (const std::string& r : recent_) {
+          if (ImGui::Selectable(r.c_str())) list(r);
+        }
+        ImGui::EndCombo();
+      }
+      ImGui::SameLine();
+    }
+    if (!extensions_.empty()) {
+      std::string shown;
+      for (const std::string& e : extensions_) shown += (shown.empty() ? "*" : " *") + e;
+      if (ImGui::Checkbox(("all files (not only " + shown + ")").c_str(), &all_files_))
+        list(folder_);
+    }
+    const float footer = ImGui::GetFrameHeightWithSpacing() * 2.4f;
     ImGui::BeginChild("entries", ImVec2(0, -footer), true);
     std::string enter;
     for (const std::string& f : folders_) {
@@ -75,27 +133,26 @@ std::optional<std::string> FileDialog::draw() {
     for (const std::string& f : files_) {
       if (ImGui::Selectable(f.c_str(), name_ == f, ImGuiSelectableFlags_AllowDoubleClick)) {
         name_ = f;
-        if (ImGui::IsMouseDoubleClicked(0)) chosen = (fs::path(folder_) / f).string();
+        if (ImGui::IsMouseDoubleClicked(0)) chosen = submit(f);
       }
     }
     ImGui::EndChild();
     if (!enter.empty()) list((fs::path(folder_) / enter).string());
-    ImGui::SetNextItemWidth(-150);
-    const bool typed_enter =
-        ImGui::InputText("##name", &name_, ImGuiInputTextFlags_EnterReturnsTrue);
-    ImGui::SameLine();
-    if ((ImGui::Button(saving_ ? "Save" : "Open", ImVec2(70, 0)) || typed_enter) &&
-        !name_.empty()) {
-      const fs::path p =
-          fs::path(name_).is_absolute() ? fs::path(name_) : fs::path(folder_) / name_;
-      std::error_code ec;
-      if (fs::is_directory(p, ec)) {
-        list(p.string());
-        name_.clear();
-      } else {
-        chosen = p.lexically_normal().string();
-      }
+    if (!message_.empty()) {
+      ImGui::TextColored(ImVec4(0.85f, 0.25f, 0.2f, 1.0f), "%s", message_.c_str());
+    } else {
+      ImGui::TextDisabled("a name, a folder, an absolute path or ~/... (Enter)");
     }
+    ImGui::SetNextItemWidth(-160);
+    if (focus_) {
+      ImGui::SetKeyboardFocusHere();
+      focus_ = false;
+    }
+    const bool typed_enter = ImGui::InputText(
+        "##name", &name_, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+    ImGui::SameLine();
+    if ((ImGui::Button(saving_ ? "Save" : "Open", ImVec2(70, 0)) || typed_enter) && !chosen)
+      chosen = submit(name_);
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(70, 0))) open_ = false;
     if (chosen) open_ = false;

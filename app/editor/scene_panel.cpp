@@ -81,7 +81,12 @@ void scene_tab(PropertyEditor& p, SceneRequests& requests) {
     if (p.text("markers", markers,
                "C3D/TRC: the marker to follow, or several separated by commas for their mean."))
       d.markers = split(markers);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Pick...##markers")) requests.pick_points = true;
+    help_tooltip("Lists the file's markers (label, valid %, description) or joints (a tree).");
     p.text("joint", d.joint, "BVH: the joint to follow.");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Pick...##joint")) requests.pick_points = true;
     static const char* axes[] = {"x", "y", "z"};
     int up = index_of(axes, 3, d.up_axis);
     if (p.choice("up axis", up, axes, 3, "The file's up axis, turned onto +z."))
@@ -102,6 +107,10 @@ void scene_tab(PropertyEditor& p, SceneRequests& requests) {
               "The initial guess of where the demonstration's frame D sits in W. Drag the "
               "handles in the view, or type. Changing it restarts the search.");
     p.angles3("rpy", s.location.rpy, "Roll, pitch, yaw of D in W (the initial guess).");
+    if (ImGui::Button("Place near the robot")) requests.place_near_robot = true;
+    help_tooltip(
+        "Moves D so that the demonstration's bounding box is centred in the robot's reachable "
+        "workspace (sampled by forward kinematics). One undo step.");
     ImGui::TextUnformatted("locked / sigma (m, rad)");
     help_tooltip(
         "sigma_L: the exploration std-dev of each placement component per update. A locked "

@@ -14,6 +14,8 @@ struct SceneRequests {
   bool browse_urdf = false;
   bool browse_demonstration = false;
   bool browse_mesh = false;
+  bool pick_points = false;       // open the capture's marker or joint picker
+  bool place_near_robot = false;  // centre the demonstration in the reachable workspace
   bool add_via_point = false;
   double via_time = 0.0;  // where on the demonstration the via-point is picked [s]
 };

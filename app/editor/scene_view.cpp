@@ -10,6 +10,7 @@
 #include "editor_document.h"
 #include "optimization_session.h"
 #include "policy/location_transform.h"
+#include "resize_handles.h"
 
 namespace isoemp::editor {
 namespace {
@@ -25,6 +26,13 @@ double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 }
 
 Eigen::Vector3d axis_of(int i) { return Eigen::Vector3d::Unit(i); }
+
+// The camera's right in W: where radius grips sit, facing the user.
+Eigen::Vector3d camera_side(const OrbitCamera& camera) {
+  const Eigen::Vector3d forward = (camera.target - camera.eye()).normalized();
+  Eigen::Vector3d side = forward.cross(Eigen::Vector3d::UnitZ());
+  return side.norm() > 1e-6 ? side.normalized() : Eigen::Vector3d::UnitX();
+}
 
 // The 12 edges of a box as one polyline (some edges twice).
 RenderFrame::Polyline box_outline(const Eigen::Isometry3d& pose, const Eigen::Vector3d& half) {
@@ -78,10 +86,31 @@ void SceneView::interact(EditorDocument& document, const SessionView& view, cons
   const Scene& scene = document.scene();
   const std::optional<Eigen::Vector3d> centre = selection_position(scene, document.selection);
   const double length = centre ? handle_length(*centre, rect) : 0.0;
-  const Handle hover = centre && inside && dragging_ == Handle::kNone
-                           ? hovered_handle(*centre, rect, mouse, length)
-                           : Handle::kNone;
+  Handle hover = centre && inside && dragging_ == Handle::kNone
+                     ? hovered_handle(*centre, rect, mouse, length)
+                     : Handle::kNone;
   const Ray ray = pixel_ray(camera, mouse.x(), mouse.y(), rect.width, rect.height);
+  // The selected obstacle's resize grips, before the move handles they may sit on.
+  const Obstacle* selected_obstacle =
+      document.selection.kind == Selection::Kind::kObstacle && document.selection.index >= 0 &&
+              document.selection.index < static_cast<int>(scene.obstacles.size())
+          ? &scene.obstacles[document.selection.index]
+          : nullptr;
+  const Eigen::Vector3d side = camera_side(camera);
+  const std::vector<ResizeHandle> grips =
+      selected_obstacle ? resize_handles(*selected_obstacle, side) : std::vector<ResizeHandle>{};
+  int hover_grip = -1;
+  if (inside && dragging_ == Handle::kNone) {
+    double best = 8.0;
+    for (const ResizeHandle& g : grips) {
+      const auto px = project(camera, g.position, rect.width, rect.height);
+      if (px && (*px - mouse).norm() < best) {
+        best = (*px - mouse).norm();
+        hover_grip = static_cast<int>(g.kind);
+      }
+    }
+    if (hover_grip >= 0) hover = Handle::kResize;
+  }
 
   // Start a gesture.
   if (inside && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift) {
@@ -89,7 +118,10 @@ void SceneView::interact(EditorDocument& document, const SessionView& view, cons
       dragging_ = hover;
       dragged_ = document.selection;
       drag_start_position_ = *centre;
-      if (hover == Handle::kPlane) {
+      resize_ = hover_grip;
+      if (hover == Handle::kResize) {
+        // nothing to remember: the grip follows the mouse along its axis
+      } else if (hover == Handle::kPlane) {
         const auto hit = intersect_plane(ray, *centre, Eigen::Vector3d::UnitZ());
         drag_start_hit_ = hit ? *hit : *centre;
       } else {
@@ -128,7 +160,23 @@ void SceneView::interact(EditorDocument& document, const SessionView& view, cons
   if (inside && io.MouseWheel != 0.0f) zoom(camera, io.MouseWheel);
 
   // Continue it.
-  if (dragging_ != Handle::kNone) {
+  if (dragging_ == Handle::kResize) {
+    for (const ResizeHandle& g : grips) {
+      if (static_cast<int>(g.kind) != resize_) continue;
+      const auto s = closest_on_axis(ray, drag_start_position_, g.axis);
+      if (!s) break;
+      Scene resized = document.scene();
+      Obstacle& o = resized.obstacles[dragged_.index];
+      resize_obstacle(o, g.kind, *s);
+      if (o.radius != selected_obstacle->radius || o.size != selected_obstacle->size ||
+          o.length != selected_obstacle->length)
+        document.edit(
+            resized,
+            "resize " + selection_name(resized, dragged_) + " (" + resize_label(g.kind) + ")",
+            "drag handle");
+      break;
+    }
+  } else if (dragging_ != Handle::kNone) {
     Eigen::Vector3d to = drag_start_position_;
     if (dragging_ == Handle::kPlane) {
       if (const auto hit = intersect_plane(ray, drag_start_position_, Eigen::Vector3d::UnitZ()))
@@ -180,6 +228,20 @@ void SceneView::interact(EditorDocument& document, const SessionView& view, cons
   draw->AddRectFilled(ImVec2(p.x - 6, p.y - 6), ImVec2(p.x + 6, p.y + 6),
                       lit ? IM_COL32(255, 200, 20, 255) : IM_COL32(250, 250, 250, 230));
   draw->AddRect(ImVec2(p.x - 6, p.y - 6), ImVec2(p.x + 6, p.y + 6), IM_COL32(40, 40, 40, 255));
+  // Resize grips: orange diamonds (lit when hovered or dragged).
+  const int active_grip = dragging_ == Handle::kResize ? resize_ : hover_grip;
+  for (const ResizeHandle& g : grips) {
+    const auto px = project(camera, g.position, rect.width, rect.height);
+    if (!px) continue;
+    const ImVec2 q = to_screen(*px);
+    const bool on = static_cast<int>(g.kind) == active_grip;
+    const float r = on ? 7.0f : 5.5f;
+    draw->AddQuadFilled(ImVec2(q.x, q.y - r), ImVec2(q.x + r, q.y), ImVec2(q.x, q.y + r),
+                        ImVec2(q.x - r, q.y),
+                        on ? IM_COL32(255, 220, 40, 255) : IM_COL32(245, 140, 20, 255));
+    draw->AddQuad(ImVec2(q.x, q.y - r), ImVec2(q.x + r, q.y), ImVec2(q.x, q.y + r),
+                  ImVec2(q.x - r, q.y), IM_COL32(40, 40, 40, 255));
+  }
 }
 
 RenderFrame SceneView::frame(const EditorDocument& document, const SessionView& view, double time,

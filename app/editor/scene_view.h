@@ -22,7 +22,8 @@ struct ViewRect {
 
 // The 3D view: its camera, mouse gestures (orbit: left drag; pan: right or middle drag, or
 // shift + left; zoom: wheel), picking by click, and the move handles of the selection (drag
-// an axis arrow to move along it, the centre square to move on the horizontal plane).
+// an axis arrow to move along it, the centre square to move on the horizontal plane); a
+// selected obstacle also has orange resize grips (radius, box sizes, capsule ends).
 class SceneView {
  public:
   // Call inside the ImGui frame: reads the mouse over `rect` and draws the handles.
@@ -39,7 +40,7 @@ class SceneView {
   bool framed = false;  // frame_all has run for the current scene
 
  private:
-  enum class Handle { kNone, kX, kY, kZ, kPlane };
+  enum class Handle { kNone, kX, kY, kZ, kPlane, kResize };
   Handle hovered_handle(const Eigen::Vector3d& centre, const ViewRect& rect,
                         const Eigen::Vector2d& mouse, double length) const;
   double handle_length(const Eigen::Vector3d& centre, const ViewRect& rect) const;
@@ -49,6 +50,7 @@ class SceneView {
   Eigen::Vector3d drag_start_position_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d drag_start_hit_ = Eigen::Vector3d::Zero();
   double drag_start_s_ = 0.0;
+  int resize_ = -1;  // the ResizeHandle::Kind hovered or dragged, with Handle::kResize
   bool orbiting_ = false, panning_ = false;
 };
 

@@ -19,28 +19,46 @@ std::string UserFiles::default_dir() {
   return ".isoemp";
 }
 
-std::vector<std::string> UserFiles::recent() const {
+namespace {
+
+std::vector<std::string> read_list(const std::string& file) {
   std::vector<std::string> out;
-  std::ifstream in(dir_ + "/recent.txt");
+  std::ifstream in(file);
   for (std::string line; std::getline(in, line);) {
     if (!line.empty() && std::find(out.begin(), out.end(), line) == out.end()) out.push_back(line);
   }
   return out;
 }
 
-void UserFiles::add_recent(const std::string& scene_path) const {
-  const std::string absolute = fs::absolute(scene_path).lexically_normal().string();
-  std::vector<std::string> list = recent();
+void push_front(const std::string& file, const std::string& entry) {
+  const std::string absolute = fs::absolute(entry).lexically_normal().string();
+  std::vector<std::string> list = read_list(file);
   list.erase(std::remove(list.begin(), list.end(), absolute), list.end());
   list.insert(list.begin(), absolute);
   if (list.size() > 10) list.resize(10);
   std::string text;
   for (const std::string& p : list) text += p + "\n";
   try {
-    write_file_atomically(dir_ + "/recent.txt", text);
+    write_file_atomically(file, text);
   } catch (const std::exception&) {
     // A read-only home loses the list, never the scene.
   }
+}
+
+}  // namespace
+
+std::vector<std::string> UserFiles::recent() const { return read_list(dir_ + "/recent.txt"); }
+
+void UserFiles::add_recent(const std::string& scene_path) const {
+  push_front(dir_ + "/recent.txt", scene_path);
+}
+
+std::vector<std::string> UserFiles::recent_folders() const {
+  return read_list(dir_ + "/recent_folders.txt");
+}
+
+void UserFiles::add_recent_folder(const std::string& folder) const {
+  push_front(dir_ + "/recent_folders.txt", folder);
 }
 
 void UserFiles::write_recovery(const Scene& scene, const std::string& original_path) const {

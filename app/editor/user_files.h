@@ -19,6 +19,10 @@ class UserFiles {
   // Scenes opened or saved, newest first, at most 10 (recent.txt).
   std::vector<std::string> recent() const;
   void add_recent(const std::string& scene_path) const;
+  // Folders files were chosen in by the file dialog, newest first, at most 10
+  // (recent_folders.txt).
+  std::vector<std::string> recent_folders() const;
+  void add_recent_folder(const std::string& folder) const;
 
   // The autosave of an unsaved scene (recovery.json, and recovery.path naming where the scene
   // belongs). It stays when the editor crashes and is offered on the next start.
