@@ -102,7 +102,7 @@ foreach(name cli_test run_test import_test experiment_test edit_test batch_comma
 endforeach()
 target_sources(import_test PRIVATE engine/demonstration/c3d_writer.cpp)
 target_compile_definitions(batch_command_test PRIVATE ISOEMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_sources(edit_test PRIVATE support/golden_image.cpp)
+target_sources(edit_test PRIVATE support/golden_image.cpp app/cli/edit_script_test.cpp)
 target_sources(robot_gallery_test PRIVATE support/golden_image.cpp)
 target_link_libraries(robot_gallery_test PRIVATE libisoemp_render)
 target_compile_definitions(robot_gallery_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

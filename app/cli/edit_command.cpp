@@ -1,9 +1,11 @@
 // isoemp edit: the interactive editor, or (--headless / --png) a screenshot of it.
 #include <filesystem>
+#include <iostream>
 
 #include "commands.h"
 #include "common/error.h"
 #include "editor_loop.h"
+#include "editor_script.h"
 #include "headless_pictures.h"
 #include "scene/scene.h"
 
@@ -13,7 +15,7 @@ void add_edit_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "edit", "Open the interactive editor (GLFW window), or draw it headless into a PNG");
   struct Options {
-    std::string scene, png, size;
+    std::string scene, png, size, script;
     bool headless = false;
     int updates = 0, threads = 0;
   };
@@ -24,13 +26,19 @@ void add_edit_command(CLI::App& app) {
   cmd->add_option("--png", opt->png,
                   "save the whole editor (view and panels) to this PNG once the K updates of "
                   "--updates are shown, then exit");
+  cmd->add_option("--script", opt->script,
+                  "run a script of user actions (README: Scripted editor sessions), then exit; "
+                  "exit 1 at the first failed line");
   cmd->add_option("--size", opt->size, "window size WIDTHxHEIGHT (default 1280x800)");
   cmd->add_option("--updates", opt->updates, "with --png: updates K to run first")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", opt->threads, "search threads (default: one per core but one)")
       ->check(CLI::NonNegativeNumber);
   cmd->callback([opt] {
-    if (opt->headless && opt->png.empty()) throw Error("--headless: needs --png OUT.png");
+    if (opt->headless && opt->png.empty() && opt->script.empty())
+      throw Error("--headless: needs --png OUT.png or --script FILE");
+    if (!opt->script.empty() && !opt->png.empty())
+      throw Error("--script: not with --png (a script takes its own screenshots)");
     if (opt->updates > 0 && opt->png.empty())
       throw Error("--updates: only with --png (in the window, press Run)");
     editor::EditorLaunch launch;
@@ -44,8 +52,10 @@ void add_edit_command(CLI::App& app) {
     launch.png = opt->png;
     launch.updates = opt->updates;
     launch.options.threads = opt->threads;
-    launch.options.interactive = opt->png.empty();
-    launch.options.fast_motion = opt->png.empty();  // screenshots are always smooth
+    launch.script = opt->script;
+    const bool unattended = !opt->png.empty() || !opt->script.empty();
+    launch.options.interactive = !unattended;
+    launch.options.fast_motion = !unattended;  // screenshots are always smooth
     launch.options.assets_dir = ISOEMP_ASSETS_DIR;
     if (!opt->scene.empty()) {
       // A screenshot of a scene that cannot be read is an error, not a picture of one.
@@ -54,6 +64,9 @@ void add_edit_command(CLI::App& app) {
     }
     try {
       editor::run_editor(launch);
+    } catch (const editor::ScriptFailure& f) {
+      std::cerr << "isoemp: " << f.message << "\n";
+      throw CLI::RuntimeError(1);
     } catch (const Error& e) {
       if (launch.headless || std::string(e.what()).rfind("cannot open a window", 0) != 0) throw;
       throw Error(std::string(e.what()) + " (without a display: --headless --png OUT.png)");

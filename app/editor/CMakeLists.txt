@@ -45,8 +45,9 @@ add_library(libisoemp_editor STATIC
   headless_platform.cpp
   editor_host.cpp
   editor_loop.cpp
+  editor_script.cpp
 )
 target_include_directories(libisoemp_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_editor
   PUBLIC libisoemp_editor_model PkgConfig::IMGUI  # tests drive ImGui's input
-  PRIVATE isoemp_imgui_opengl3 PkgConfig::GLFW)
+  PRIVATE isoemp_imgui_opengl3 PkgConfig::GLFW nlohmann_json::nlohmann_json)

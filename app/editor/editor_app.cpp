@@ -97,6 +97,7 @@ void EditorApp::import_demonstration(const std::string& path) {
   document_.import_demonstration(path);
   status_ = "demonstration " + fs::path(path).filename().string() + " placed at frame D";
   picker_open_ = false;
+  framed_for_revision_ = -1;  // the new path framed in its first picture
   try {  // several markers or joints: the user picks before the search can start
     if (needs_picker(inspect_capture(path))) open_picker();
   } catch (const std::exception&) {
@@ -126,6 +127,7 @@ void EditorApp::use_picker() {
                                  : "following marker ") +
             names;
   picker_open_ = false;
+  framed_for_revision_ = -1;
 }
 
 void EditorApp::place_near_robot() {
@@ -150,6 +152,164 @@ void EditorApp::guard_unsaved(std::function<void()> then) {
   } else {
     then();
   }
+}
+
+std::vector<std::string> EditorApp::click_labels() {
+  return {"Run",
+          "Continue",
+          "Pause",
+          "Step",
+          "Reset",
+          "Results...",
+          "Screenshot...",
+          "Frames...",
+          "Pick...",
+          "Use",
+          "Cancel",
+          "Place near the robot",
+          "+ sphere",
+          "+ box",
+          "+ capsule",
+          "Delete obstacle",
+          "Delete via-point",
+          "+ via-point",
+          "Save",
+          "Save as...",
+          "Discard",
+          "Open",
+          "OK",
+          "File/Open scene...",
+          "File/Save",
+          "File/Save as...",
+          "File/Import demonstration...",
+          "File/Export results...",
+          "File/Export screenshot...",
+          "File/Export frames...",
+          "File/Quit",
+          "Edit/Undo",
+          "Edit/Redo",
+          "Edit/Place near the robot",
+          "Edit/Select frame D",
+          "Edit/Delete selection",
+          "View/Frame all",
+          "View/Top",
+          "View/Front",
+          "View/Side",
+          "Search/Run",
+          "Search/Pause",
+          "Search/Step one update",
+          "Search/Reset"};
+}
+
+bool EditorApp::click(const std::string& label) {
+  const bool scene = document_.has_scene();
+  // Dialogs first: their buttons are what the user sees on top.
+  if (asking_unsaved() &&
+      (label == "Save" || label == "Save as..." || label == "Discard" || label == "Cancel")) {
+    answer_unsaved(label == "Save"         ? "save"
+                   : label == "Save as..." ? "save as"
+                   : label == "Discard"    ? "discard"
+                                           : "cancel");
+    return true;
+  }
+  if (file_dialog_.is_open() && (label == "Open" || label == "Save" || label == "Cancel")) {
+    if (label == "Cancel") {
+      file_dialog_.close();
+    } else if (auto chosen = file_dialog_.submit(file_dialog_.name())) {
+      if (options_.interactive) files_.add_recent_folder(fs::path(*chosen).parent_path().string());
+      file_dialog_.close();
+      use_path(file_dialog_.purpose(), *chosen);
+    }
+    return true;
+  }
+  if (picker_open_ && (label == "Use" || label == "Cancel")) {
+    if (label == "Use")
+      use_picker();
+    else
+      picker_open_ = false;
+    return true;
+  }
+  if (label == "OK" && !error_.empty()) {
+    error_.clear();
+    return true;
+  }
+  const bool ready = view_ && view_->problem;
+  const bool result = view_ && view_->latest();
+  RunRequests run;
+  if (label == "Run" || label == "Continue" || label == "Search/Run") {
+    if (ready) session_.run();
+  } else if (label == "Pause" || label == "Search/Pause") {
+    session_.pause();
+  } else if (label == "Step" || label == "Search/Step one update") {
+    if (ready) session_.step();
+  } else if (label == "Reset" || label == "Search/Reset") {
+    if (ready) session_.reset();
+  } else if (label == "Results..." || label == "File/Export results...") {
+    run.export_results = result;
+  } else if (label == "Screenshot..." || label == "File/Export screenshot...") {
+    run.export_screenshot = result;
+  } else if (label == "Frames..." || label == "File/Export frames...") {
+    run.export_frames = result;
+  } else if (label == "Pick...") {
+    open_picker();
+  } else if (label == "Place near the robot" || label == "Edit/Place near the robot") {
+    place_near_robot();
+  } else if (label == "+ sphere" || label == "+ box" || label == "+ capsule") {
+    const Obstacle::Type type = label == "+ sphere" ? Obstacle::Type::kSphere
+                                : label == "+ box"  ? Obstacle::Type::kBox
+                                                    : Obstacle::Type::kCapsule;
+    document_.add_obstacle(type, document_.scene().location.xyz + Eigen::Vector3d(0, 0, 0.3));
+  } else if (label == "Delete obstacle" || label == "Delete via-point" ||
+             label == "Edit/Delete selection") {
+    document_.delete_selected();
+  } else if (label == "+ via-point") {
+    Eigen::Vector3d at = document_.scene().location.xyz;
+    if (view_ && view_->latest()) at = view_->latest()->X_W.row(0).transpose();
+    document_.add_via_point(0.0, at);
+  } else if (label == "Save" || label == "File/Save") {
+    save(false);
+  } else if (label == "Save as..." || label == "File/Save as...") {
+    save(true);
+  } else if (label == "File/Open scene...") {
+    file_dialog_.open("Open scene", "open", {".json"}, document_.path(), false);
+  } else if (label == "File/Import demonstration...") {
+    if (scene)
+      file_dialog_.open("Import demonstration", "demonstration", kDemonstrationExtensions,
+                        document_.scene().resolve(document_.scene().demonstration.file), false);
+  } else if (label == "File/Quit") {
+    request_quit();
+  } else if (label == "Edit/Undo") {
+    document_.undo();
+  } else if (label == "Edit/Redo") {
+    document_.redo();
+  } else if (label == "Edit/Select frame D") {
+    if (scene) document_.selection = {Selection::Kind::kFrameD, -1};
+  } else if (label == "View/Frame all") {
+    if (scene && view_) scene_view_.frame_all(document_, *view_, view_rect_);
+  } else if (label == "View/Top" || label == "View/Front" || label == "View/Side") {
+    scene_view_.camera =
+        preset_view(scene_view_.camera, label == "View/Top"     ? ViewPreset::kTop
+                                        : label == "View/Front" ? ViewPreset::kFront
+                                                                : ViewPreset::kSide);
+  } else {
+    return false;
+  }
+  choose_export(run);
+  return true;
+}
+
+std::string EditorApp::status_text() const {
+  std::string text = status_;
+  if (view_) {
+    if (!view_->message.empty()) text += "\n" + view_->message;
+    if (!view_->error.empty()) text += "\nThe scene cannot be searched: " + view_->error;
+    if (const Snapshot* s = view_->latest(); s && s->e.mean() > 0.05)
+      text += "\nThe robot misses the trajectory";
+  }
+  if (!error_.empty()) text += "\n" + error_;
+  if (file_dialog_.is_open() && !file_dialog_.message().empty())
+    text += "\n" + file_dialog_.message();
+  return text;
 }
 
 void EditorApp::answer_unsaved(const std::string& choice) {
@@ -484,7 +644,8 @@ void EditorApp::modals() {
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
     ImGui::TextUnformatted(error_.c_str());
     ImGui::PopTextWrapPos();
-    if (ImGui::Button("OK", ImVec2(90, 0))) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("OK", ImVec2(90, 0))) error_.clear();
+    if (error_.empty()) ImGui::CloseCurrentPopup();  // answered (here or by a script)
     ImGui::EndPopup();
   }
 }

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "editor_host.h"
+#include "editor_script.h"
 #include "render/png_image.h"
 
 namespace isoemp::editor {
@@ -26,6 +27,10 @@ bool shows_updates(EditorApp& app, int updates) {
 void run_editor(const EditorLaunch& launch) {
   EditorHost host(launch.options, launch.headless, launch.width, launch.height);
   EditorApp& app = host.app();
+  if (!launch.script.empty()) {
+    run_editor_script(host, launch.script, launch.headless);
+    return;
+  }
   const bool script = !launch.png.empty();
   enum class Stage { kLoading, kSearching, kSettling } stage = Stage::kLoading;
   int settle = 0;

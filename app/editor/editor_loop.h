@@ -15,6 +15,9 @@ struct EditorLaunch {
   // once the view shows them, and return.
   std::string png;
   int updates = 0;
+  // Script mode: run the editor script (editor_script.h) and return; ScriptFailure on a bad or
+  // failed line.
+  std::string script;
 };
 
 // Runs the editor until the user quits (or the screenshot is saved). Throws Error when no

@@ -78,12 +78,17 @@ void scene_tab(PropertyEditor& p, SceneRequests& requests) {
     if (p.choice("format", format, formats, 5, "auto: from the file's extension."))
       d.format = format == 0 ? "" : formats[format];
     std::string markers = join(d.markers);
+    // Room for the Pick... button after the label.
+    const float pick_width = ImGui::CalcTextSize("Pick...").x +
+                             2 * ImGui::GetStyle().FramePadding.x + ImGui::GetStyle().ItemSpacing.x;
+    ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - pick_width);
     if (p.text("markers", markers,
                "C3D/TRC: the marker to follow, or several separated by commas for their mean."))
       d.markers = split(markers);
     ImGui::SameLine();
     if (ImGui::SmallButton("Pick...##markers")) requests.pick_points = true;
     help_tooltip("Lists the file's markers (label, valid %, description) or joints (a tree).");
+    ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - pick_width);
     p.text("joint", d.joint, "BVH: the joint to follow.");
     ImGui::SameLine();
     if (ImGui::SmallButton("Pick...##joint")) requests.pick_points = true;

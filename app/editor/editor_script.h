@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+
+namespace isoemp::editor {
+
+class EditorHost;
+
+// `isoemp edit SCENE --script FILE`: a plain-text script of user actions, one a line,
+// addressing things by what the user sees (labels, JSON paths of the scene), never by pixels:
+//   open PATH | drop PATH... | set JSONPATH VALUE | pick JSONPATH VALUE | click LABEL |
+//   key CHORD | type TEXT | run N | wait SECONDS | screenshot PATH | export results DIR |
+//   expect JSONPATH VALUE | expect-status TEXT
+// '#' starts a comment (to the line's end); arguments with spaces go in double quotes. Returns at the end;
+// a bad line, an unknown label or a failed expect throws ScriptFailure "FILE:LINE: ...".
+struct ScriptFailure {
+  std::string message;
+};
+void run_editor_script(EditorHost& host, const std::string& file, bool headless);
+
+}  // namespace isoemp::editor
