@@ -21,9 +21,9 @@ struct SessionView {
   std::shared_ptr<const Problem> problem;
   std::vector<std::shared_ptr<const Snapshot>> history;  // clean roll-out per update
   std::shared_ptr<const Snapshot> result;  // what the search delivers (its best, by default)
-  int scene_revision = -1;                 // the document revision it reflects
-  std::string error;                       // the scene cannot be searched (a bad file or field)
-  std::string message;                     // the last thing that happened, for the status bar
+  int scene_revision = -1;                               // the document revision it reflects
+  std::string error;    // the scene cannot be searched (a bad file or field)
+  std::string message;  // the last thing that happened, for the status bar
   bool running = false;
   bool done = false;
   double updates_per_second = 0.0;
