@@ -109,6 +109,10 @@ void EditorApp::open_picker() {
   if (!document_.has_scene()) return;
   try {
     picker_.load(document_.scene());
+    if (picker_.info().format == "csv") {  // its columns are one point, nothing to pick
+      status_ = "a CSV demonstration holds one point: no marker or joint to pick";
+      return;
+    }
     picker_open_ = true;
   } catch (const std::exception& e) {
     show_error(e.what());

@@ -10,7 +10,9 @@
 
 #include "editor_host.h"
 #include "headless_platform.h"
+#include "render/render_frame.h"
 #include "support/test_paths.h"
+#include "view_ray.h"
 
 namespace isoemp::editor {
 namespace {
@@ -192,6 +194,32 @@ TEST_F(EditorCapture, TheFileDialogTakesAPastedAbsolutePathAndItsNameFieldEditsW
   EXPECT_EQ(app.document().scene().resolve(app.document().scene().demonstration.file),
             fs::path(bvh).lexically_normal().string());
   EXPECT_TRUE(app.picker_open());  // a BVH: its joints to pick
+}
+
+TEST_F(EditorCapture, TheFirstViewFitsTheRobotAndThePathsNotTheGrid) {
+  // The robot over its motion and the paths, projected with the editor's first camera: all in
+  // the view, and spanning at least half of its smaller side.
+  EditorApp& app = host->app();
+  const auto view = app.session().view();
+  ASSERT_TRUE(view->problem && view->latest());
+  FrameOptions options;
+  options.ghosts = 6;
+  RenderFrame frame = make_render_frame(*view->problem, *view->latest(), options);
+  frame.obstacles.clear();
+  frame.axes.clear();
+  frame.markers.clear();
+  const ViewRect& r = app.view_rect();
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector3d& p : frame.extent_points()) {
+    const auto px = project(app.camera(), p, r.width, r.height);
+    ASSERT_TRUE(px);
+    box.extend(*px);
+  }
+  EXPECT_GE(box.min().minCoeff(), 0.0);
+  EXPECT_LE(box.max().x(), r.width);
+  EXPECT_LE(box.max().y(), r.height);
+  EXPECT_GE(box.sizes().maxCoeff(), 0.5 * std::min(r.width, r.height))
+      << box.sizes().transpose() << " of " << r.width << " x " << r.height;
 }
 
 TEST_F(EditorCapture, PlaceNearTheRobotIsOneUndoStep) {
