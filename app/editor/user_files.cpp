@@ -58,7 +58,9 @@ std::vector<std::string> UserFiles::recent_folders() const {
 }
 
 void UserFiles::add_recent_folder(const std::string& folder) const {
-  push_front(dir_ + "/recent_folders.txt", folder);
+  std::string f = fs::absolute(folder).lexically_normal().string();
+  if (f.size() > 1 && f.back() == '/') f.pop_back();  // "a/" and "a" are one folder
+  push_front(dir_ + "/recent_folders.txt", f);
 }
 
 void UserFiles::write_recovery(const Scene& scene, const std::string& original_path) const {

@@ -1,5 +1,6 @@
 #include "user_files.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -22,6 +23,20 @@ TEST(UserFiles, RecentScenesNewestFirstWithoutRepeats) {
   EXPECT_EQ(recent[0], "/scenes/5.json");
   EXPECT_EQ(recent[1], "/scenes/11.json");
   EXPECT_EQ(std::count(recent.begin(), recent.end(), "/scenes/5.json"), 1);
+}
+
+TEST(UserFiles, RecentFoldersOfTheFileDialogNewestFirstAtMostTen) {
+  const UserFiles files(test::temp_path("user_files_folders"));
+  fs::remove_all(files.dir());
+  EXPECT_TRUE(files.recent_folders().empty());
+  for (int i = 0; i < 11; ++i) files.add_recent_folder("/captures/" + std::to_string(i));
+  files.add_recent_folder("/captures/3/");  // the same folder, again
+  const auto folders = files.recent_folders();
+  ASSERT_EQ(folders.size(), 10u);
+  EXPECT_EQ(folders[0], "/captures/3");
+  EXPECT_EQ(folders[1], "/captures/10");
+  EXPECT_EQ(std::count(folders.begin(), folders.end(), "/captures/3"), 1);
+  EXPECT_TRUE(files.recent().empty());  // apart from the recent scenes
 }
 
 TEST(UserFiles, TheRecoveryKeepsTheSceneAndWhereItBelongs) {
