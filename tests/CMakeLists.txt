@@ -92,6 +92,11 @@ add_executable(editor_window_test app/editor/editor_window_test.cpp)
 target_link_libraries(editor_window_test PRIVATE isoemp_test_support GTest::gtest_main
                                                  libisoemp_editor)
 add_test(NAME EditorWindow.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:editor_window_test>)
+# An editor script in a real window (isoemp edit --script without --headless).
+add_test(NAME EditScript.InAWindowUnderXvfb
+  COMMAND ${XVFB_RUN} -a $<TARGET_FILE:isoemp> edit
+          ${CMAKE_SOURCE_DIR}/assets/scenes/letter_a_planar3r.json --threads 1 --size 1000x640
+          --script ${CMAKE_CURRENT_SOURCE_DIR}/app/editor/scripts/window_session.isoemp)
 
 foreach(name cli_test run_test import_test experiment_test edit_test batch_command_test check_test
              robot_gallery_test)
