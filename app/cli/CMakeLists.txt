@@ -13,6 +13,7 @@ add_executable(isoemp
   edit_command.cpp
   check_command.cpp
   bench_edit_command.cpp
+  bench_scaling_command.cpp
   headless_pictures.cpp
   batch_command.cpp
   bench_batch_command.cpp

@@ -28,6 +28,21 @@ void paper_search(OptimizerSettings& o) {
   o.tolerance = 0.0;
 }
 
+const char* const kKinematicStudyNote =
+    "A kinematic study, as the paper's: the limits term is off (`\"limits\": {\"enabled\": "
+    "false}`). At the scenes' time scales this swing, 1.2 times as wide, is too fast for every "
+    "arm, and v4 would outweigh reach and shape alike; `isoemp experiment speeds` judges the "
+    "limits.";
+
+void kinematic_study(Scene& s) {
+  s.demonstration.scale = Eigen::Vector3d(1.2, 1.2, 0.4);
+  s.obstacles.clear();
+  s.via_points.clear();
+  s.weights.w = 100;
+  s.shape.sigma = 0.05;  // the shape must move by decimetres
+  s.limits.enabled = false;
+}
+
 Scene ExperimentContext::scene(const std::string& file) const {
   Scene s = load_scene(options.assets + "/scenes/" + file);
   s.optimizer.seed = options.seed;

@@ -36,6 +36,14 @@ void paper_search(OptimizerSettings& settings);
 // One line for report.md saying so.
 extern const char* const kPaperSearchNote;
 
+// The paper's reach-against-shape studies (golf-scale, robots) are kinematic: the swing at
+// scale (1.2, 1.2, 0.4), no obstacles or via-point, w = 100, shape noise 0.05 m, and the
+// limits term off (at the scenes' time scales that swing is too fast for every arm, so v4
+// would outweigh reach and shape alike).
+void kinematic_study(Scene& scene);
+// One line for report.md saying so.
+extern const char* const kKinematicStudyNote;
+
 struct IsoempRun {
   std::shared_ptr<Problem> problem;
   std::vector<std::shared_ptr<const Snapshot>> history;

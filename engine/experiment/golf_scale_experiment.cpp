@@ -12,11 +12,7 @@ namespace isoemp {
 std::string run_golf_scale_experiment(const ExperimentContext& cx) {
   Scene base = cx.scene("golf_irb140.json");
   // The raw swing is 2 m across; at 0.4 it fits the IRB 140 like the paper's, then 3x in X, Y.
-  base.demonstration.scale = Eigen::Vector3d(1.2, 1.2, 0.4);
-  base.obstacles.clear();
-  base.via_points.clear();
-  base.weights.w = 100;
-  base.shape.sigma = 0.05;  // the shape must move by decimetres
+  kinematic_study(base);
   if (cx.options.quick) {
     base.optimizer.updates = 8;
     base.optimizer.rollouts = 8;
@@ -53,6 +49,7 @@ std::string run_golf_scale_experiment(const ExperimentContext& cx) {
   std::ostringstream md, table;
   md << "# golf-scale: weighing reach against shape (paper Fig. 8)\n\n"
      << kPaperSearchNote << "\n\n"
+     << kKinematicStudyNote << "\n\n"
      << "IRB 140, the golf swing at scale (1.2, 1.2, 0.4) (our raw swing is 2 m across; 0.4 "
         "makes it the size the arm can follow, then 3x in X and Y), w = 100, no obstacles and "
         "no via-point, shape noise 0.05 m, "

@@ -17,12 +17,8 @@ std::string run_robots_experiment(const ExperimentContext& cx) {
     Scene s = cx.scene("golf_" + robot + ".json");
     // Shared: the swing, weights, noise and counts; each robot keeps its scene's placement
     // and q0 (the bases differ in height and reach).
-    s.demonstration.scale = Eigen::Vector3d(1.2, 1.2, 0.4);
-    s.obstacles.clear();
-    s.via_points.clear();
-    s.weights.w = 100;
+    kinematic_study(s);
     s.weights.v1 = 10;
-    s.shape.sigma = 0.05;
     s.location.sigma.setConstant(0.02);
     s.optimizer.updates = cx.options.quick ? 8 : 100;
     s.optimizer.rollouts = cx.options.quick ? 8 : 30;
@@ -48,6 +44,7 @@ std::string run_robots_experiment(const ExperimentContext& cx) {
   std::ostringstream md, table;
   md << "# robots: one swing, three arms (paper Fig. 9)\n\n"
      << kPaperSearchNote << "\n\n"
+     << kKinematicStudyNote << "\n\n"
      << "The golf swing at scale (1.2, 1.2, 0.4) as in golf-scale, w = 100, v1 = 10, no "
         "obstacles or via-point, "
      << updates << " updates of " << rollouts << " roll-outs"

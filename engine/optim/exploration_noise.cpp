@@ -66,7 +66,8 @@ std::vector<int> ExplorationNoise::active_dimensions(int D) const {
 
 void ExplorationNoise::sample(std::mt19937_64& rng, LocationParameters& eps_L,
                               Eigen::MatrixXd& eps_S) const {
-  Eigen::VectorXd z(dimension(static_cast<int>(eps_S.cols())));
+  thread_local Eigen::VectorXd z;  // per-thread scratch: sampling allocates nothing
+  z.resize(dimension(static_cast<int>(eps_S.cols())));
   draw_standard(rng, z);
   map(z, eps_L, eps_S);
 }
