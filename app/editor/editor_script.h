@@ -11,8 +11,8 @@ class EditorHost;
 //   open PATH | drop PATH... | set JSONPATH VALUE | pick JSONPATH VALUE | click LABEL |
 //   key CHORD | type TEXT | run N | wait SECONDS | screenshot PATH | export results DIR |
 //   expect JSONPATH VALUE | expect-status TEXT
-// '#' starts a comment (to the line's end); arguments with spaces go in double quotes. Returns at the end;
-// a bad line, an unknown label or a failed expect throws ScriptFailure "FILE:LINE: ...".
+// '#' starts a comment (to the line's end); arguments with spaces go in double quotes. Returns at
+// the end; a bad line, an unknown label or a failed expect throws ScriptFailure "FILE:LINE: ...".
 struct ScriptFailure {
   std::string message;
 };
