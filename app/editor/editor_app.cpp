@@ -736,7 +736,8 @@ void EditorApp::build_ui(double frame_seconds) {
     ImGui::End();
     choose_export(run);
 
-    if (!view.error.empty() && view.scene_revision == document_.revision()) {
+    // While the picker is open its choice is the answer to "choose a marker": no banner.
+    if (!view.error.empty() && view.scene_revision == document_.revision() && !picker_open_) {
       ImGui::SetNextWindowPos(ImVec2(view_rect_.x + 10, view_rect_.y + 10));
       ImGui::SetNextWindowSize(ImVec2(view_rect_.width - 20, 0));
       ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(150, 30, 30, 235));
@@ -759,8 +760,8 @@ void EditorApp::build_ui(double frame_seconds) {
     // The picker belongs to the capture it listed: undoing the drop closes it.
     if (picker_open_ && picker_.file() != document_.scene().demonstration.file)
       picker_open_ = false;
-    if (draw_capture_picker(picker_, picker_open_, view_rect_.x + 10, view_rect_.y + 40))
-      use_picker();
+    // Over the Scene panel, so that the preview in the view stays in sight.
+    if (draw_capture_picker(picker_, picker_open_, 10, view_rect_.y + 40)) use_picker();
     scene_view_.interact(document_, view, view_rect_);
   } else {
     welcome(view_rect_);
