@@ -58,7 +58,7 @@ isoemp_test(optim_test
   engine/optim/stomp_optimizer_test.cpp
   engine/optim/worker_pool_test.cpp
   engine/optim/worker_pool_race_test.cpp)
-isoemp_test(scene_test engine/scene/scene_test.cpp)
+isoemp_test(scene_test engine/scene/scene_test.cpp engine/scene/problem_inputs_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp engine/report/joint_trajectory_test.cpp)
 isoemp_test(batch_test engine/batch/batch_manifest_test.cpp)
 target_link_libraries(batch_test PRIVATE libisoemp_batch)
@@ -87,17 +87,26 @@ isoemp_test(editor_test
   app/editor/editor_document_test.cpp
   app/editor/optimization_session_test.cpp
   app/editor/view_math_test.cpp
-  app/editor/user_files_test.cpp)
+  app/editor/user_files_test.cpp
+  app/editor/capture_picker_test.cpp
+  app/editor/typed_path_test.cpp
+  app/editor/placement_test.cpp)
 target_link_libraries(editor_test PRIVATE libisoemp_editor_model)
 # The editor driven frame by frame on OSMesa, with a scripted mouse and keyboard.
 isoemp_test(editor_interaction_test app/editor/editor_interaction_test.cpp
-  app/editor/dynamics_playback_test.cpp)
+  app/editor/dynamics_playback_test.cpp app/editor/editor_capture_test.cpp
+  app/editor/editor_resize_save_test.cpp)
 target_link_libraries(editor_interaction_test PRIVATE libisoemp_editor)
 # The editor in a real window, under a virtual X server.
 add_executable(editor_window_test app/editor/editor_window_test.cpp)
 target_link_libraries(editor_window_test PRIVATE isoemp_test_support GTest::gtest_main
                                                  libisoemp_editor)
 add_test(NAME EditorWindow.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:editor_window_test>)
+# An editor script in a real window (isoemp edit --script without --headless).
+add_test(NAME EditScript.InAWindowUnderXvfb
+  COMMAND ${XVFB_RUN} -a $<TARGET_FILE:isoemp> edit
+          ${CMAKE_SOURCE_DIR}/assets/scenes/letter_a_planar3r.json --threads 1 --size 1000x640
+          --script ${CMAKE_CURRENT_SOURCE_DIR}/app/editor/scripts/window_session.isoemp)
 
 foreach(name cli_test run_test import_test experiment_test edit_test batch_command_test check_test
              robot_gallery_test bad_input_test concurrent_run_test degenerate_input_test
@@ -111,7 +120,7 @@ target_sources(import_test PRIVATE engine/demonstration/c3d_writer.cpp)
 target_compile_definitions(batch_command_test PRIVATE ISOEMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_definitions(bad_input_test PRIVATE
   ISOEMP_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
-target_sources(edit_test PRIVATE support/golden_image.cpp)
+target_sources(edit_test PRIVATE support/golden_image.cpp app/cli/edit_script_test.cpp)
 target_sources(robot_gallery_test PRIVATE support/golden_image.cpp)
 target_link_libraries(robot_gallery_test PRIVATE libisoemp_render)
 target_compile_definitions(robot_gallery_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

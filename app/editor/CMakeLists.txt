@@ -16,6 +16,10 @@ add_library(libisoemp_editor_model STATIC
   user_files.cpp
   camera_control.cpp
   view_ray.cpp
+  capture_picker.cpp
+  typed_path.cpp
+  placement.cpp
+  resize_handles.cpp
 )
 target_include_directories(libisoemp_editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_editor_model PUBLIC libisoemp libisoemp_render Threads::Threads)
@@ -32,6 +36,7 @@ add_library(libisoemp_editor STATIC
   line_plot.cpp
   file_dialog.cpp
   scene_panel.cpp
+  capture_picker_panel.cpp
   run_panel.cpp
   dynamics_playback.cpp
   scene_view.cpp
@@ -40,8 +45,9 @@ add_library(libisoemp_editor STATIC
   headless_platform.cpp
   editor_host.cpp
   editor_loop.cpp
+  editor_script.cpp
 )
 target_include_directories(libisoemp_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_editor
   PUBLIC libisoemp_editor_model PkgConfig::IMGUI  # tests drive ImGui's input
-  PRIVATE isoemp_imgui_opengl3 PkgConfig::GLFW)
+  PRIVATE isoemp_imgui_opengl3 PkgConfig::GLFW nlohmann_json::nlohmann_json)

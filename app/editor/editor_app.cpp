@@ -8,7 +8,10 @@
 #include <imgui.h>
 
 #include "camera_control.h"
+#include "capture_picker_panel.h"
 #include "common/error.h"
+#include "demonstration/demonstration_loader.h"
+#include "placement.h"
 #include "render/headless_picture.h"
 #include "render/png_image.h"
 #include "render/renderer.h"
@@ -53,6 +56,7 @@ EditorApp::EditorApp(const EditorOptions& options, UserFiles files)
   }
   // Read once: the welcome screen and the menu draw them every frame.
   recent_ = files_.recent();
+  file_dialog_.set_recent_folders(files_.recent_folders());
   std::error_code ec;
   const std::string dir = options_.assets_dir + "/scenes";
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
@@ -89,12 +93,242 @@ void EditorApp::open_scene(const std::string& path) {
   }
 }
 
+void EditorApp::import_demonstration(const std::string& path) {
+  document_.import_demonstration(path);
+  status_ = "demonstration " + fs::path(path).filename().string() + " placed at frame D";
+  picker_open_ = false;
+  framed_for_revision_ = -1;  // the new path framed in its first picture
+  try {  // several markers or joints: the user picks before the search can start
+    if (needs_picker(inspect_capture(path))) open_picker();
+  } catch (const std::exception&) {
+    // the session reports the unreadable file in the view
+  }
+}
+
+void EditorApp::open_picker() {
+  if (!document_.has_scene()) return;
+  try {
+    picker_.load(document_.scene());
+    if (picker_.info().format == "csv") {  // its columns are one point, nothing to pick
+      status_ = "a CSV demonstration holds one point: no marker or joint to pick";
+      return;
+    }
+    picker_open_ = true;
+  } catch (const std::exception& e) {
+    show_error(e.what());
+  }
+}
+
+void EditorApp::use_picker() {
+  if (!picker_open_ || !picker_.loaded()) return;
+  const std::vector<std::string> labels = picker_.chosen_labels();
+  std::string names;
+  for (const std::string& l : labels) names += (names.empty() ? "" : ", ") + l;
+  document_.edit(picker_.applied(document_.scene()),
+                 std::string(picker_.joints() ? "pick joint " : "pick markers ") + names);
+  status_ = (picker_.joints()    ? "following joint "
+             : labels.size() > 1 ? "following the mean of "
+                                 : "following marker ") +
+            names;
+  picker_open_ = false;
+  framed_for_revision_ = -1;
+}
+
+void EditorApp::place_near_robot() {
+  const Scene& scene = document_.scene();
+  if (!view_ || !view_->problem || !view_->scene ||
+      view_->scene->demonstration.file != scene.demonstration.file ||
+      view_->scene->demonstration.scale != scene.demonstration.scale) {
+    status_ = "place near the robot: the robot and the demonstration are not loaded yet";
+    return;
+  }
+  document_.edit(placed_near_robot(scene, *view_->problem), "place near the robot");
+  document_.end_drag();
+  status_ =
+      "frame D placed near the robot: its demonstration is centred in the reachable "
+      "workspace";
+}
+
 void EditorApp::guard_unsaved(std::function<void()> then) {
   if (document_.has_scene() && document_.dirty()) {
     after_confirm_ = std::move(then);
     confirm_open_ = true;
   } else {
     then();
+  }
+}
+
+std::vector<std::string> EditorApp::click_labels() {
+  return {"Run",
+          "Continue",
+          "Pause",
+          "Step",
+          "Reset",
+          "Results...",
+          "Screenshot...",
+          "Frames...",
+          "Pick...",
+          "Use",
+          "Cancel",
+          "Place near the robot",
+          "+ sphere",
+          "+ box",
+          "+ capsule",
+          "Delete obstacle",
+          "Delete via-point",
+          "+ via-point",
+          "Save",
+          "Save as...",
+          "Discard",
+          "Open",
+          "OK",
+          "File/Open scene...",
+          "File/Save",
+          "File/Save as...",
+          "File/Import demonstration...",
+          "File/Export results...",
+          "File/Export screenshot...",
+          "File/Export frames...",
+          "File/Quit",
+          "Edit/Undo",
+          "Edit/Redo",
+          "Edit/Place near the robot",
+          "Edit/Select frame D",
+          "Edit/Delete selection",
+          "View/Frame all",
+          "View/Top",
+          "View/Front",
+          "View/Side",
+          "Search/Run",
+          "Search/Pause",
+          "Search/Step one update",
+          "Search/Reset"};
+}
+
+bool EditorApp::click(const std::string& label) {
+  const bool scene = document_.has_scene();
+  // Dialogs first: their buttons are what the user sees on top.
+  if (asking_unsaved() &&
+      (label == "Save" || label == "Save as..." || label == "Discard" || label == "Cancel")) {
+    answer_unsaved(label == "Save"         ? "save"
+                   : label == "Save as..." ? "save as"
+                   : label == "Discard"    ? "discard"
+                                           : "cancel");
+    return true;
+  }
+  if (file_dialog_.is_open() && (label == "Open" || label == "Save" || label == "Cancel")) {
+    if (label == "Cancel") {
+      file_dialog_.close();
+    } else if (auto chosen = file_dialog_.submit(file_dialog_.name())) {
+      if (options_.interactive) files_.add_recent_folder(fs::path(*chosen).parent_path().string());
+      file_dialog_.close();
+      use_path(file_dialog_.purpose(), *chosen);
+    }
+    return true;
+  }
+  if (picker_open_ && (label == "Use" || label == "Cancel")) {
+    if (label == "Use")
+      use_picker();
+    else
+      picker_open_ = false;
+    return true;
+  }
+  if (label == "OK" && !error_.empty()) {
+    error_.clear();
+    return true;
+  }
+  const bool ready = view_ && view_->problem;
+  const bool result = view_ && view_->latest();
+  RunRequests run;
+  if (label == "Run" || label == "Continue" || label == "Search/Run") {
+    if (ready) session_.run();
+  } else if (label == "Pause" || label == "Search/Pause") {
+    session_.pause();
+  } else if (label == "Step" || label == "Search/Step one update") {
+    if (ready) session_.step();
+  } else if (label == "Reset" || label == "Search/Reset") {
+    if (ready) session_.reset();
+  } else if (label == "Results..." || label == "File/Export results...") {
+    run.export_results = result;
+  } else if (label == "Screenshot..." || label == "File/Export screenshot...") {
+    run.export_screenshot = result;
+  } else if (label == "Frames..." || label == "File/Export frames...") {
+    run.export_frames = result;
+  } else if (label == "Pick...") {
+    open_picker();
+  } else if (label == "Place near the robot" || label == "Edit/Place near the robot") {
+    place_near_robot();
+  } else if (label == "+ sphere" || label == "+ box" || label == "+ capsule") {
+    const Obstacle::Type type = label == "+ sphere" ? Obstacle::Type::kSphere
+                                : label == "+ box"  ? Obstacle::Type::kBox
+                                                    : Obstacle::Type::kCapsule;
+    document_.add_obstacle(type, document_.scene().location.xyz + Eigen::Vector3d(0, 0, 0.3));
+  } else if (label == "Delete obstacle" || label == "Delete via-point" ||
+             label == "Edit/Delete selection") {
+    document_.delete_selected();
+  } else if (label == "+ via-point") {
+    Eigen::Vector3d at = document_.scene().location.xyz;
+    if (view_ && view_->latest()) at = view_->latest()->X_W.row(0).transpose();
+    document_.add_via_point(0.0, at);
+  } else if (label == "Save" || label == "File/Save") {
+    save(false);
+  } else if (label == "Save as..." || label == "File/Save as...") {
+    save(true);
+  } else if (label == "File/Open scene...") {
+    file_dialog_.open("Open scene", "open", {".json"}, document_.path(), false);
+  } else if (label == "File/Import demonstration...") {
+    if (scene)
+      file_dialog_.open("Import demonstration", "demonstration", kDemonstrationExtensions,
+                        document_.scene().resolve(document_.scene().demonstration.file), false);
+  } else if (label == "File/Quit") {
+    request_quit();
+  } else if (label == "Edit/Undo") {
+    document_.undo();
+  } else if (label == "Edit/Redo") {
+    document_.redo();
+  } else if (label == "Edit/Select frame D") {
+    if (scene) document_.selection = {Selection::Kind::kFrameD, -1};
+  } else if (label == "View/Frame all") {
+    if (scene && view_) scene_view_.frame_all(document_, *view_, view_rect_);
+  } else if (label == "View/Top" || label == "View/Front" || label == "View/Side") {
+    scene_view_.camera =
+        preset_view(scene_view_.camera, label == "View/Top"     ? ViewPreset::kTop
+                                        : label == "View/Front" ? ViewPreset::kFront
+                                                                : ViewPreset::kSide);
+  } else {
+    return false;
+  }
+  choose_export(run);
+  return true;
+}
+
+std::string EditorApp::status_text() const {
+  std::string text = status_;
+  if (view_) {
+    if (!view_->message.empty()) text += "\n" + view_->message;
+    if (!view_->error.empty()) text += "\nThe scene cannot be searched: " + view_->error;
+    if (const Snapshot* s = view_->latest(); s && s->e.mean() > 0.05)
+      text += "\nThe robot misses the trajectory";
+  }
+  if (!error_.empty()) text += "\n" + error_;
+  if (file_dialog_.is_open() && !file_dialog_.message().empty())
+    text += "\n" + file_dialog_.message();
+  return text;
+}
+
+void EditorApp::answer_unsaved(const std::string& choice) {
+  auto then = std::move(after_confirm_);
+  after_confirm_ = nullptr;
+  if (choice == "save as" || (choice == "save" && document_.path().empty())) {
+    // Choose a path; the pending quit or open follows once the scene is saved there.
+    after_save_ = std::move(then);
+    save(true);
+  } else if (choice == "save") {
+    save(false);
+    if (!document_.dirty() && then) then();
+  } else if (choice == "discard") {
+    files_.clear_recovery();
+    if (then) then();
   }
 }
 
@@ -127,8 +361,7 @@ void EditorApp::drop_files(const std::vector<std::string>& paths) {
         show_error(p + ": open a scene first, then drop the demonstration on it");
         continue;
       }
-      document_.import_demonstration(p);
-      status_ = "demonstration " + fs::path(p).filename().string() + " placed at frame D";
+      import_demonstration(p);
     } else {
       show_error(p + ": expected a scene (.json) or a demonstration (.csv, .trc, .c3d, .bvh)");
     }
@@ -144,8 +377,12 @@ void EditorApp::use_path(const std::string& purpose, const std::string& path) {
       remember(path);
       files_.clear_recovery();
       status_ = "saved " + path;
+      if (auto then = std::move(after_save_)) {  // the quit or open that asked for the save
+        after_save_ = nullptr;
+        then();
+      }
     } else if (purpose == "demonstration") {
-      document_.import_demonstration(path);
+      import_demonstration(path);
     } else if (purpose == "urdf" || purpose == "mesh") {
       Scene s = document_.scene();
       const std::string base = fs::absolute(s.path.empty() ? "." : s.path).parent_path().string();
@@ -255,6 +492,7 @@ void EditorApp::menu_bar() {
     if (ImGui::MenuItem(("Redo " + h.redo_label()).c_str(), "Ctrl+Y", false, h.can_redo()))
       document_.redo();
     ImGui::Separator();
+    if (ImGui::MenuItem("Place near the robot", nullptr, false, scene)) place_near_robot();
     if (ImGui::MenuItem("Select frame D", nullptr, false, scene))
       document_.selection = {Selection::Kind::kFrameD, -1};
     if (ImGui::MenuItem("Delete selection", "Del", false,
@@ -354,7 +592,11 @@ void EditorApp::status_bar(float y, float height, double frame_seconds) {
 }
 
 void EditorApp::modals() {
-  if (auto chosen = file_dialog_.draw()) use_path(file_dialog_.purpose(), *chosen);
+  if (auto chosen = file_dialog_.draw()) {
+    if (options_.interactive) files_.add_recent_folder(fs::path(*chosen).parent_path().string());
+    use_path(file_dialog_.purpose(), *chosen);
+  }
+  if (after_save_ && !file_dialog_.is_open()) after_save_ = nullptr;  // the Save As was cancelled
 
   if (confirm_open_) {
     ImGui::OpenPopup("Unsaved changes");
@@ -362,31 +604,16 @@ void EditorApp::modals() {
   }
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("Save the changes to %s first?", document_.title().c_str());
-    auto proceed = [this] {
-      auto then = std::move(after_confirm_);
-      after_confirm_ = nullptr;
-      ImGui::CloseCurrentPopup();
-      if (then) then();
-    };
-    if (ImGui::Button("Save", ImVec2(90, 0))) {
-      if (document_.path().empty()) {
-        ImGui::CloseCurrentPopup();
-        save(true);  // choose a path; the pending action waits for another request
-      } else {
-        save(false);
-        if (!document_.dirty()) proceed();
-      }
-    }
+    std::string choice;
+    if (ImGui::Button("Save", ImVec2(90, 0))) choice = "save";
     ImGui::SameLine();
-    if (ImGui::Button("Discard", ImVec2(90, 0))) {
-      files_.clear_recovery();
-      proceed();
-    }
+    if (ImGui::Button("Save as...", ImVec2(90, 0))) choice = "save as";
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(90, 0))) {
-      after_confirm_ = nullptr;
-      ImGui::CloseCurrentPopup();
-    }
+    if (ImGui::Button("Discard", ImVec2(90, 0))) choice = "discard";
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(90, 0))) choice = "cancel";
+    if (!choice.empty()) answer_unsaved(choice);
+    if (!after_confirm_) ImGui::CloseCurrentPopup();  // answered (here or by a script)
     ImGui::EndPopup();
   }
 
@@ -421,7 +648,8 @@ void EditorApp::modals() {
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
     ImGui::TextUnformatted(error_.c_str());
     ImGui::PopTextWrapPos();
-    if (ImGui::Button("OK", ImVec2(90, 0))) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("OK", ImVec2(90, 0))) error_.clear();
+    if (error_.empty()) ImGui::CloseCurrentPopup();  // answered (here or by a script)
     ImGui::EndPopup();
   }
 }
@@ -484,6 +712,8 @@ void EditorApp::build_ui(double frame_seconds) {
     if (requests.browse_demonstration)
       file_dialog_.open("Import demonstration", "demonstration", kDemonstrationExtensions,
                         document_.scene().resolve(document_.scene().demonstration.file), false);
+    if (requests.pick_points) open_picker();
+    if (requests.place_near_robot) place_near_robot();
     if (requests.browse_mesh)
       file_dialog_.open("Choose a mesh", "mesh", {".stl", ".obj", ".dae"}, "", false);
     if (requests.add_via_point) {
@@ -506,7 +736,8 @@ void EditorApp::build_ui(double frame_seconds) {
     ImGui::End();
     choose_export(run);
 
-    if (!view.error.empty() && view.scene_revision == document_.revision()) {
+    // While the picker is open its choice is the answer to "choose a marker": no banner.
+    if (!view.error.empty() && view.scene_revision == document_.revision() && !picker_open_) {
       ImGui::SetNextWindowPos(ImVec2(view_rect_.x + 10, view_rect_.y + 10));
       ImGui::SetNextWindowSize(ImVec2(view_rect_.width - 20, 0));
       ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(150, 30, 30, 235));
@@ -526,6 +757,11 @@ void EditorApp::build_ui(double frame_seconds) {
       ImGui::End();
       ImGui::PopStyleColor();
     }
+    // The picker belongs to the capture it listed: undoing the drop closes it.
+    if (picker_open_ && picker_.file() != document_.scene().demonstration.file)
+      picker_open_ = false;
+    // Over the Scene panel, so that the preview in the view stays in sight.
+    if (draw_capture_picker(picker_, picker_open_, 10, view_rect_.y + 40)) use_picker();
     scene_view_.interact(document_, view, view_rect_);
   } else {
     welcome(view_rect_);
@@ -557,12 +793,23 @@ void EditorApp::draw_view(Renderer& renderer, int framebuffer_width, int framebu
               pose,
               scene_view_.camera.target,
               {w, h, x, y},
-              simulated ? simulated->simulated.get() : nullptr};
+              simulated ? simulated->simulated.get() : nullptr,
+              picker_open_ ? picker_.revision() : -1};
   const bool changed = !(key == last_view_key_);
   const bool smooth = !options_.fast_motion || !changed;
   RenderFrame frame;
   if (changed || (smooth && !view_smooth_) || pending_screenshot_ || pending_frames_) {
     frame = scene_view_.frame(document_, *view_, playback_.time, simulated);
+    if (picker_open_ && !picker_.preview().points.empty()) {
+      // The chosen path before any search: thin teal where the file has it, magenta where
+      // preparation filled a lost sample.
+      const CapturePicker::Preview& p = picker_.preview();
+      RenderFrame::Polyline line{p.points, {}, 2.0f};
+      for (bool filled : p.filled)
+        line.colors.push_back(filled ? Eigen::Vector4f(0.9f, 0.1f, 0.8f, 1.0f)
+                                     : Eigen::Vector4f(0.0f, 0.6f, 0.6f, 1.0f));
+      frame.lines.push_back(std::move(line));
+    }
   }
   if (!changed && view_smooth_ && renderer.redraw(x, y)) {
     // nothing moved since the smooth picture

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "demonstration/demonstration.h"
 #include "optim/problem.h"
 #include "scene/scene.h"
 
@@ -21,5 +22,16 @@ constexpr long long kMaxUpdatesTimesSamples = 10000000;   // the history of clea
 // Throws Error naming `where` and the scene field when a product is above its limit.
 void check_problem_size(const std::string& where, long long T, long long basis, long long rollouts,
                         long long updates);
+// What build_problem read from disk: the robot and the prepared demonstration, with what they
+// were read from (the scene's fields and the files' size and time). The editor keeps one, so
+// that an edit of weights, obstacles, via-points or settings rebuilds without reading files.
+struct ProblemInputs {
+  std::string robot_key, demonstration_key;
+  std::shared_ptr<const RobotModel> model;
+  std::shared_ptr<const Demonstration> demonstration;
+  int robot_reads = 0, demonstration_reads = 0;  // how often the files were read
+};
+// The same, reusing `inputs` when the robot and the demonstration are as they were read.
+std::shared_ptr<Problem> build_problem(const Scene& scene, ProblemInputs& inputs);
 
 }  // namespace isoemp
