@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # The test suite under sanitizers:
-#   address  build-asan/: everything built with -DISOEMP_SANITIZE=address,undefined, the whole
-#            ctest suite run with halt_on_error=1 and leak checking on;
+#   address  build-asan/: everything built by clang-14 with -DISOEMP_SANITIZE=address,undefined
+#            and -DISOEMP_FUZZ=ON (so that scripts/fuzz.sh can run the libFuzzer targets of
+#            the same tree: ISOEMP_FUZZ_BUILD=build-asan), the whole ctest suite run with
+#            halt_on_error=1 and leak checking on (the Python module is left out: Debian's
+#            python3 is not instrumented, so an ASan module cannot load into it);
 #   thread   build-tsan/: -DISOEMP_SANITIZE=thread, the threaded tests (worker pool, optimizer at
-#            1/2/3 threads, the editor's search session) under ThreadSanitizer.
+#            1/2/3 threads, the editor's search session, batch jobs side by side) under
+#            ThreadSanitizer.
 # scripts/sanitize.sh [address|thread|all] (default all). Suppressions in tests/sanitizers/
 # cover dependencies only. Each stage prints its wall time.
 set -euo pipefail
@@ -25,8 +29,9 @@ build_type=(-DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g1"
             -DCMAKE_C_FLAGS_SANITIZE="-O1 -g1")
 
 if [ "$which" = all ] || [ "$which" = address ]; then
-  stage "asan configure" cmake -S . -B build-asan "${build_type[@]}" \
-    -DISOEMP_SANITIZE=address,undefined ${ISOEMP_SANITIZE_CMAKE_ARGS:-} >/dev/null
+  stage "asan configure" env CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan "${build_type[@]}" \
+    -DISOEMP_SANITIZE=address,undefined -DISOEMP_FUZZ=ON -DISOEMP_BUILD_PYTHON=OFF \
+    ${ISOEMP_SANITIZE_CMAKE_ARGS:-} >/dev/null
   stage "asan build" cmake --build build-asan -j "$jobs"
   # allocator_may_return_null: a huge allocation a file asks for throws bad_alloc as without
   # ASan (the readers turn it into an Error), instead of ending the process.
@@ -40,9 +45,9 @@ fi
 if [ "$which" = all ] || [ "$which" = thread ]; then
   stage "tsan configure" cmake -S . -B build-tsan "${build_type[@]}" \
     -DISOEMP_SANITIZE=thread ${ISOEMP_SANITIZE_CMAKE_ARGS:-} >/dev/null
-  stage "tsan build" cmake --build build-tsan -j "$jobs" --target optim_test editor_test
+  stage "tsan build" cmake --build build-tsan -j "$jobs" --target optim_test editor_test batch_test
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
   stage "tsan ctest" ctest --test-dir build-tsan --output-on-failure -j "$jobs" --timeout 1500 \
-    -R '^(WorkerPoolRace|IsoempOptimizer|OptimizationSession)\.'
+    -R '^(WorkerPoolRace|IsoempOptimizer|OptimizationSession|BatchRunner)\.'
   unset TSAN_OPTIONS
 fi

@@ -60,7 +60,7 @@ isoemp_test(optim_test
   engine/optim/worker_pool_race_test.cpp)
 isoemp_test(scene_test engine/scene/scene_test.cpp engine/scene/problem_inputs_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp engine/report/joint_trajectory_test.cpp)
-isoemp_test(batch_test engine/batch/batch_manifest_test.cpp)
+isoemp_test(batch_test engine/batch/batch_manifest_test.cpp engine/batch/batch_runner_test.cpp)
 target_link_libraries(batch_test PRIVATE libisoemp_batch)
 isoemp_test(render_test
   engine/render/render_frame_test.cpp
