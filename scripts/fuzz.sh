@@ -23,10 +23,10 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
     -DISOEMP_FUZZ=ON -DISOEMP_SANITIZE=address,undefined -DISOEMP_BUILD_TESTS=OFF \
     ${ISOEMP_FUZZ_CMAKE_ARGS:-} >/dev/null
 fi
-# The scene target needs the whole library: last. ISOEMP_FUZZ_NO_BUILD=1 runs what is built.
-[ -n "${ISOEMP_FUZZ_NO_BUILD:-}" ] || for t in fuzz_make_seeds $(printf "fuzz_%s\n" "${targets[@]}" | sort -k1,1 | grep -v 'fuzz_scene\|fuzz_batch') $(printf "fuzz_%s\n" "${targets[@]}" | grep 'fuzz_scene\|fuzz_batch'); do
-  cmake --build "$build" -j "$jobs" --target "$t"
-done
+# Every target links the engine library. ISOEMP_FUZZ_NO_BUILD=1 runs what is built.
+# shellcheck disable=SC2046
+[ -n "${ISOEMP_FUZZ_NO_BUILD:-}" ] ||
+  cmake --build "$build" -j "$jobs" --target fuzz_make_seeds $(printf "fuzz_%s " "${targets[@]}")
 
 # Seeds that must be made: C3D files from the test suite's writer.
 mkdir -p "$build/seeds/c3d"

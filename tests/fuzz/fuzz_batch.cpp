@@ -11,19 +11,13 @@ namespace {
 
 void prepare_folder() {
   namespace fs = std::filesystem;
+  isoemp::fuzz::prepare_scene_folder(ISOEMP_ASSETS_DIR);
   const std::string dir = isoemp::fuzz::work_dir();
-  const std::string assets = ISOEMP_ASSETS_DIR;
-  const auto copy = [&](const std::string& from, const std::string& to) {
-    fs::copy_file(from, dir + "/" + to, fs::copy_options::overwrite_existing);
-  };
-  copy(assets + "/robots/planar3r.urdf", "robot.urdf");
-  copy(assets + "/demos/letter_a.csv", "demo.csv");
-  copy(ISOEMP_FUZZ_SEEDS "/scene/full.json", "scene.json");
-  copy(ISOEMP_FUZZ_SEEDS "/scene/full.json", "scene_b.json");
-  const char box[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n";
-  isoemp::fuzz::write_input("box.obj", reinterpret_cast<const std::uint8_t*>(box), sizeof(box) - 1);
+  for (const char* name : {"scene.json", "scene_b.json"}) {
+    fs::copy_file(ISOEMP_FUZZ_SEEDS "/scene/full.json", dir + "/" + name,
+                  fs::copy_options::overwrite_existing);
+  }
 }
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

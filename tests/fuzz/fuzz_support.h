@@ -31,4 +31,17 @@ inline std::string write_input(const std::string& name, const std::uint8_t* data
   return path;
 }
 
+// The folder a scene's relative paths resolve against: robot.urdf and demo.csv (copies of
+// shipped assets) and box.obj, a tetrahedron.
+inline void prepare_scene_folder(const std::string& assets) {
+  namespace fs = std::filesystem;
+  const std::string dir = work_dir();
+  fs::copy_file(assets + "/robots/planar3r.urdf", dir + "/robot.urdf",
+                fs::copy_options::overwrite_existing);
+  fs::copy_file(assets + "/demos/letter_a.csv", dir + "/demo.csv",
+                fs::copy_options::overwrite_existing);
+  const char box[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n";
+  write_input("box.obj", reinterpret_cast<const std::uint8_t*>(box), sizeof(box) - 1);
+}
+
 }  // namespace isoemp::fuzz
