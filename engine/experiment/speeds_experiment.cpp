@@ -26,6 +26,20 @@ constexpr double kSpeedSigma = 0.05;  // m, the weight at the via time
 // Twice the weights and a speed to reach: the cost still falls steeply after the scene's 100
 // updates, with IK error left at the top of the backswing.
 constexpr int kSpeedUpdateFactor = 2;
+// How (b, c) search. The paper's REPS keeps its full exploration to the end and hands back
+// where its last step landed: the swing passes the ball by a few centimetres (the report
+// shows it beside ours). CMA-ES narrows its own step size once it is near the optimum and
+// delivers the best it saw, and then meets the ball within millimetres; but from the same
+// initial guess it sometimes settles, like REPS, in a basin where part of the swing leaves
+// the arm's reach (total cost about 10^3 against about 10). Starting it from a few seeds
+// and keeping the lowest delivered cost (the search's own criterion, not the via miss)
+// makes that unlikely.
+constexpr int kSpeedStarts = 3;
+constexpr double kViaGoalCm = 2.0;  // "hits the ball": the paper's robot does
+void speed_search(OptimizerSettings& o) {
+  o.method = UpdaterMethod::kCmaes;
+  o.deliver = Delivery::kBest;
+}
 
 // The limits verdict of a run's result and the time scale that would make that path
 // executable (the same path played slower, not searched again).
@@ -88,6 +102,13 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
   profile << "# t demo slower faster\n";
   std::vector<Eigen::MatrixXd> paths;
   std::vector<double> commanded, via_miss;
+  // Per case: the paper's search for comparison, and every start of ours.
+  std::vector<double> paper_miss, paper_reached, paper_total;
+  std::vector<std::vector<double>> start_total(cases.size()), start_miss(cases.size()),
+      start_reached(cases.size());
+  std::vector<std::uint64_t> chosen_seed;
+  std::vector<double> chosen_total;
+  std::vector<int> chosen_update;
   for (size_t i = 0; i < cases.size(); ++i) {
     Scene s = base;
     s.shape.basis = kSpeedBasis;
@@ -96,15 +117,50 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
     // time scale); the targets below are on the robot's.
     s.via_points[0].speed = factors[i] * demo_speed * base.demonstration.time_scale;
     s.shape.speed_sigma = kSpeedSigma;  // build_problem adds the local noise at the via time
-    const std::shared_ptr<Problem> problem = build_problem(s);
-    const IsoempRun run = run_isoemp(problem, cx.options.threads);
-    const Snapshot& last = *run.result;
-    paths.push_back(fk_path(*run.problem, last));
     target.push_back(factors[i] * demo_speed);
-    reached.push_back(run.problem->cost.horizontal_speed(paths.back(), t_via));
+    // What a run delivers at the ball, on the robot's FK path.
+    struct AtBall {
+      Eigen::MatrixXd path;
+      double reached, miss_cm;
+    };
+    const auto at_ball = [&](const IsoempRun& run) {
+      AtBall b{fk_path(*run.problem, *run.result), 0.0, 0.0};
+      b.reached = run.problem->cost.horizontal_speed(b.path, t_via);
+      b.miss_cm = 100 * (b.path.row(t_via).transpose() - s.via_points[0].position).norm();
+      return b;
+    };
+    {
+      const IsoempRun paper = run_isoemp(s, cx.options.threads);  // paper_search (cx.scene)
+      const AtBall b = at_ball(paper);
+      paper_miss.push_back(b.miss_cm);
+      paper_reached.push_back(b.reached);
+      paper_total.push_back(paper.result->cost.total);
+    }
+    speed_search(s.optimizer);
+    IsoempRun run;
+    AtBall best;
+    std::uint64_t seed = cx.options.seed;
+    for (int j = 0; j < kSpeedStarts; ++j) {
+      s.optimizer.seed = cx.options.seed + j;
+      IsoempRun start = run_isoemp(s, cx.options.threads);
+      const AtBall b = at_ball(start);
+      start_total[i].push_back(start.result->cost.total);
+      start_miss[i].push_back(b.miss_cm);
+      start_reached[i].push_back(b.reached);
+      if (j == 0 || start.result->cost.total < run.result->cost.total) {
+        run = std::move(start);
+        best = b;
+        seed = s.optimizer.seed;
+      }
+    }
+    const Snapshot& last = *run.result;
+    chosen_seed.push_back(seed);
+    chosen_total.push_back(last.cost.total);
+    chosen_update.push_back(last.update);
+    paths.push_back(best.path);
+    reached.push_back(best.reached);
     commanded.push_back(run.problem->cost.horizontal_speed(last.X_W, t_via));
-    via_miss.push_back(100 *
-                       (paths.back().row(t_via).transpose() - s.via_points[0].position).norm());
+    via_miss.push_back(best.miss_cm);
     err.push_back(last.e.mean());
     exec.push_back(executability(*run.problem, last));
     cx.picture(*run.problem, last, cases[i]);
@@ -124,6 +180,23 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
   r["speed_reached"] = reached;
   r["speed_commanded"] = commanded;
   r["via_miss_cm"] = via_miss;
+  r["via_goal_cm"] = kViaGoalCm;
+  r["via_met"] = nlohmann::json::array();
+  for (double m : via_miss) r["via_met"].push_back(m <= kViaGoalCm);
+  r["speed_search"] = "cma-es";
+  r["speed_deliver"] = "best";
+  r["speed_starts"] = kSpeedStarts;
+  r["speed_start_seeds"] = nlohmann::json::array();
+  for (int j = 0; j < kSpeedStarts; ++j) r["speed_start_seeds"].push_back(cx.options.seed + j);
+  r["speed_start_total"] = start_total;
+  r["speed_start_via_miss_cm"] = start_miss;
+  r["speed_start_reached"] = start_reached;
+  r["speed_seed"] = chosen_seed;
+  r["speed_total"] = chosen_total;
+  r["speed_result_update"] = chosen_update;
+  r["paper_search_via_miss_cm"] = paper_miss;
+  r["paper_search_speed_reached"] = paper_reached;
+  r["paper_search_total"] = paper_total;
   r["speed_basis"] = kSpeedBasis;
   r["speed_local_sigma_m"] = kSpeedSigma;
   r["mean_ik_error_m"] = err;
@@ -166,7 +239,7 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
 
   std::ostringstream md, table;
   md << "# speeds: where and how fast (paper Fig. 11)\n\n"
-     << kPaperSearchNote << "\n\n"
+     << "Case (a): " << kPaperSearchNote << " Cases (b, c) search otherwise (below).\n\n"
      << "LWR4 (golf_lwr4 scene: table, column, via-point at the ball) with yaw locked, " << K
      << " updates of " << base.optimizer.rollouts << " roll-outs"
      << (cx.options.quick ? " (--quick)" : "") << ".\n\n"
@@ -183,28 +256,69 @@ std::string run_speeds_experiment(const ExperimentContext& cx) {
      << "on the weights around the via time (std-dev " << kSpeedSigma << " m at its centre, "
      << "a window of 1.5 centre spacings): the path is time-indexed, so a "
      << "speed means stretching it there, and the smooth noise alone moves neighbouring weights "
-     << "together (with it the speed hardly left the demonstration's). Reached is measured on "
-     << "the robot's FK path, commanded on the adapted trajectory X_W (which the cost sees):\n\n"
+     << "together (with it the speed hardly left the demonstration's).\n\n"
+     << "**Search of (b, c):** CMA-ES (`optimizer.method` \"cma-es\", deliver \"best\"), started "
+        "from "
+     << kSpeedStarts << " seeds (" << cx.options.seed << " to "
+     << cx.options.seed + kSpeedStarts - 1
+     << "), keeping the start with the lowest delivered total cost. Why: the paper's REPS "
+        "(fixed exploration, deliver \"last\", the last columns below, same scene and budget) "
+        "keeps moving theta by its full sigma (2 cm on the location) to the end and hands back "
+        "where its last step landed, so the swing passes beside the ball; CMA-ES shrinks its own "
+        "step size near the optimum and delivers the best it saw. From the same initial guess "
+        "a start sometimes settles where part of the swing leaves the arm's reach (a total "
+        "cost in the hundreds or thousands against about 10, table of starts below), hence "
+        "the few seeds. The weights stay the scene's (v3 = "
+     << fmt(base.weights.v3, 0)
+     << " per m and per m/s): once the search converges they are enough. Reached is measured "
+        "on the robot's FK path, commanded on the adapted trajectory X_W (which the cost "
+        "sees):\n\n"
      << "| case | target [m/s] | reached [m/s] | commanded [m/s] | ball missed by [cm] | mean IK "
-        "error [m] |\n| --- | --- | --- | --- | --- | --- |\n";
+        "error [m] | paper's REPS: reached [m/s] | missed by [cm] |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   table << "speeds  offset cm [" << fmt(offset.x(), 1) << ", " << fmt(offset.y(), 1) << ", "
         << fmt(offset.z(), 1) << "] (paper [68.8, -0.3, 47.0])\n"
-        << "        demo " << fmt(demo_speed, 2) << " m/s\n";
+        << "        demo " << fmt(demo_speed, 2) << " m/s; (b, c): CMA-ES, best of " << kSpeedStarts
+        << " seeds\n";
   double worst = 0.0;
   for (size_t i = 0; i < cases.size(); ++i) {
     md << "| " << cases[i] << " | " << fmt(target[i], 2) << " | " << fmt(reached[i], 2) << " | "
-       << fmt(commanded[i], 2) << " | " << fmt(via_miss[i], 1) << " | " << fmt(err[i], 4) << " |\n";
+       << fmt(commanded[i], 2) << " | " << fmt(via_miss[i], 1) << " | " << fmt(err[i], 4) << " | "
+       << fmt(paper_reached[i], 2) << " | " << fmt(paper_miss[i], 1) << " |\n";
     table << "        " << cases[i] << " target " << fmt(target[i], 2) << " reached "
-          << fmt(reached[i], 2) << " m/s, IK error " << fmt(err[i], 4) << " m\n";
+          << fmt(reached[i], 2) << " m/s, ball missed by " << fmt(via_miss[i], 1)
+          << " cm (paper's REPS " << fmt(paper_miss[i], 1) << " cm), IK error " << fmt(err[i], 4)
+          << " m\n";
     worst = std::max(worst, std::abs(reached[i] - target[i]) / target[i]);
   }
+  md << "\nThe starts (delivered total cost, ball missed by [cm], reached speed [m/s]; the "
+        "chosen one in bold):\n\n| case |";
+  for (int j = 0; j < kSpeedStarts; ++j) md << " seed " << cx.options.seed + j << " |";
+  md << "\n| --- |";
+  for (int j = 0; j < kSpeedStarts; ++j) md << " --- |";
+  md << "\n";
+  for (size_t i = 0; i < cases.size(); ++i) {
+    md << "| " << cases[i] << " |";
+    for (int j = 0; j < kSpeedStarts; ++j) {
+      const bool chosen = cx.options.seed + j == chosen_seed[i];
+      const std::string cell = fmt(start_total[i][j], 1) + ", " + fmt(start_miss[i][j], 1) +
+                               " cm, " + fmt(start_reached[i][j], 2);
+      md << " " << (chosen ? "**" + cell + "**" : cell) << " |";
+    }
+    md << "\n";
+  }
   const bool ordered = reached[0] < demo_speed && demo_speed < reached[1];
-  md << "\n![speed](speed_profile.png)\n\nThe paper reaches both speeds with small IK errors. "
+  const bool met = via_miss[0] <= kViaGoalCm && via_miss[1] <= kViaGoalCm;
+  md << "\n![speed](speed_profile.png)\n\nThe paper reaches both speeds with small IK errors "
+        "and its robot hits the ball. "
      << "Here the reached speeds are " << (ordered ? "" : "not ")
      << "ordered slower < demonstration < faster, the farther one " << fmt(100 * worst, 1)
      << " % off its target, with a mean IK error of at most " << fmt(std::max(err[0], err[1]), 4)
-     << " m. The ball's position is a via-point too, weighted like the speed (v3 per m and per "
-        "m/s); the swing passes it by the distance in the table.\n\n"
+     << " m, and the swing passes the ball within " << fmt(std::max(via_miss[0], via_miss[1]), 1)
+     << " cm (" << (met ? "within" : "NOT within") << " the " << fmt(kViaGoalCm, 0)
+     << " cm goal; the paper's REPS: " << fmt(std::max(paper_miss[0], paper_miss[1]), 1)
+     << " cm). The ball's position is a via-point too, weighted like the speed (v3 per m and per "
+        "m/s).\n\n"
         "Solutions: ![a](location_only.png) ![b](slower.png) ![c](faster.png)\n";
   md << "\n## Could the robot execute them?\n\n"
         "The paper's real LWR4 executed its swings. Ours are judged against the URDF's joint "

@@ -98,8 +98,42 @@ TEST(ExperimentCommand, SpeedsReportsOffsetAndSpeeds) {
   ASSERT_EQ(r["speed_commanded"].size(), 2u);
   ASSERT_EQ(r["via_miss_cm"].size(), 2u);
   EXPECT_LT(r["speed_target"][0].get<double>(), r["speed_target"][1].get<double>());
-  // Even in a few updates the local shape noise at the ball separates the two speeds.
-  EXPECT_LT(r["speed_reached"][0].get<double>(), r["speed_reached"][1].get<double>());
+  // Even in a few updates the local shape noise at the ball separates the two speeds under
+  // the paper's REPS (CMA-ES first widens its steps: in 16 updates it may keep its start).
+  ASSERT_EQ(r["paper_search_speed_reached"].size(), 2u);
+  ASSERT_EQ(r["paper_search_via_miss_cm"].size(), 2u);
+  EXPECT_LT(r["paper_search_speed_reached"][0].get<double>(),
+            r["paper_search_speed_reached"][1].get<double>());
+  // (b, c) search with CMA-ES from a few seeds and keep the start of lowest delivered cost.
+  EXPECT_EQ(r["speed_search"], "cma-es");
+  EXPECT_EQ(r["speed_deliver"], "best");
+  const int starts = r["speed_starts"].get<int>();
+  ASSERT_GE(starts, 2);
+  ASSERT_EQ(r["speed_start_seeds"].size(), static_cast<size_t>(starts));
+  EXPECT_EQ(r["speed_start_seeds"][0].get<int>(), r["seed"].get<int>());
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_EQ(r["speed_start_total"][i].size(), static_cast<size_t>(starts));
+    ASSERT_EQ(r["speed_start_via_miss_cm"][i].size(), static_cast<size_t>(starts));
+    double lowest = r["speed_start_total"][i][0].get<double>();
+    int chosen = 0;
+    for (int j = 1; j < starts; ++j) {
+      if (r["speed_start_total"][i][j].get<double>() < lowest) {
+        lowest = r["speed_start_total"][i][j].get<double>();
+        chosen = j;
+      }
+    }
+    EXPECT_DOUBLE_EQ(r["speed_total"][i].get<double>(), lowest) << i;
+    EXPECT_EQ(r["speed_seed"][i], r["speed_start_seeds"][chosen]) << i;
+    EXPECT_DOUBLE_EQ(r["via_miss_cm"][i].get<double>(),
+                     r["speed_start_via_miss_cm"][i][chosen].get<double>())
+        << i;
+    EXPECT_EQ(r["via_met"][i].get<bool>(),
+              r["via_miss_cm"][i].get<double>() <= r["via_goal_cm"].get<double>());
+  }
+  std::ifstream report(isoemp::test::temp_path("experiment_speeds") + "/report.md");
+  std::stringstream md;
+  md << report.rdbuf();
+  EXPECT_NE(md.str().find("**Search of (b, c):** CMA-ES"), std::string::npos);
   // The limits verdict per case (location only, slower, faster) and the time scale it needs.
   ASSERT_EQ(r["limits_verdict"].size(), 3u);
   ASSERT_EQ(r["executable"].size(), 3u);
