@@ -59,7 +59,7 @@ isoemp_test(optim_test
   engine/optim/worker_pool_test.cpp
   engine/optim/worker_pool_race_test.cpp)
 isoemp_test(scene_test engine/scene/scene_test.cpp)
-isoemp_test(report_test engine/report/atomic_file_test.cpp)
+isoemp_test(report_test engine/report/atomic_file_test.cpp engine/report/joint_trajectory_test.cpp)
 isoemp_test(batch_test engine/batch/batch_manifest_test.cpp)
 target_link_libraries(batch_test PRIVATE libisoemp_batch)
 isoemp_test(render_test
@@ -100,7 +100,8 @@ target_link_libraries(editor_window_test PRIVATE isoemp_test_support GTest::gtes
 add_test(NAME EditorWindow.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:editor_window_test>)
 
 foreach(name cli_test run_test import_test experiment_test edit_test batch_command_test check_test
-             robot_gallery_test bad_input_test concurrent_run_test degenerate_input_test)
+             robot_gallery_test bad_input_test concurrent_run_test degenerate_input_test
+             export_test)
   isoemp_test(${name} app/cli/${name}.cpp support/cli_runner.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
@@ -128,3 +129,33 @@ foreach(target c3d trc bvh csv scene urdf mesh batch)
            COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}
                    ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/${target})
 endforeach()
+
+# ROS: joint_trajectory.yaml read as `ros2 topic pub` reads it (PyYAML of Debian's python3).
+find_program(ISOEMP_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME RosExport.PyYamlReadsTheJointTrajectoryMessage
+         COMMAND ${ISOEMP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/app/ros/joint_trajectory_layout_test.py
+                 $<TARGET_FILE:isoemp> ${ISOEMP_ASSETS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ros_layout)
+
+# Install: a temporary prefix, a shipped scene from another folder, an outside find_package
+# project; and the Debian package (label "package").
+add_test(NAME Install.PrefixSceneAndFindPackage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/install/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+add_test(NAME Install.DebianPackage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/install/deb_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/deb_test)
+set_tests_properties(Install.DebianPackage PROPERTIES LABELS package)
+
+# The Python module under Debian's interpreter it was built for, through pytest.
+if(TARGET isoemp_python)
+  add_test(NAME Python.Module
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.Module PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${ISOEMP_PYTHON_DIR};ISOEMP_CLI=$<TARGET_FILE:isoemp>;ISOEMP_ASSETS_SOURCE=${ISOEMP_ASSETS_DIR};ISOEMP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()
+
+# README's command list against --help; defaults and examples; the man page (help2man).
+add_test(NAME Help.ReadmeCommandsMatchHelp
+         COMMAND ${ISOEMP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/app/cli/help_test.py
+                 $<TARGET_FILE:isoemp> ${CMAKE_SOURCE_DIR}/README.md ${ISOEMP_MAN_PAGE})
