@@ -53,8 +53,15 @@ PATH="$prefix/bin:$PATH" bash -c '
   _ "$prefix/share/bash-completion/completions/isoemp"
 
 # find_package(isoemp) and isoemp::engine from a project outside the tree.
+# With the engine's compiler, and its sanitizer runtimes when the build is instrumented (the
+# ASan tree of scripts/sanitize.sh): a static libisoemp.a needs them at link time.
+cache() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt"; }
+link_flags=""
+[ -n "$(cache ISOEMP_SANITIZE)" ] && link_flags="-fsanitize=$(cache ISOEMP_SANITIZE)"
+[ "$(cache ISOEMP_FUZZ)" = ON ] && link_flags="$link_flags -fsanitize=fuzzer-no-link"
 cmake -S "$source/tests/app/install/consumer" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$prefix" >"$work/consumer.log"
+  -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$(cache CMAKE_CXX_COMPILER)" \
+  -DCMAKE_EXE_LINKER_FLAGS="$link_flags" >"$work/consumer.log"
 cmake --build "$work/consumer" >>"$work/consumer.log"
 out=$("$work/consumer/consumer")
 echo "$out"
