@@ -107,6 +107,14 @@ add_test(NAME EditScript.InAWindowUnderXvfb
   COMMAND ${XVFB_RUN} -a $<TARGET_FILE:isoemp> edit
           ${CMAKE_SOURCE_DIR}/assets/scenes/letter_a_planar3r.json --threads 1 --size 1000x640
           --script ${CMAKE_CURRENT_SOURCE_DIR}/app/editor/scripts/window_session.isoemp)
+if(ISOEMP_SANITIZE MATCHES "address")
+  # In a real X window, GLX loads Mesa's DRI driver and unloads it before the process ends:
+  # LeakSanitizer then finds the driver's last blocks (112 bytes) under "<unknown module>",
+  # which no suppression can name. These three keep every address check, without leak checks.
+  set_tests_properties(GlfwWindowContext.UnderXvfb EditorWindow.UnderXvfb
+                       EditScript.InAWindowUnderXvfb PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=halt_on_error=1:detect_leaks=0:allocator_may_return_null=1:strict_string_checks=1")
+endif()
 
 foreach(name cli_test run_test import_test experiment_test edit_test batch_command_test check_test
              robot_gallery_test bad_input_test concurrent_run_test degenerate_input_test

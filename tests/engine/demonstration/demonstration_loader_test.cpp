@@ -136,7 +136,8 @@ TEST(DemonstrationScene, FieldErrorsNameTheJsonPath) {
       {R"({"file": "a.c3d", "mark": "A"})", "demonstration.mark: unknown key"},
   };
   for (const auto& [json, message] : cases) {
-    const std::string what = error_of([&] { load_scene(scene_with(json)); });
+    const std::string text = json;  // C++17 lambdas cannot capture a structured binding
+    const std::string what = error_of([&] { load_scene(scene_with(text)); });
     EXPECT_NE(what.find(message), std::string::npos) << json << " -> " << what;
   }
 }
