@@ -15,6 +15,7 @@
 
 #include "batch/file_hash.h"
 #include "common/error.h"
+#include "scene/scene.h"
 
 namespace isoemp {
 namespace {
@@ -31,18 +32,14 @@ std::string read_text(const std::string& path, const std::string& what) {
   return text.str();
 }
 
-// JSON text with its line and column named when it does not parse.
+// JSON text, its errors as the scene's are (line, column and, for a number overflow such as
+// 1e999, the JSON path of the value: found by fuzzing, it ended as an uncaught exception).
 template <class Json>
 Json parse_json(const std::string& content, const std::string& file) {
   try {
     return Json::parse(content);
-  } catch (const nlohmann::json::parse_error& e) {
-    const size_t at = std::min(static_cast<size_t>(e.byte > 0 ? e.byte - 1 : 0), content.size());
-    const size_t line = 1 + std::count(content.begin(), content.begin() + at, '\n');
-    std::string why = e.what();
-    const auto colon = why.rfind(": ");
-    if (colon != std::string::npos) why = why.substr(colon + 2);
-    throw Error(file + ":" + std::to_string(line) + ": not valid JSON (" + why + ")");
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(json_error_text(file, content, e));
   }
 }
 

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <stdexcept>
 
 #include <assimp/material.h>
@@ -83,6 +85,33 @@ void check_indices(const aiScene& scene, const std::string& path) {
   }
 }
 
+// assimp's PLY reader loops without end on a header it cannot read (found by fuzzing: an
+// element count "/4" and no end_header). The header must end, within 64 kB, and every element
+// count must be a whole number.
+void check_ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::size_t read = 0;
+  bool first = true;
+  while (std::getline(in, line)) {
+    read += line.size() + 1;
+    if (read > 65536) break;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (first && line != "ply") throw Error(path + ": not a PLY file (expected 'ply' first)");
+    first = false;
+    if (line == "end_header") return;
+    std::istringstream words(line);
+    std::string keyword, name, count;
+    words >> keyword >> name >> count;
+    if (keyword == "element" &&
+        (count.empty() || count.find_first_not_of("0123456789") != std::string::npos)) {
+      throw Error(path + ": PLY element '" + name + "': expected a whole count, got '" + count +
+                  "'");
+    }
+  }
+  throw Error(path + ": PLY header without end_header in its first 64 kB");
+}
+
 }  // namespace
 
 bool is_collada_file(const std::string& path) {
@@ -102,6 +131,7 @@ TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scal
       extension != ".ply") {
     throw Error(path + ": not a supported mesh format (expected .stl, .obj, .dae, .zae or .ply)");
   }
+  if (extension == ".ply") check_ply_header(path);
   Assimp::Importer importer;
   const aiScene* scene = nullptr;
   try {

@@ -133,6 +133,9 @@ TEST(BatchManifest, BadManifestsNameTheManifestTheJobAndThePath) {
   EXPECT_NE(e.find("via_points"), std::string::npos) << e;
   e = error_of(manifest("scalar.json", "\"weights.w.x\": [1]"));
   EXPECT_NE(e.find("weights.w.x"), std::string::npos) << e;
+  // A number that overflows a double (found by fuzzing: an exception nobody caught).
+  e = error_of(manifest("overflow.json", "\"weights.v1\": [0.3, 1e999]"));
+  EXPECT_NE(e.find("vary.weights.v1[1]: expected a finite number"), std::string::npos) << e;
   // An empty list, and a value of the wrong type.
   e = error_of(manifest("empty.json", "\"weights.v1\": []"));
   EXPECT_NE(e.find("empty.json: vary.\"weights.v1\": expected a non-empty list"), std::string::npos)
