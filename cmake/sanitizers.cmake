@@ -15,10 +15,13 @@ if(ISOEMP_SANITIZE)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
-# -DISOEMP_FUZZ=ON: coverage for libFuzzer in every target; tests/fuzz links the driver.
+# -DISOEMP_FUZZ=ON: libFuzzer's coverage in the sources that read outside bytes (engine/
+# CMakeLists.txt names them) and the fuzz targets; tests/fuzz links the driver. Not in every
+# target: the ASan suite runs from the same tree, and coverage hooks on every edge and compare
+# of the optimizer made its tests several times slower for nothing the fuzzers use.
 if(ISOEMP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "ISOEMP_FUZZ needs clang (e.g. CXX=clang++-14 CC=clang-14)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(ISOEMP_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()

@@ -115,6 +115,13 @@ target_link_libraries(libisoemp_batch
   PUBLIC libisoemp libisoemp_render PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(libisoemp_batch PROPERTIES OUTPUT_NAME isoemp_batch)
 
+# The readers of outside bytes, which the fuzz targets in tests/fuzz drive (cmake/sanitizers.cmake).
+if(ISOEMP_FUZZ_COVERAGE)
+  file(GLOB ISOEMP_READER_SOURCES demonstration/*.cpp scene/*.cpp geometry/*.cpp)
+  list(APPEND ISOEMP_READER_SOURCES kinematics/robot_model.cpp batch/batch_manifest.cpp)
+  set_property(SOURCE ${ISOEMP_READER_SOURCES} APPEND PROPERTY COMPILE_OPTIONS ${ISOEMP_FUZZ_COVERAGE})
+endif()
+
 # --- libisoemp_experiment: the paper's experiments (tables, gnuplot figures, snapshots) ---
 add_library(libisoemp_experiment
   experiment/experiment.cpp

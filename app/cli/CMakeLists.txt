@@ -1,6 +1,7 @@
 add_executable(isoemp
   main.cpp
   number_list.cpp
+  core_affinity.cpp
   fk_command.cpp
   ik_command.cpp
   bench_command.cpp

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "core_affinity.h"
 #include "cost/cost_model.h"
 #include "ik/ik_solver.h"
 #include "kinematics/forward_kinematics.h"
@@ -77,7 +78,12 @@ void add_bench_run_command(CLI::App& bench) {
     // on any number of threads.
     scene.ik.method = IkMethod::kLevenbergMarquardt;
     const auto ours = build_problem(scene);
+    // When J is the number of usable cores, one thread pinned to each core in turn as well:
+    // J threads can at best add up the cores' speeds, which on a virtual machine can differ.
+    const std::vector<int> cores = usable_cores();
+    const bool per_core = rows[0].threads > 1 && rows[0].threads == static_cast<int>(cores.size());
     std::vector<double> one, all;
+    std::vector<std::vector<double>> pinned(per_core ? cores.size() : 0);
     bool same_result = true;
     for (int i = 0; i < 3; ++i) {
       const Timed a = time_run("", ours, 1);
@@ -86,9 +92,31 @@ void add_bench_run_command(CLI::App& bench) {
       all.push_back(b.seconds);
       same_result =
           same_result && a.final_cost == rows[0].final_cost && b.final_cost == rows[0].final_cost;
+      for (size_t c = 0; c < pinned.size(); ++c) {
+        run_on_core(cores[c], [&] { pinned[c].push_back(time_run("", ours, 1).seconds); });
+      }
     }
     std::sort(one.begin(), one.end());
     std::sort(all.begin(), all.end());
+    std::string cores_line;
+    if (per_core) {
+      cores_line = "cores: one thread pinned to each core takes";
+      double throughput = 0.0;  // runs per second of all cores together
+      for (size_t c = 0; c < pinned.size(); ++c) {
+        std::sort(pinned[c].begin(), pinned[c].end());
+        throughput += 1.0 / pinned[c][1];
+        char part[48];
+        std::snprintf(part, sizeof part, "%s %d: %.3f s", c == 0 ? " core" : ", core", cores[c],
+                      pinned[c][1]);
+        cores_line += part;
+      }
+      const double ceiling = one[1] * throughput;
+      char tail[160];
+      std::snprintf(tail, sizeof tail,
+                    " (medians of 3): %d threads can reach %.2fx here, the run got %.0f %% of it\n",
+                    rows[0].threads, ceiling, 100.0 * one[1] / all[1] / ceiling);
+      cores_line += tail;
+    }
     // Whole-arm against end-effector-path collision: both cost models evaluated on the same
     // roll-outs (the final one of our run, repeated), so that the figure measures the check
     // itself and not the different paths two searches would take.
@@ -183,6 +211,7 @@ void add_bench_run_command(CLI::App& bench) {
     std::printf("threads: 1 -> %d speed-up %.2fx (medians of 3: %.3f s -> %.3f s; %s)\n", threads,
                 one[1] / all[1], one[1], all[1],
                 same_result ? "same final cost" : "FINAL COSTS DIFFER");
+    std::printf("%s", cores_line.c_str());
     std::printf("ratio kdl=%.2f paper=%.2f threads=%d\n", rows[1].seconds / rows[0].seconds,
                 rows[2].seconds / rows[0].seconds, threads);
   });

@@ -1,9 +1,12 @@
 #include "report/ros_joint_trajectory.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <string_view>
 
 namespace isoemp {
 
@@ -11,25 +14,26 @@ std::string yaml_float(double v) {
   if (std::isnan(v)) return ".nan";
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
   if (v == 0.0) return std::signbit(v) ? "-0.0" : "0.0";
-  // The fewest significant digits that read back to v, then Python's layout: fixed for
-  // decimal exponents -4 .. 15, else d.ddde+XX; PyYAML wants a point in either.
+  // The fewest significant digits that read back to v (std::to_chars' shortest form: a
+  // printf-and-strtod search per number was most of the time of writing a result), then
+  // Python's layout: fixed for decimal exponents -4 .. 15, else d.ddde+XX; PyYAML wants a
+  // point in either.
   char buffer[40];
-  int digits = 1;
-  for (; digits < 17; ++digits) {
-    std::snprintf(buffer, sizeof buffer, "%.*e", digits - 1, v);
-    if (std::strtod(buffer, nullptr) == v) break;
-  }
-  std::snprintf(buffer, sizeof buffer, "%.*e", digits - 1, v);
-  const std::string e = buffer;
+  const char* end =
+      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific).ptr;
+  const std::string_view e(buffer, static_cast<size_t>(end - buffer));
   const size_t epos = e.find('e');
-  const int exponent = std::atoi(e.c_str() + epos + 1);
-  std::string mantissa = e.substr(0, epos);  // [-]d[.ddd]
+  int exponent = 0;
+  std::from_chars(e.data() + epos + (e[epos + 1] == '+' ? 2 : 1), e.data() + e.size(), exponent);
+  std::string mantissa(e.substr(0, epos));  // [-]d[.ddd]
+  const size_t point = mantissa.find('.');
+  const int digits = static_cast<int>(point == std::string::npos ? 1 : epos - point);
   if (exponent >= -4 && exponent < 16) {
     const int decimals = std::max(digits - 1 - exponent, 1);
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-    return buffer;
+    end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals).ptr;
+    return std::string(static_cast<const char*>(buffer), end);
   }
-  if (mantissa.find('.') == std::string::npos) mantissa += ".0";
+  if (point == std::string::npos) mantissa += ".0";
   std::snprintf(buffer, sizeof buffer, "e%c%02d", exponent < 0 ? '-' : '+', std::abs(exponent));
   return mantissa + buffer;
 }

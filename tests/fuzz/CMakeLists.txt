@@ -7,6 +7,7 @@ set(fuzz_lib_batch libisoemp_batch)
 foreach(target c3d trc bvh csv scene urdf mesh batch)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE libisoemp ${fuzz_lib_${target}})
+  target_compile_options(fuzz_${target} PRIVATE ${ISOEMP_FUZZ_COVERAGE})
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(fuzz_${target} PRIVATE ISOEMP_ASSETS_DIR="${ISOEMP_ASSETS_DIR}"
                              ISOEMP_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/seeds")

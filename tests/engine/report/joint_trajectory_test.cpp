@@ -1,6 +1,8 @@
 #include "report/joint_trajectory.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -62,6 +64,21 @@ TEST(RosJointTrajectory, FloatsAsPythonAndPyYamlWriteThem) {
   EXPECT_EQ(yaml_float(0.0001), "0.0001");
   EXPECT_EQ(yaml_float(0.42513687218733387), "0.42513687218733387");
   EXPECT_EQ(std::strtod(yaml_float(1.0 / 3.0).c_str(), nullptr), 1.0 / 3.0);
+  EXPECT_EQ(yaml_float(-3.0e-300), "-3.0e-300");
+  EXPECT_EQ(yaml_float(123456789012345.6), "123456789012345.6");
+}
+
+TEST(RosJointTrajectory, EveryFloatReadsBackAndHasAPoint) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
+  std::uniform_int_distribution<int> exponent(-30, 30);
+  for (int i = 0; i < 100000; ++i) {
+    const double v = mantissa(rng) * std::pow(10.0, exponent(rng));
+    const std::string text = yaml_float(v);
+    ASSERT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
+    ASSERT_NE(text.find('.'), std::string::npos) << text;
+    ASSERT_LE(text.size(), 25u) << text;
+  }
 }
 
 TEST(RosJointTrajectory, MessageLayout) {
