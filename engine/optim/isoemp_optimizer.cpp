@@ -24,6 +24,7 @@ void IsoempOptimizer::adopt(std::shared_ptr<const Problem> problem) {
   for (int i = 0; i < pool_->size(); ++i) {
     workspaces_.push_back(std::make_unique<RolloutWorkspace>(*problem_));
   }
+  clean_workspace_ = std::make_unique<RolloutWorkspace>(*problem_);
   noise_ = std::make_unique<ExplorationNoise>(problem_->basis.N(), problem_->exploration);
   const OptimizerSettings& o = problem_->optimizer;
   if (o.method == UpdaterMethod::kPi2) {
@@ -75,11 +76,20 @@ void IsoempOptimizer::add_observer(OptimizationObserver* observer) {
   observers_.push_back(observer);
 }
 
-std::shared_ptr<const Snapshot> IsoempOptimizer::evaluate() {
+void IsoempOptimizer::run_clean(Rollout& clean) {
+  // Its restarts use index 0 of a stream no noisy roll-out shares.
   const Problem& p = *problem_;
-  // The clean roll-out; its restarts use index 0 of a stream no noisy roll-out shares.
+  run_rollout(p, theta_, derive_seed(p.optimizer.seed, update_, ~0ull), *clean_workspace_, clean);
+}
+
+std::shared_ptr<const Snapshot> IsoempOptimizer::evaluate() {
   Rollout clean;
-  run_rollout(p, theta_, derive_seed(p.optimizer.seed, update_, ~0ull), *workspaces_[0], clean);
+  run_clean(clean);
+  return publish(std::move(clean));
+}
+
+std::shared_ptr<const Snapshot> IsoempOptimizer::publish(Rollout&& clean) {
+  const Problem& p = *problem_;
   auto snapshot = std::make_shared<Snapshot>(to_snapshot(std::move(clean)));
   snapshot->update = update_;
   snapshot->success = snapshot->cost.total < p.optimizer.min_total_cost;
@@ -110,18 +120,30 @@ std::shared_ptr<const Snapshot> IsoempOptimizer::evaluate() {
 
 bool IsoempOptimizer::step() {
   if (done_) return false;
-  if (!evaluated_) evaluate();  // unless evaluate() has just published this update
-  evaluated_ = false;
-  if (done_) return false;
   const Problem& p = *problem_;
+  // This update's clean roll-out, unless evaluate() has just published it. After the last
+  // update it is all there is to do.
+  const bool clean_due = !evaluated_;
+  evaluated_ = false;
+  if (clean_due && update_ >= p.optimizer.updates + extra_updates_) {
+    evaluate();
+    return false;
+  }
   const std::uint64_t base = p.optimizer.seed;
 
-  // Noisy roll-outs in parallel: each writes only its own slot.
+  // The noisy roll-outs and the clean one (index K) in parallel: each writes only its own
+  // slot. The clean one does not depend on the noisy ones, and they are only used once it has
+  // been published and found the search not yet converged.
   const int K = p.optimizer.rollouts;
   std::vector<PolicyParameters> noise(K);
   std::vector<Eigen::VectorXd> z(K), y(K);  // each step's normals and whitened step
   Eigen::VectorXd costs(K);
-  pool_->parallel_for(K, [&](int i, int worker) {
+  Rollout clean;
+  pool_->parallel_for(clean_due ? K + 1 : K, [&](int i, int worker) {
+    if (i == K) {
+      run_clean(clean);
+      return;
+    }
     std::mt19937_64 rng(derive_seed(base, update_, i));
     PolicyParameters& eps = noise[i];
     eps.theta_S.resize(theta_.theta_S.rows(), theta_.theta_S.cols());
@@ -132,6 +154,11 @@ bool IsoempOptimizer::step() {
     run_rollout(p, sample, rng(), *workspaces_[worker], r);
     costs[i] = r.cost.total;
   });
+  if (clean_due) {
+    publish(std::move(clean));
+    evaluated_ = false;
+    if (done_) return false;
+  }
 
   // The weighted mean of the samples, as theta plus the weighted mean of their noise (exact
   // where the noise is zero: locked components, a frozen shape), summed in a fixed order so

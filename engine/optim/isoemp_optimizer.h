@@ -12,6 +12,7 @@ namespace isoemp {
 
 class WorkerPool;
 class RolloutWorkspace;
+struct Rollout;
 class ExplorationNoise;
 class SearchDistribution;
 
@@ -67,10 +68,15 @@ class IsoempOptimizer {
 
  private:
   void adopt(std::shared_ptr<const Problem> problem);
+  // The clean roll-out of the current theta, in its own workspace (step() runs it beside the
+  // noisy ones); publish() turns it into this update's snapshot.
+  void run_clean(Rollout& clean);
+  std::shared_ptr<const Snapshot> publish(Rollout&& clean);
 
   std::shared_ptr<const Problem> problem_;
   std::unique_ptr<WorkerPool> pool_;
-  std::vector<std::unique_ptr<RolloutWorkspace>> workspaces_;
+  std::vector<std::unique_ptr<RolloutWorkspace>> workspaces_;  // one per worker
+  std::unique_ptr<RolloutWorkspace> clean_workspace_;
   std::unique_ptr<ExplorationNoise> noise_;
   std::unique_ptr<SearchDistribution> distribution_;
   std::unique_ptr<PolicyUpdater> updater_;
