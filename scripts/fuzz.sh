@@ -6,7 +6,8 @@
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 15, scripts/fuzz.sh 1200 c3d
 # ISOEMP_FUZZ_TIMEOUT=S changes the per-input timeout (wall clock: raise it on a loaded
 # machine or at nice 19); ISOEMP_FUZZ_NICE="nice -n 19" runs the targets niced;
-# ISOEMP_FUZZ_NO_BUILD=1 runs what is built.
+# ISOEMP_FUZZ_NO_BUILD=1 runs what is built; ISOEMP_FUZZ_RUNS=N also stops a target after N
+# executions (the campaign before a release: ISOEMP_FUZZ_RUNS=1000000 scripts/fuzz.sh 1200).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -62,11 +63,13 @@ for t in "${targets[@]}"; do
   args=(-max_total_time="$seconds" -timeout="${ISOEMP_FUZZ_TIMEOUT:-2}" -rss_limit_mb=2048 -max_len=65536
         -print_final_stats=1 -artifact_prefix="$artifacts/")
   [ -n "$dict" ] && args+=(-dict="tests/fuzz/dict/$dict.dict")
+  [ -n "${ISOEMP_FUZZ_RUNS:-}" ] && args+=(-runs="$ISOEMP_FUZZ_RUNS")
+  start=$SECONDS
   # shellcheck disable=SC2046
   if ${ISOEMP_FUZZ_NICE:-} "$build/tests/fuzz/fuzz_$t" "${args[@]}" "$corpus" $(seeds_of "$t") \
     "tests/fuzz/regressions/$t" 2>"$build/fuzz_$t.log"; then
     runs=$(grep -ao 'stat::number_of_executed_units: *[0-9]*' "$build/fuzz_$t.log" | grep -o '[0-9]*$' || echo "?")
-    echo "fuzz $t: ok, $runs executions in ${seconds} s"
+    echo "fuzz $t: ok, $runs executions in $((SECONDS - start)) s"
   else
     status=1
     echo "fuzz $t: FAILED (see $build/fuzz_$t.log; input in $artifacts/)"
