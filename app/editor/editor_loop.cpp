@@ -8,6 +8,7 @@
 #include "editor_host.h"
 #include "editor_script.h"
 #include "render/png_image.h"
+#include "scene/problem_builder.h"
 
 namespace isoemp::editor {
 namespace {
@@ -70,9 +71,20 @@ EditorBenchResult bench_editor(const std::string& scene, int width, int height, 
   EditorHost host(options, true, width, height);
   EditorApp& app = host.app();
   app.playback() = {true, 0.0, 1.0, false};  // the robot plays, as in a session
-  // Long enough that the search runs through every measured frame.
+  const auto catch_up = [&] {
+    for (int i = 0; i < 3 && !app.caught_up(); ++i) {
+      host.frame(1.0 / 60.0);
+      app.session().wait_idle();
+    }
+  };
+  // Long enough that the search runs through every measured frame: as many updates as the
+  // history's memory limit allows for this scene's T.
+  catch_up();
+  const auto first = app.session().view()->latest();
+  const long long T = first ? std::max<long long>(first->q.rows(), 1) : 1000;
   Scene long_search = app.document().scene();
-  long_search.optimizer.updates = 1000000;
+  long_search.optimizer.updates =
+      static_cast<int>(std::clamp<long long>(kMaxUpdatesTimesSamples / T - 1, 1, 1000000));
   app.document().edit(long_search, "bench");
 
   EditorBenchResult result;
@@ -90,10 +102,7 @@ EditorBenchResult bench_editor(const std::string& scene, int width, int height, 
     median = ms[ms.size() / 2];
     p90 = ms[std::min(ms.size() - 1, ms.size() * 9 / 10)];
   };
-  for (int i = 0; i < 3 && !app.caught_up(); ++i) {
-    host.frame(1.0 / 60.0);
-    app.session().wait_idle();
-  }
+  catch_up();
   measure(result.idle_median_ms, result.idle_p90_ms);
   app.session().run();
   const int before = app.session().view()->latest() ? app.session().view()->latest()->update : 0;

@@ -137,6 +137,27 @@ TEST(BenchRun, PrintsThreeWaysAndTheRatioLine) {
   }
 }
 
+// The shipped golf scene (T = 360): the bench's long search must fit the history's memory
+// limit, which a fixed million updates did not.
+TEST(BenchEdit, MeasuresBothPhasesOnTheShippedGolfScene) {
+  std::string out, err;
+  ASSERT_EQ(isoemp::test::run_isoemp("bench edit " + isoemp::test::asset("scenes/golf_lwr4.json") +
+                                         " --frames 100 --size 320x200",
+                                     &err, &out),
+            0)
+      << err;
+  double ratio = 0, fps = 0, ups = 0;
+  const size_t at = out.rfind("ratio optimizing/idle=");
+  ASSERT_NE(at, std::string::npos) << out;
+  ASSERT_EQ(
+      std::sscanf(out.c_str() + at, "ratio optimizing/idle=%lf fps=%lf updates_per_second=%lf",
+                  &ratio, &fps, &ups),
+      3)
+      << out;
+  EXPECT_GT(fps, 0);
+  EXPECT_GT(ups, 0);  // the search ran through the measured frames
+}
+
 TEST(BenchScaling, PrintsTheSweepsAndWritesTheCsvAndThePlot) {
   const std::string dir = isoemp::test::temp_path("bench_scaling");
   std::filesystem::remove_all(dir);
