@@ -18,8 +18,8 @@ class SearchDistribution;
 
 // The ISOEMP loop (paper Algorithm 2). Per update: a clean roll-out of theta (published as a
 // Snapshot; success ends the search when its total cost < min_total_cost), `rollouts` noisy
-// roll-outs theta + eps in parallel, the updater's weighted mean of the samples as the new
-// theta, and the exploration's own update (decay, adapted covariance or CMA-ES). Noise for
+// roll-outs theta + eps, all of them in parallel, the updater's weighted mean of the samples as the
+// new theta, and the exploration's own update (decay, adapted covariance or CMA-ES). Noise for
 // roll-out i of update k comes from derive_seed(seed, k, i), so the result is bit-identical
 // for any thread count. The search hands back result(): its best clean roll-out (or, with
 // Delivery::kLast, the last one), and ends early once the best stops improving
