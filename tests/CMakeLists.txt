@@ -50,6 +50,11 @@ isoemp_test(demonstration_test
   engine/demonstration/trc_reader_test.cpp
   engine/demonstration/demonstration_preparation_test.cpp
   engine/demonstration/demonstration_loader_test.cpp)
+# Under a sanitizer, repetitions over seeds that prove a statistical claim (and no more code)
+# run fewer seeds: the ASan suite's longest test was ten letter searches twice over.
+if(ISOEMP_SANITIZE)
+  set(ISOEMP_TEST_SANITIZED ISOEMP_TEST_UNDER_SANITIZER=1)
+endif()
 isoemp_test(optim_test
   engine/optim/exploration_noise_test.cpp
   engine/optim/policy_updater_test.cpp
@@ -58,6 +63,7 @@ isoemp_test(optim_test
   engine/optim/stomp_optimizer_test.cpp
   engine/optim/worker_pool_test.cpp
   engine/optim/worker_pool_race_test.cpp)
+target_compile_definitions(optim_test PRIVATE ${ISOEMP_TEST_SANITIZED})
 isoemp_test(scene_test engine/scene/scene_test.cpp engine/scene/problem_inputs_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp engine/report/joint_trajectory_test.cpp)
 isoemp_test(batch_test engine/batch/batch_manifest_test.cpp engine/batch/batch_runner_test.cpp)

@@ -151,9 +151,16 @@ TEST(IsoempOptimizer, EveryMethodIsBitIdenticalForAnyThreadCount) {
 TEST(IsoempOptimizer, DefaultsBeatTheFixedExplorationsBestOnTheLetter) {
   const Scene scene = load_scene(test::asset("scenes/letter_a_planar3r.json"));
   ASSERT_EQ(scene.optimizer.updates, 60);
+#ifdef ISOEMP_TEST_UNDER_SANITIZER
+  const std::uint64_t seeds = 3;  // the same code; each of the three wins in every build
+  const int needed = 3;
+#else
+  const std::uint64_t seeds = 10;
+  const int needed = 9;
+#endif
   int wins = 0;
   std::string costs;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
     Scene ours = scene;
     ours.optimizer.seed = seed;
     Scene paper = ours;
@@ -167,7 +174,7 @@ TEST(IsoempOptimizer, DefaultsBeatTheFixedExplorationsBestOnTheLetter) {
     wins += delivered < best_seen ? 1 : 0;
     costs += " " + std::to_string(delivered) + "/" + std::to_string(best_seen);
   }
-  EXPECT_GE(wins, 9) << "delivered/best seen:" << costs;
+  EXPECT_GE(wins, needed) << "delivered/best seen:" << costs;
 }
 
 TEST(IsoempOptimizer, ToleranceEndsTheSearchOnceTheBestStopsImproving) {
