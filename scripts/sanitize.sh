@@ -47,8 +47,8 @@ if [ "$which" = all ] || [ "$which" = thread ]; then
     -DISOEMP_SANITIZE=thread ${ISOEMP_SANITIZE_CMAKE_ARGS:-} >/dev/null
   stage "tsan build" cmake --build build-tsan -j "$jobs" --target optim_test editor_test batch_test
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
-  # Not the letter's ten-seed statistics (DefaultsBeat...): the same threaded loop as the other
-  # optimizer tests, ten times over, and alone most of this stage's time under TSan.
+  # Not the letter's statistics over seeds (DefaultsBeat...): the same threaded loop as the
+  # other optimizer tests, several times over, and most of this stage's time under TSan.
   stage "tsan ctest" ctest --test-dir build-tsan --output-on-failure -j "$jobs" --timeout 1500 \
     -R '^(WorkerPoolRace|IsoempOptimizer|OptimizationSession|BatchRunner)\.' \
     -E 'DefaultsBeatTheFixedExplorationsBestOnTheLetter'
