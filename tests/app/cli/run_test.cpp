@@ -140,12 +140,14 @@ TEST(BenchRun, PrintsThreeWaysAndTheRatioLine) {
 // The shipped golf scene (T = 360): the bench's long search must fit the history's memory
 // limit, which a fixed million updates did not.
 TEST(BenchEdit, MeasuresBothPhasesOnTheShippedGolfScene) {
+  // Its own editor settings folder, away from the editor tests running beside it.
+  setenv("ISOEMP_CONFIG_DIR", isoemp::test::temp_path("bench_edit_config").c_str(), 1);
   std::string out, err;
   ASSERT_EQ(isoemp::test::run_isoemp("bench edit " + isoemp::test::asset("scenes/golf_lwr4.json") +
                                          " --frames 10 --size 320x200",
                                      &err, &out),
             0)
-      << err;
+      << err << out;
   double ratio = 0, fps = 0, ups = 0;
   const size_t at = out.rfind("ratio optimizing/idle=");
   ASSERT_NE(at, std::string::npos) << out;
