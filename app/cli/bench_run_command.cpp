@@ -81,7 +81,7 @@ void add_bench_run_command(CLI::App& bench) {
     // When J is the number of usable cores, one thread pinned to each core in turn as well:
     // J threads can at best add up the cores' speeds, which on a virtual machine can differ.
     const std::vector<int> cores = usable_cores();
-    const bool per_core = rows[0].threads > 1 && rows[0].threads == static_cast<int>(cores.size());
+    bool per_core = rows[0].threads > 1 && rows[0].threads == static_cast<int>(cores.size());
     std::vector<double> one, all;
     std::vector<std::vector<double>> pinned(per_core ? cores.size() : 0);
     bool same_result = true;
@@ -93,7 +93,9 @@ void add_bench_run_command(CLI::App& bench) {
       same_result =
           same_result && a.final_cost == rows[0].final_cost && b.final_cost == rows[0].final_cost;
       for (size_t c = 0; c < pinned.size(); ++c) {
-        run_on_core(cores[c], [&] { pinned[c].push_back(time_run("", ours, 1).seconds); });
+        per_core = per_core && run_on_core(cores[c], [&] {
+                     pinned[c].push_back(time_run("", ours, 1).seconds);
+                   });
       }
     }
     std::sort(one.begin(), one.end());

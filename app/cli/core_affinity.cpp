@@ -16,16 +16,17 @@ std::vector<int> usable_cores() {
   return cores;
 }
 
-void run_on_core(int core, const std::function<void()>& f) {
+bool run_on_core(int core, const std::function<void()>& f) {
   cpu_set_t before;
   CPU_ZERO(&before);
-  const bool restore = pthread_getaffinity_np(pthread_self(), sizeof before, &before) == 0;
+  if (pthread_getaffinity_np(pthread_self(), sizeof before, &before) != 0) return false;
   cpu_set_t one;
   CPU_ZERO(&one);
   CPU_SET(core, &one);
-  pthread_setaffinity_np(pthread_self(), sizeof one, &one);
+  if (pthread_setaffinity_np(pthread_self(), sizeof one, &one) != 0) return false;
   f();
-  if (restore) pthread_setaffinity_np(pthread_self(), sizeof before, &before);
+  pthread_setaffinity_np(pthread_self(), sizeof before, &before);
+  return true;
 }
 
 }  // namespace isoemp::cli
