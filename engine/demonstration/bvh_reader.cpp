@@ -5,6 +5,8 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <sstream>
+#include <string>
 
 #include <assimp/anim.h>
 #include <assimp/scene.h>
@@ -29,8 +31,48 @@ struct Bvh {
   double rate = 0;
 };
 
+// The MOTION header's frame count, before assimp sees it: assimp reads "Frames: -90" as
+// about 4e9 frames and works for seconds (minutes under ASan) before it fails on the memory
+// (found by fuzzing). The count must be a whole number, and the file must hold a line of
+// values for each frame.
+void check_motion_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  long line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    std::istringstream words(line);
+    std::string word;
+    if (!(words >> word) || word != "MOTION") continue;
+    std::string frames_line;
+    ++line_number;
+    if (!std::getline(in, frames_line)) return;  // assimp names the missing header
+    std::istringstream frames_words(frames_line);
+    std::string key, count;
+    frames_words >> key >> count;
+    if (key != "Frames:") return;
+    if (count.empty() || count.size() > 9 ||
+        count.find_first_not_of("0123456789") != std::string::npos) {
+      throw Error(path + ":" + std::to_string(line_number) +
+                  ": BVH 'Frames:' expects a whole count, got '" + count + "'");
+    }
+    const long frames = std::stol(count);
+    std::getline(in, line);  // Frame Time:
+    long lines = 0;
+    while (lines < frames && std::getline(in, line)) {
+      if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;
+    }
+    if (lines < frames) {
+      throw Error(path + ":" + std::to_string(line_number) + ": BVH 'Frames: " + count +
+                  "', but the file holds " + std::to_string(lines) + " lines of frame values");
+    }
+    return;
+  }
+}
+
 Bvh load(const std::string& path) {
   if (!std::ifstream(path)) throw Error(path + ": cannot open BVH file");
+  check_motion_header(path);
   Bvh b;
   b.importer = std::make_unique<Assimp::Importer>();
   b.scene = b.importer->ReadFile(path, 0);

@@ -1,7 +1,10 @@
 #include "demonstration/bvh_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -151,6 +154,33 @@ TEST(BvhReader, BadJointAndBadFilesAreClearErrors) {
     }
   }
   EXPECT_THROW(read_bvh_info("/no/such.bvh"), Error);
+}
+
+// A frame count assimp would take for about 4e9 frames (seconds of work before it runs out of
+// memory: found by fuzzing), or more frames than the file has lines, is refused at once with
+// the header's line.
+TEST(BvhReader, FrameCountMustBeWholeAndHeld) {
+  const std::string full = motion_text();
+  const int line =
+      1 + static_cast<int>(std::count(full.begin(), full.begin() + full.find("Frames:"), '\n'));
+  for (const auto& [count, why] :
+       {std::pair<std::string, std::string>{"-90", "expects a whole count, got '-90'"},
+        {"4.5", "expects a whole count, got '4.5'"},
+        {"99999999999", "expects a whole count, got '99999999999'"},
+        {"5", "'Frames: 5', but the file holds 4 lines of frame values"}}) {
+    std::string text = full;
+    text.replace(text.find("Frames: 4"), 9, "Frames: " + count);
+    const std::string p = test::write_temp_file("frames.bvh", text);
+    try {
+      read_bvh_info(p);
+      ADD_FAILURE() << "no error for Frames: " << count;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()), p + ":" + std::to_string(line) + ": BVH " +
+                                           (why[0] == '\'' ? why : "'Frames:' " + why));
+    }
+  }
+  // The count as written is accepted.
+  EXPECT_NO_THROW(read_bvh_info(test::write_temp_file("frames.bvh", full)));
 }
 
 }  // namespace
