@@ -263,6 +263,13 @@ const std::vector<Case>& cases() {
              f.scene_with_demo("demo.trc", read_text_file(std::string(ISOEMP_FUZZ_REGRESSIONS) +
                                                           "/trc/numframes_overflows_int.trc")));
        }},
+      {"D12", "demo.bvh:5: BVH 'Frames:' expects a whole count, got '-90'",
+       [](const Fixture& f) {
+         // Found by fuzzing: assimp read it as about 4e9 frames and worked for seconds.
+         return f.run(
+             f.scene_with_demo("demo.bvh", read_text_file(std::string(ISOEMP_FUZZ_REGRESSIONS) +
+                                                          "/bvh/frames-negative-count.bvh")));
+       }},
       // Meshes.
       {"M01", "cannot read mesh",
        [](const Fixture& f) {
