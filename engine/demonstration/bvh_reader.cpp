@@ -1,11 +1,12 @@
 #include "demonstration/bvh_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include <assimp/anim.h>
@@ -34,39 +35,44 @@ struct Bvh {
 // The MOTION header's frame count, before assimp sees it: assimp reads "Frames: -90" as
 // about 4e9 frames and works for seconds (minutes under ASan) before it fails on the memory
 // (found by fuzzing). The count must be a whole number, and the file must hold a line of
-// values for each frame.
+// values for each frame. Tokens split on whitespace, as assimp's reader splits them.
 void check_motion_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::string line;
-  long line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    std::istringstream words(line);
-    std::string word;
-    if (!(words >> word) || word != "MOTION") continue;
-    std::string frames_line;
-    ++line_number;
-    if (!std::getline(in, frames_line)) return;  // assimp names the missing header
-    std::istringstream frames_words(frames_line);
-    std::string key, count;
-    frames_words >> key >> count;
-    if (key != "Frames:") return;
-    if (count.empty() || count.size() > 9 ||
-        count.find_first_not_of("0123456789") != std::string::npos) {
-      throw Error(path + ":" + std::to_string(line_number) +
-                  ": BVH 'Frames:' expects a whole count, got '" + count + "'");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t at = 0;
+  long line = 1;
+  const auto next = [&](std::string& token) {
+    for (; at < text.size() && std::isspace(static_cast<unsigned char>(text[at])); ++at) {
+      if (text[at] == '\n') ++line;
     }
-    const long frames = std::stol(count);
-    std::getline(in, line);  // Frame Time:
-    long lines = 0;
-    while (lines < frames && std::getline(in, line)) {
-      if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;
-    }
-    if (lines < frames) {
-      throw Error(path + ":" + std::to_string(line_number) + ": BVH 'Frames: " + count +
-                  "', but the file holds " + std::to_string(lines) + " lines of frame values");
-    }
-    return;
+    const size_t begin = at;
+    while (at < text.size() && !std::isspace(static_cast<unsigned char>(text[at]))) ++at;
+    token = text.substr(begin, at - begin);
+    return !token.empty();
+  };
+  std::string token;
+  while (next(token) && token != "MOTION") {
+  }
+  std::string count, frame, time, value;
+  if (!next(token) || token != "Frames:") return;  // assimp names what is missing
+  const long count_line = line;
+  next(count);
+  if (count.empty() || count.size() > 9 ||
+      count.find_first_not_of("0123456789") != std::string::npos) {
+    throw Error(path + ":" + std::to_string(count_line) +
+                ": BVH 'Frames:' expects a whole count, got '" + count + "'");
+  }
+  if (!next(frame) || frame != "Frame" || !next(time) || time != "Time:" || !next(value)) return;
+  const long frames = std::stol(count);
+  long lines = 0;  // lines holding values after the frame time's
+  for (size_t end = text.find('\n', at); end != std::string::npos && lines < frames;
+       end = text.find('\n', end + 1)) {
+    const size_t from = end + 1, to = std::min(text.find('\n', from), text.size());
+    if (text.find_first_not_of(" \t\r", from) < to) ++lines;
+  }
+  if (lines < frames) {
+    throw Error(path + ":" + std::to_string(count_line) + ": BVH 'Frames: " + count +
+                "', but the file holds " + std::to_string(lines) + " lines of frame values");
   }
 }
 
