@@ -88,6 +88,7 @@ add_library(libisoemp_render
   ${SHADER_CPP}
   render/png_image.cpp
   render/orbit_camera.cpp
+  render/driver_heap.cpp
   render/osmesa_context.cpp
   render/glfw_window_context.cpp
   render/renderer.cpp

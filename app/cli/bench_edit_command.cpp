@@ -1,4 +1,4 @@
-// isoemp bench edit: the editor's frame time while the search runs (target: >= 30 fps).
+// isoemp bench edit: the editor's frame time while the search runs (issue 16's target: >= 60 fps at 1280 x 800 on llvmpipe).
 #include <cstdio>
 
 #include "commands.h"
@@ -36,9 +36,9 @@ void add_bench_edit_command(CLI::App& bench) {
     std::printf("| optimizing | %.2f | %.2f | %.1f | %.1f |\n", r.searching_median_ms,
                 r.searching_p90_ms, 1000.0 / r.searching_median_ms, r.updates_per_second);
     const double fps = 1000.0 / r.searching_median_ms;
-    std::printf("ratio optimizing/idle=%.2f fps=%.1f updates_per_second=%.1f target_30fps=%s\n",
+    std::printf("ratio optimizing/idle=%.2f fps=%.1f updates_per_second=%.1f target_60fps=%s\n",
                 r.searching_median_ms / r.idle_median_ms, fps, r.updates_per_second,
-                fps >= 30.0 ? "met" : "missed");
+                fps >= 60.0 ? "met" : "missed");
   });
 }
 

@@ -3,6 +3,7 @@
 #include <GLFW/glfw3.h>
 
 #include "common/error.h"
+#include "render/driver_heap.h"
 #include "render/glfw_window_context.h"
 
 namespace isoemp {
@@ -23,6 +24,7 @@ struct GlfwWindowContext::Impl {
 
 GlfwWindowContext::GlfwWindowContext(const std::string& title, int width, int height)
     : impl_(std::make_unique<Impl>()) {
+  keep_freed_heap_for_gl();
   if (!glfwInit()) throw Error("cannot open a window: " + last_glfw_error());
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "render/driver_heap.h"
 #include "render/gl_context.h"
 
 namespace isoemp {
@@ -28,6 +29,7 @@ class OsMesaContext : public GlContext {
                               OSMESA_CONTEXT_MINOR_VERSION,
                               3,
                               0};
+    keep_freed_heap_for_gl();
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
     if (!context_) throw Error("OSMesa: cannot create an OpenGL 3.3 core context");
     make_current();

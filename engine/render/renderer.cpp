@@ -221,7 +221,7 @@ struct Renderer::Impl {
     glBindVertexArray(line_vao);
     glBindBuffer(GL_ARRAY_BUFFER, line_vbo);
     glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(float), vertices.data(), GL_STREAM_DRAW);
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(vertices.size() / 7));
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(vertices.size() / 14));
   }
 
   static void add_segment(std::vector<float>& v, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -353,18 +353,23 @@ struct Renderer::Impl {
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   impl_->mesh_program = link({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "mesh.frag"}});
-  impl_->line_program = link({{GL_VERTEX_SHADER, "line.vert"},
-                              {GL_GEOMETRY_SHADER, "line.geom"},
-                              {GL_FRAGMENT_SHADER, "line.frag"}});
+  impl_->line_program = link({{GL_VERTEX_SHADER, "line.vert"}, {GL_FRAGMENT_SHADER, "line.frag"}});
   glGenVertexArrays(1, &impl_->line_vao);
   glBindVertexArray(impl_->line_vao);
   glGenBuffers(1, &impl_->line_vbo);
   glBindBuffer(GL_ARRAY_BUFFER, impl_->line_vbo);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
-                        reinterpret_cast<void*>(3 * sizeof(float)));
+  // One instance per segment: its two vertices (position, colour) side by side.
+  const GLsizei segment = 14 * sizeof(float);
+  for (GLuint end = 0; end < 2; ++end) {
+    const size_t offset = end * 7 * sizeof(float);
+    glEnableVertexAttribArray(2 * end);
+    glVertexAttribPointer(2 * end, 3, GL_FLOAT, GL_FALSE, segment, reinterpret_cast<void*>(offset));
+    glVertexAttribDivisor(2 * end, 1);
+    glEnableVertexAttribArray(2 * end + 1);
+    glVertexAttribPointer(2 * end + 1, 4, GL_FLOAT, GL_FALSE, segment,
+                          reinterpret_cast<void*>(offset + 3 * sizeof(float)));
+    glVertexAttribDivisor(2 * end + 1, 1);
+  }
   glBindVertexArray(0);
 }
 
