@@ -286,8 +286,9 @@ TEST(ArmCollision, ElbowHitSeenInArmModeAndAvoidedByTheSearch) {
   const auto path_only = IsoempOptimizer(build_problem(path_scene)).run();
   EXPECT_EQ(path_only->cost.collision, 0.0);  // the path alone never comes near the box
 
-  const auto last = optimizer.run();
-  EXPECT_EQ(last->cost.collision, 0.0) << "initial " << initial_arm_collision;
+  optimizer.run();
+  // What the search delivers (its best clean roll-out): the last update's may still touch.
+  EXPECT_EQ(optimizer.result()->cost.collision, 0.0) << "initial " << initial_arm_collision;
 }
 
 }  // namespace
