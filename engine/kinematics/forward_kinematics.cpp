@@ -1,5 +1,6 @@
 #include "kinematics/forward_kinematics.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -47,6 +48,16 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   const auto& joints = model.joints();
+  // Every joint's sine and cosine first: they depend on q alone, so they run side by side
+  // instead of waiting, joint by joint, for the chain of rotations.
+  constexpr int kBatch = 16;
+  double sines[kBatch], cosines[kBatch];
+  const int batched = std::min(model.dof(), kBatch);
+  for (int i = 0; i < batched; ++i) {
+    const Joint& joint = joints[i];
+    const int k = joint.principal_axis;
+    fast_sincos(joint.multiplier * q[i] * (k >= 0 ? joint.axis[k] : 1.0), sines[i], cosines[i]);
+  }
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = joints[i];
     p += R * joint.origin.translation();
@@ -56,7 +67,12 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
       const double sign = joint.axis[k];  // +1 or -1
       ws.axes[i] = sign * R.col(k);
       double s, c;
-      fast_sincos(joint.multiplier * q[i] * sign, s, c);  // multiplier: a mimic joint's, else 1
+      if (i < batched) {
+        s = sines[i];
+        c = cosines[i];
+      } else {
+        fast_sincos(joint.multiplier * q[i] * sign, s, c);  // multiplier: a mimic joint's, else 1
+      }
       const int a = (k + 1) % 3;
       const int b = (k + 2) % 3;
       const Eigen::Vector3d r_a = R.col(a);
