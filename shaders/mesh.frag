@@ -17,6 +17,9 @@ void main() {
   vec3 fill = normalize(vec3(-0.6, -0.5, 0.35));
   vec3 ambient = mix(vec3(0.20, 0.20, 0.22), vec3(0.40, 0.41, 0.44), 0.5 + 0.5 * n.z);
   float diffuse = 0.70 * max(dot(n, key), 0.0) + 0.25 * max(dot(n, fill), 0.0) + 0.15 * max(dot(n, v), 0.0);
-  float specular = 0.30 * pow(max(dot(n, normalize(key + v)), 0.0), 40.0);
+  // x^40 as x^32 x^8 by squaring: llvmpipe's pow is an exp2 of a log2 for every pixel.
+  float h = max(dot(n, normalize(key + v)), 0.0);
+  float h2 = h * h, h4 = h2 * h2, h8 = h4 * h4, h16 = h8 * h8;
+  float specular = 0.30 * (h16 * h16 * h8);
   fragment = vec4(base.rgb * (ambient + diffuse) + vec3(specular), base.a);
 }

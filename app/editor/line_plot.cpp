@@ -8,6 +8,11 @@
 #include <imgui.h>
 
 namespace isoemp::editor {
+namespace {
+// A whole number of pixels: ImGui then draws an anti-aliased line from its font texture, two
+// triangles a segment, where a fractional width takes six (llvmpipe pays per triangle).
+constexpr float kLineWidth = 2.0f;
+}  // namespace
 
 void line_plot(const char* id, const std::vector<PlotSeries>& series, float height, bool log_y,
                const char* x_label) {
@@ -67,14 +72,14 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, float heig
     std::vector<ImVec2> points;
     for (size_t i = 0; i < s.y.size(); ++i) {
       if ((log_y && !(s.y[i] > 0)) || !std::isfinite(s.y[i])) {
-        if (points.size() > 1) draw->AddPolyline(points.data(), points.size(), s.color, 0, 1.5f);
+        if (points.size() > 1) draw->AddPolyline(points.data(), points.size(), s.color, 0, kLineWidth);
         points.clear();
         continue;
       }
       points.push_back(to_screen(s.x[i], s.y[i]));
     }
     if (points.size() == 1) draw->AddCircleFilled(points[0], 2.0f, s.color);
-    if (points.size() > 1) draw->AddPolyline(points.data(), points.size(), s.color, 0, 1.5f);
+    if (points.size() > 1) draw->AddPolyline(points.data(), points.size(), s.color, 0, kLineWidth);
   }
   draw->PopClipRect();
 
