@@ -1,4 +1,5 @@
-// isoemp bench edit: the editor's frame time while the search runs (issue 16's target: >= 60 fps at 1280 x 800 on llvmpipe).
+// isoemp bench edit: the editor's frame time while the search runs (target: >= 60 fps at
+// 1280 x 800 on llvmpipe).
 #include <cstdio>
 
 #include "commands.h"

@@ -72,7 +72,8 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, float heig
     std::vector<ImVec2> points;
     for (size_t i = 0; i < s.y.size(); ++i) {
       if ((log_y && !(s.y[i] > 0)) || !std::isfinite(s.y[i])) {
-        if (points.size() > 1) draw->AddPolyline(points.data(), points.size(), s.color, 0, kLineWidth);
+        if (points.size() > 1)
+          draw->AddPolyline(points.data(), points.size(), s.color, 0, kLineWidth);
         points.clear();
         continue;
       }
