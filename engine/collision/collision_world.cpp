@@ -213,6 +213,12 @@ double closed_form(const Convex& a, const Placed& pa, const Convex& b, const Pla
 
 }  // namespace
 
+// Whether p lies farther than r from the axis-aligned box, without a square root.
+bool farther_than(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& p, double r) {
+  const Eigen::Vector3d gap = ((p - box.center()).cwiseAbs() - 0.5 * box.sizes()).cwiseMax(0.0);
+  return r >= 0.0 && gap.squaredNorm() > r * r;
+}
+
 // A robot link's shapes and a sphere around them all, in the frame the link rides on: one
 // test against each obstacle rules it out for the whole link before any shape is placed.
 struct LinkGeometry {
@@ -401,7 +407,7 @@ void CollisionWorld::link_clearances(const KinematicsWorkspace& ws, double cutof
   out.assign(L, LinkClearance{});
   // Per-thread scratch, so that this hot path (every step of every roll-out) does not
   // allocate: the placed shapes, each link's bounding-sphere centre in W and its lower bound
-  // on the distance to each obstacle.
+  // on the distance to each obstacle (infinity where the obstacle is beyond the cutoff).
   struct Scratch {
     std::vector<Placed> placed;
     std::vector<Eigen::Vector3d> centres;
@@ -426,6 +432,14 @@ void CollisionWorld::link_clearances(const KinematicsWorkspace& ws, double cutof
     if (moves) {
       double* near = s.near.data() + l * O;
       for (size_t i = 0; i < O; ++i) {
+        // A link sphere clear of the obstacle's world box by more than the cutoff is never
+        // checked against it: known from a squared distance, without the exact bound's
+        // rotation and square root (most links at most steps, in arm mode's hot path).
+        if (w.obstacles[i].type != Obstacle::Type::kPlane &&
+            farther_than(w.boxes[i], centre, g.radius + cutoff + kMargin)) {
+          near[i] = std::numeric_limits<double>::infinity();
+          continue;
+        }
         near[i] = w.point_bound(i, centre) - g.radius;  // <= each shape's distance
         needed = needed || near[i] <= cutoff;
       }
