@@ -211,13 +211,13 @@ double closed_form(const Convex& a, const Placed& pa, const Convex& b, const Pla
   return signed_core - kMargin - r.radius;
 }
 
-}  // namespace
-
 // Whether p lies farther than r from the axis-aligned box, without a square root.
 bool farther_than(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& p, double r) {
   const Eigen::Vector3d gap = ((p - box.center()).cwiseAbs() - 0.5 * box.sizes()).cwiseMax(0.0);
   return r >= 0.0 && gap.squaredNorm() > r * r;
 }
+
+}  // namespace
 
 // A robot link's shapes and a sphere around them all, in the frame the link rides on: one
 // test against each obstacle rules it out for the whole link before any shape is placed.

@@ -18,6 +18,7 @@ namespace {
 // Returns how far the heap's end moved back when they were freed.
 long heap_given_back() {
   std::vector<char*> blocks;
+  blocks.reserve(64);
   for (int i = 0; i < 64; ++i) {
     blocks.push_back(static_cast<char*>(std::malloc(64 << 10)));
     std::memset(blocks.back(), i, 64 << 10);  // touched, as a driver's buffer is
