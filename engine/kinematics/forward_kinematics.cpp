@@ -9,10 +9,15 @@
 namespace isoemp {
 namespace {
 
-// Rotation by angle about a unit axis (Rodrigues).
-Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& a, double angle) {
-  double s, c;
-  fast_sincos(angle, s, c);
+// Sine and cosine of joint i's rotation: about its principal axis's positive direction when
+// it has one (axis[k] is +1 or -1), else about its axis; multiplier: a mimic joint's, else 1.
+void joint_sincos(const Joint& joint, double q, double& s, double& c) {
+  const int k = joint.principal_axis;
+  fast_sincos(joint.multiplier * q * (k >= 0 ? joint.axis[k] : 1.0), s, c);
+}
+
+// Rotation by the angle whose sine and cosine are s, c about a unit axis (Rodrigues).
+Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& a, double s, double c) {
   const double v = 1.0 - c;
   Eigen::Matrix3d r;
   r << c + a.x() * a.x() * v, a.x() * a.y() * v - a.z() * s, a.x() * a.z() * v + a.y() * s,
@@ -21,16 +26,15 @@ Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& a, double angle) {
   return r;
 }
 
-// R * rotation(axis, angle), exploiting a principal axis: only two columns of R change.
-void rotate_about_joint_axis(const Joint& joint, double angle, const Eigen::Matrix3d& R,
+// R * the joint's rotation (s, c from joint_sincos), exploiting a principal axis: only two
+// columns of R change.
+void rotate_about_joint_axis(const Joint& joint, double s, double c, const Eigen::Matrix3d& R,
                              Eigen::Matrix3d& out) {
   const int k = joint.principal_axis;
   if (k < 0) {
-    out.noalias() = R * axis_rotation(joint.axis, angle);
+    out.noalias() = R * axis_rotation(joint.axis, s, c);
     return;
   }
-  double s, c;
-  fast_sincos(angle * joint.axis[k], s, c);  // axis[k] is +1 or -1
   const int a = (k + 1) % 3;
   const int b = (k + 2) % 3;
   out.col(k) = R.col(k);
@@ -53,26 +57,21 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
   constexpr int kBatch = 16;
   double sines[kBatch], cosines[kBatch];
   const int batched = std::min(model.dof(), kBatch);
-  for (int i = 0; i < batched; ++i) {
-    const Joint& joint = joints[i];
-    const int k = joint.principal_axis;
-    fast_sincos(joint.multiplier * q[i] * (k >= 0 ? joint.axis[k] : 1.0), sines[i], cosines[i]);
-  }
+  for (int i = 0; i < batched; ++i) joint_sincos(joints[i], q[i], sines[i], cosines[i]);
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = joints[i];
     p += R * joint.origin.translation();
+    double s, c;
+    if (i < batched) {
+      s = sines[i];
+      c = cosines[i];
+    } else {
+      joint_sincos(joint, q[i], s, c);
+    }
     const int k = joint.principal_axis;
     if (joint.origin_is_translation && k >= 0 && joint.is_revolute()) {
       // The common case (every shipped arm): rotate two columns of R in place.
-      const double sign = joint.axis[k];  // +1 or -1
-      ws.axes[i] = sign * R.col(k);
-      double s, c;
-      if (i < batched) {
-        s = sines[i];
-        c = cosines[i];
-      } else {
-        fast_sincos(joint.multiplier * q[i] * sign, s, c);  // multiplier: a mimic joint's, else 1
-      }
+      ws.axes[i] = joint.axis[k] * R.col(k);
       const int a = (k + 1) % 3;
       const int b = (k + 2) % 3;
       const Eigen::Vector3d r_a = R.col(a);
@@ -94,12 +93,11 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
     } else {
       ws.axes[i].noalias() = R_joint * joint.axis;
     }
-    const double motion = joint.multiplier * q[i];  // a mimic joint's multiplier, else 1
     if (joint.is_revolute()) {
-      rotate_about_joint_axis(joint, motion, R_joint, R);
+      rotate_about_joint_axis(joint, s, c, R_joint, R);
     } else {
       R = R_joint;
-      p += ws.axes[i] * motion;
+      p += ws.axes[i] * (joint.multiplier * q[i]);  // a mimic joint's multiplier, else 1
     }
     ws.joint_frames[i].linear() = R;
     ws.joint_frames[i].translation() = p;
