@@ -30,6 +30,10 @@ class IkSolver {
   // Restarts the stream of random restart configurations (solvers without restarts ignore
   // it), so that a caller can make results independent of the solver's history.
   virtual void reseed(std::uint64_t /*seed*/) {}
+  // The next solve begins a path: solvers that carry something from one step of a path to
+  // the next (LevenbergMarquardtIk: the curvature and the damping) forget the last solves,
+  // so that a path's answers do not depend on what the solver did before.
+  virtual void start_path() {}
   // The kinematics at the last solve's result.q when the solver still holds them (so that a
   // caller needing the links' frames saves a forward kinematics pass), else nullptr.
   virtual const KinematicsWorkspace* result_kinematics() const { return nullptr; }

@@ -17,9 +17,14 @@ constexpr double kLambdaMin = 1e-12;
 constexpr double kLambdaMax = 1e8;
 // Damping after an accepted and after a rejected step. Shrinking by 0.3 rather than 0.1
 // takes fewer iterations: 21 % fewer on golf_lwr4's roll-outs, 5 % fewer from random seeds
-// (a fast shrink overshoots into steps that are then rejected).
+// (a fast shrink overshoots into steps that are then rejected). An accepted step right after
+// a rejected one keeps its damping: the rejection has just shown that less fails.
 constexpr double kLambdaAfterAccepted = 0.3;
 constexpr double kLambdaAfterRejected = 10.0;
+// A residual above this many times the tolerance (a target out of reach) hands its final
+// damping on to the next step of a path. Below it the next target is likely reachable, and an
+// inherited damping would only slow the steps there into a stall.
+constexpr double kFarFromTolerance = 10.0;
 // Stall: consecutive accepted steps that each improve ||e||^2 by less than this fraction.
 // While restarts remain a slow attempt is cut early (a fresh random start is cheaper than
 // creeping out of a poor basin); the last attempt only stops when progress has died.
@@ -125,6 +130,8 @@ LevenbergMarquardtIk::LevenbergMarquardtIk(const RobotModel& model, const IkOpti
       q_try_(model.dof()),
       dq_(model.dof()),
       best_q_(model.dof()),
+      before_q_(model.dof()),
+      seed_q_(model.dof()),
       rng_(options.seed) {}
 
 std::unique_ptr<IkSolver> LevenbergMarquardtIk::clone() const {
@@ -132,7 +139,8 @@ std::unique_ptr<IkSolver> LevenbergMarquardtIk::clone() const {
 }
 
 template <int M>
-double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last, int& iterations) {
+double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last, bool curved,
+                                     double lambda_floor, int& iterations) {
   using Vector = Eigen::Matrix<double, M, 1>;
   const double w = options_.orientation_weight;
   const double tolerance_sq = options_.tolerance * options_.tolerance;
@@ -141,17 +149,29 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last,
   if (!ws_valid_ || q_ != ws_q_) forward_kinematics(model_, q_, ws_);
   Vector e = weighted_pose_error<M>(target, ws_.end, w);
   double E = e.squaredNorm();
-  double lambda = std::max(kLambdaFromError * E, kLambdaMin);
+  double lambda = std::max({kLambdaFromError * E, lambda_floor, kLambdaMin});
   const double stall_improvement = last ? kStallImprovementLast : kStallImprovementWithRestarts;
   const int stall_steps = last ? kStallStepsLast : kStallStepsWithRestarts;
   int slow_steps = 0;
+  bool rejected = false;   // the last step was rejected
   bool J_current = false;  // J_ holds the Jacobian at q_ (a rejected step leaves q_ as it was)
   for (int it = 0; it < options_.max_iterations && E >= tolerance_sq; ++it) {
     ++iterations;
     if (!J_current) task_jacobian<M>(model_, ws_, w, J_);
     J_current = true;
     auto Jm = J_.topRows<M>();
-    damped_step<M>(Jm, e, lambda, dq_);
+    // The first step aims at e less the curvature the last step of the path met (see the
+    // header); the others at e.
+    Vector e_step = e;
+    if constexpr (M == 3) {
+      if (curved) {
+        dq_ = q_ - before_q_;
+        Vector half_curvature = before_p_ - ws_.end.translation();
+        for (int j = 0; j < model_.dof(); ++j) half_curvature += Jm.col(j) * dq_[j];
+        e_step -= half_curvature;
+      }
+    }
+    damped_step<M>(Jm, e_step, lambda, dq_);
     // Joints resting on a limit that the step pushes further out would only be clamped back
     // and stall the search; lock them (zero their columns) and let the others do the work.
     bool locked = false;
@@ -163,26 +183,32 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last,
         J_current = false;
       }
     }
-    if (locked) damped_step<M>(Jm, e, lambda, dq_);
+    if (locked) damped_step<M>(Jm, e_step, lambda, dq_);
     q_try_ = q_ + dq_;
     model_.clamp(q_try_);
     forward_kinematics(model_, q_try_, ws_try_);
     const Vector e_try = weighted_pose_error<M>(target, ws_try_.end, w);
     const double E_try = e_try.squaredNorm();
     if (E_try < E) {
+      curved = false;
       slow_steps = (E - E_try < stall_improvement * E) ? slow_steps + 1 : 0;
       q_.swap(q_try_);
       std::swap(ws_, ws_try_);
       J_current = false;
       e = e_try;
       E = E_try;
-      lambda = std::max(lambda * kLambdaAfterAccepted, kLambdaMin);
+      if (!rejected) lambda = std::max(lambda * kLambdaAfterAccepted, kLambdaMin);
+      rejected = false;
       if (slow_steps >= stall_steps) break;
+    } else if (curved) {
+      curved = false;  // a wrong prediction: the plain step next, at the same damping
     } else {
       lambda *= kLambdaAfterRejected;
+      rejected = true;
       if (lambda > kLambdaMax) break;
     }
   }
+  path_.end_lambda = lambda;
   return E;
 }
 
@@ -192,6 +218,15 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
   const double tolerance_sq = options_.tolerance * options_.tolerance;
   q_ = seed;
   model_.clamp(q_);
+  // The next step of a path: the seed is the last answer (ws_ holds its kinematics). From
+  // an answer out of reach the damping carries on; from a converged one that itself
+  // continued from a converged one, their difference predicts this step's curvature.
+  const bool next_step = path_.last_answer && ws_is_result_ && q_ == ws_q_;
+  const bool continues = next_step && path_.last_converged;
+  const bool curved = !pose && continues && path_.last_continued;
+  const double lambda_floor = next_step && path_.last_far ? path_.end_lambda : 0.0;
+  const Eigen::Vector3d seed_p = ws_.end.translation();
+  if (continues) seed_q_ = q_;
   int iterations = 0;
   double best = std::numeric_limits<double>::infinity();
   int restarts = 0;
@@ -202,8 +237,10 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
       ++restarts;
     }
     const bool last = round == options_.restarts;
-    const double E =
-        pose ? attempt<6>(target, last, iterations) : attempt<3>(target, last, iterations);
+    const bool first = round == 0;
+    const double floor = first ? lambda_floor : 0.0;
+    const double E = pose ? attempt<6>(target, last, false, floor, iterations)
+                          : attempt<3>(target, last, curved && first, floor, iterations);
     if (E < best) {
       best = E;
       best_q_ = q_;
@@ -212,6 +249,15 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
     }
     if (best < tolerance_sq) break;
   }
+  const bool converged = best < tolerance_sq;
+  path_.last_answer = true;
+  path_.last_continued = continues && converged;
+  if (path_.last_continued) {
+    before_q_.swap(seed_q_);
+    before_p_ = seed_p;
+  }
+  path_.last_converged = converged;
+  path_.last_far = best > kFarFromTolerance * kFarFromTolerance * tolerance_sq;
   ws_q_ = q_;  // ws_ holds the kinematics of the last attempt's q_
   ws_valid_ = true;
   ws_is_result_ = best_round == restarts;

@@ -21,22 +21,15 @@ struct TrajectoryIkResult {
 };
 
 struct TrackingOptions {
-  // Seed step t (t >= 3) from the last answer plus the part of the last joint step that moved
-  // the task, q_{t-1} + J^+ J (q_{t-1} - q_{t-2}) with J at q_{t-1}, when both converged and
-  // the solver shares its kinematics (else from the last answer). Plain 2 q_{t-1} - q_{t-2}
-  // would carry a redundant arm's null-space motion on from step to step and drift it into
-  // its limits. Off by default: on golf_lwr4 it saves 12 % of the LM iterations but costs a
-  // forward kinematics pass per step at the new seed, 8 % more work in all.
-  bool extrapolate = false;
   // Keep every step's joint frames (from the solver's own last kinematics where it holds
   // them), for costs that place the links.
   bool keep_frames = false;
 };
 
 // Solves each target in turn, warm-started from the previous step's answer (q0 for the
-// first; see TrackingOptions). A step that cannot be reached keeps its best residual and the
-// next step starts from its best configuration. `step` is scratch that callers may reuse
-// across calls; with it and `result` reused, tracking allocates nothing.
+// first), as one path of the solver (IkSolver::start_path). A step that cannot be reached
+// keeps its best residual and the next step starts from its best configuration. `step` is scratch
+// that callers may reuse across calls; with it and `result` reused, tracking allocates nothing.
 void track_trajectory(IkSolver& solver, const std::vector<Eigen::Isometry3d>& targets,
                       const Eigen::Ref<const Eigen::VectorXd>& q0, TrajectoryIkResult& result,
                       IkResult& step, const TrackingOptions& options = {});

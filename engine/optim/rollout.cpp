@@ -54,6 +54,7 @@ void run_rollout(const Problem& problem, const PolicyParameters& theta, std::uin
   }
   // Step 1 from q0 (restarting only if q0 cannot reach it), then warm starts.
   ws.first_step->reseed(seed);
+  ws.first_step->start_path();
   ws.first_step->solve(ws.targets[0], problem.q0, ws.step);
   // Arm collision places every link at every step: keep the tracker's own kinematics for it.
   TrackingOptions tracking;

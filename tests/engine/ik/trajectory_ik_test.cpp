@@ -44,40 +44,85 @@ TEST(TrackTrajectory, WarmStartedSmoothPathSucceedsAtEveryStep) {
   }
 }
 
-// The extrapolated seed needs fewer iterations on a smooth path, and its projection keeps a
-// redundant arm from drifting: the joint path stays as close to the plain warm start's.
-TEST(TrackTrajectory, ExtrapolatedSeedsSaveIterationsWithoutDrift) {
+// The same path solved step by step by solvers without a history (each step plain
+// Levenberg-Marquardt from the last answer), with the total iteration count.
+TrajectoryIkResult track_without_history(const RobotModel& model, const IkOptions& options,
+                                         const std::vector<Eigen::Isometry3d>& path,
+                                         const Eigen::VectorXd& q0) {
+  TrajectoryIkResult result;
+  result.q.resize(static_cast<int>(path.size()), model.dof());
+  Eigen::VectorXd q = q0;
+  for (size_t t = 0; t < path.size(); ++t) {
+    LevenbergMarquardtIk fresh(model, options);
+    const IkResult step = fresh.solve(path[t], q);
+    q = step.q;
+    result.q.row(static_cast<int>(t)) = q.transpose();
+    result.iterations += step.iterations;
+    result.converged_steps += step.converged ? 1 : 0;
+  }
+  return result;
+}
+
+// Tracking allows for the path's curvature in each step's first iteration: on a smooth path
+// nearly every step converges in one iteration (a plain Gauss-Newton step from the last
+// answer lands just outside the 0.1 mm tolerance on about half of them), and the joint path
+// stays the plain one's. The kept frames are the kinematics of each step's answer.
+TEST(TrackTrajectory, CurvatureLetsASmoothPathConvergeInOneIterationPerStep) {
   const RobotModel model = RobotModel::from_urdf_file(test::asset("robots/lwr4.urdf"));
   IkOptions options;
   options.tolerance = 1e-4;
   LevenbergMarquardtIk ik(model, options);
-  const auto path = circle(Eigen::Vector3d(0.5, 0.0, 0.6), 0.15, 360);
+  constexpr int T = 60;  // 1.6 cm a step, as golf_lwr4's swing
+  const auto path = circle(Eigen::Vector3d(0.5, 0.0, 0.6), 0.15, T);
   IkOptions first_options = options;
   first_options.restarts = 20;
   LevenbergMarquardtIk first(model, first_options);
   const IkResult start = first.solve(path[0], Eigen::VectorXd::Constant(model.dof(), 0.3));
   ASSERT_TRUE(start.converged);
-  TrajectoryIkResult plain, extrapolated;
+  const TrajectoryIkResult plain = track_without_history(model, options, path, start.q);
+  TrajectoryIkResult curved;
   IkResult step;
-  track_trajectory(ik, path, start.q, plain, step);
   TrackingOptions tracking;
-  tracking.extrapolate = true;
   tracking.keep_frames = true;
-  track_trajectory(ik, path, start.q, extrapolated, step, tracking);
-  EXPECT_EQ(extrapolated.converged_steps, 360);
-  EXPECT_LT(extrapolated.iterations, plain.iterations);
-  EXPECT_LT((extrapolated.q - plain.q).rowwise().norm().maxCoeff(), 0.05);
-  // The kept frames are the kinematics of each step's answer.
-  ASSERT_EQ(extrapolated.joint_frames.size(), 360u * model.dof());
+  track_trajectory(ik, path, start.q, curved, step, tracking);
+  EXPECT_EQ(plain.converged_steps, T);
+  EXPECT_EQ(curved.converged_steps, T);
+  EXPECT_LE(curved.iterations, T + 3);
+  EXPECT_GE(plain.iterations, 3 * T / 2);
+  EXPECT_LT((curved.q - plain.q).rowwise().norm().maxCoeff(), 0.01);
+  ASSERT_EQ(curved.joint_frames.size(), static_cast<size_t>(T * model.dof()));
   KinematicsWorkspace ws(model);
-  for (int t : {0, 100, 359}) {
-    forward_kinematics(model, extrapolated.q.row(t).transpose(), ws);
+  for (int t : {0, T / 2, T - 1}) {
+    forward_kinematics(model, curved.q.row(t).transpose(), ws);
     for (int i = 0; i < model.dof(); ++i) {
-      EXPECT_TRUE(
-          extrapolated.joint_frames[t * model.dof() + i].isApprox(ws.joint_frames[i], 1e-12))
+      EXPECT_TRUE(curved.joint_frames[t * model.dof() + i].isApprox(ws.joint_frames[i], 1e-12))
           << "step " << t << " joint " << i;
     }
   }
+}
+
+// Where the path turns back, the prediction is wrong for a step: the plain step follows and
+// every step still converges, in no more iterations than without the prediction.
+TEST(TrackTrajectory, CurvaturePredictionRecoversWhereThePathTurnsBack) {
+  const RobotModel model = RobotModel::from_urdf_file(test::asset("robots/lwr4.urdf"));
+  IkOptions options;
+  options.tolerance = 1e-4;
+  std::vector<Eigen::Isometry3d> path(90, Eigen::Isometry3d::Identity());
+  for (int t = 0; t < 90; ++t) {
+    const double s = (t % 30) / 29.0;  // three strokes, each back to where it began
+    const double u = (t / 30) % 2 == 0 ? s : 1.0 - s;
+    path[t].translation() = Eigen::Vector3d(0.5, -0.2 + 0.4 * u, 0.6 + 0.1 * std::sin(M_PI * u));
+  }
+  IkOptions first_options = options;
+  first_options.restarts = 20;
+  LevenbergMarquardtIk first(model, first_options);
+  const IkResult start = first.solve(path[0], Eigen::VectorXd::Constant(model.dof(), 0.3));
+  ASSERT_TRUE(start.converged);
+  LevenbergMarquardtIk ik(model, options);
+  const TrajectoryIkResult curved = track_trajectory(ik, path, start.q);
+  const TrajectoryIkResult plain = track_without_history(model, options, path, start.q);
+  EXPECT_EQ(curved.converged_steps, 90);
+  EXPECT_LE(curved.iterations, plain.iterations);
 }
 
 TEST(TrackTrajectory, UnreachableStepsKeepTheirBestResidualAndNeverNaN) {
