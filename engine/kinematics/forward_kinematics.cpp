@@ -9,11 +9,11 @@
 namespace isoemp {
 namespace {
 
-// Sine and cosine of joint i's rotation: about its principal axis's positive direction when
-// it has one (axis[k] is +1 or -1), else about its axis; multiplier: a mimic joint's, else 1.
-void joint_sincos(const Joint& joint, double q, double& s, double& c) {
+// The angle of joint i's rotation: about its principal axis's positive direction when it
+// has one (axis[k] is +1 or -1), else about its axis; multiplier: a mimic joint's, else 1.
+double joint_angle(const Joint& joint, double q) {
   const int k = joint.principal_axis;
-  fast_sincos(joint.multiplier * q * (k >= 0 ? joint.axis[k] : 1.0), s, c);
+  return joint.multiplier * q * (k >= 0 ? joint.axis[k] : 1.0);
 }
 
 // Rotation by the angle whose sine and cosine are s, c about a unit axis (Rodrigues).
@@ -26,20 +26,35 @@ Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& a, double s, double c) {
   return r;
 }
 
-// R * the joint's rotation (s, c from joint_sincos), exploiting a principal axis: only two
-// columns of R change.
-void rotate_about_joint_axis(const Joint& joint, double s, double c, const Eigen::Matrix3d& R,
-                             Eigen::Matrix3d& out) {
-  const int k = joint.principal_axis;
-  if (k < 0) {
-    out.noalias() = R * axis_rotation(joint.axis, s, c);
-    return;
+// The joint's axis in the base frame, and R times the joint's rotation by (s, c) about its
+// principal axis K: only columns (K + 1) % 3 and (K + 2) % 3 change.
+template <int K>
+inline void turn_about(const Joint& joint, double s, double c, Eigen::Matrix3d& R,
+                       Eigen::Vector3d& axis) {
+  constexpr int a = (K + 1) % 3;
+  constexpr int b = (K + 2) % 3;
+  axis = joint.axis[K] * R.col(K);
+  const Eigen::Vector3d r_a = R.col(a);
+  const Eigen::Vector3d r_b = R.col(b);
+  R.col(a) = c * r_a + s * r_b;
+  R.col(b) = c * r_b - s * r_a;
+}
+
+// turn_about for the joint's principal axis, by cases: fixed column indices keep R in
+// registers along the chain (with the batched sines: 141 -> 81 ns per LWR 4+ pass).
+inline void turn_about_principal_axis(const Joint& joint, double s, double c, Eigen::Matrix3d& R,
+                                      Eigen::Vector3d& axis) {
+  switch (joint.principal_axis) {
+    case 0:
+      turn_about<0>(joint, s, c, R, axis);
+      break;
+    case 1:
+      turn_about<1>(joint, s, c, R, axis);
+      break;
+    default:
+      turn_about<2>(joint, s, c, R, axis);
+      break;
   }
-  const int a = (k + 1) % 3;
-  const int b = (k + 2) % 3;
-  out.col(k) = R.col(k);
-  out.col(a) = c * R.col(a) + s * R.col(b);
-  out.col(b) = c * R.col(b) - s * R.col(a);
 }
 
 }  // namespace
@@ -54,10 +69,10 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
   const auto& joints = model.joints();
   // Every joint's sine and cosine first: they depend on q alone, so they run side by side
   // instead of waiting, joint by joint, for the chain of rotations.
-  constexpr int kBatch = 16;
-  double sines[kBatch], cosines[kBatch];
-  const int batched = std::min(model.dof(), kBatch);
-  for (int i = 0; i < batched; ++i) joint_sincos(joints[i], q[i], sines[i], cosines[i]);
+  double angles[kSincosBatch] = {}, sines[kSincosBatch], cosines[kSincosBatch];
+  const int batched = std::min(model.dof(), kSincosBatch);
+  for (int i = 0; i < batched; ++i) angles[i] = joint_angle(joints[i], q[i]);
+  fast_sincos_batch(angles, sines, cosines);
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = joints[i];
     p += R * joint.origin.translation();
@@ -66,37 +81,23 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
       s = sines[i];
       c = cosines[i];
     } else {
-      joint_sincos(joint, q[i], s, c);
+      fast_sincos(joint_angle(joint, q[i]), s, c);
     }
+    if (!joint.origin_is_translation) R = (R * joint.origin.linear()).eval();
     const int k = joint.principal_axis;
-    if (joint.origin_is_translation && k >= 0 && joint.is_revolute()) {
-      // The common case (every shipped arm): rotate two columns of R in place.
-      ws.axes[i] = joint.axis[k] * R.col(k);
-      const int a = (k + 1) % 3;
-      const int b = (k + 2) % 3;
-      const Eigen::Vector3d r_a = R.col(a);
-      const Eigen::Vector3d r_b = R.col(b);
-      R.col(a) = c * r_a + s * r_b;
-      R.col(b) = c * r_b - s * r_a;
-      ws.joint_frames[i].linear() = R;
-      ws.joint_frames[i].translation() = p;
-      continue;
-    }
-    Eigen::Matrix3d R_joint;
-    if (joint.origin_is_translation) {
-      R_joint = R;
-    } else {
-      R_joint.noalias() = R * joint.origin.linear();
-    }
-    if (joint.principal_axis >= 0) {
-      ws.axes[i] = joint.axis[joint.principal_axis] * R_joint.col(joint.principal_axis);
-    } else {
-      ws.axes[i].noalias() = R_joint * joint.axis;
-    }
     if (joint.is_revolute()) {
-      rotate_about_joint_axis(joint, s, c, R_joint, R);
+      if (k >= 0) {
+        turn_about_principal_axis(joint, s, c, R, ws.axes[i]);  // every shipped arm
+      } else {
+        ws.axes[i].noalias() = R * joint.axis;
+        R = (R * axis_rotation(joint.axis, s, c)).eval();
+      }
     } else {
-      R = R_joint;
+      if (k >= 0) {
+        ws.axes[i] = joint.axis[k] * R.col(k);
+      } else {
+        ws.axes[i].noalias() = R * joint.axis;
+      }
       p += ws.axes[i] * (joint.multiplier * q[i]);  // a mimic joint's multiplier, else 1
     }
     ws.joint_frames[i].linear() = R;

@@ -42,5 +42,29 @@ TEST(FastSincos, MatchesLibmToAboutAnUlp) {
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
 
+// The batch gives each lane exactly what fast_sincos gives it, also with a lane out of the
+// reduction's range or NaN among them.
+TEST(FastSincos, BatchMatchesOneAtATime) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-7.0, 7.0);
+  for (int round = 0; round < 3; ++round) {
+    double x[kSincosBatch], s[kSincosBatch], c[kSincosBatch];
+    for (double& xi : x) xi = angle(rng);
+    if (round == 1) x[3] = 5e6;
+    if (round == 2) x[kSincosBatch - 1] = std::numeric_limits<double>::quiet_NaN();
+    fast_sincos_batch(x, s, c);
+    for (int i = 0; i < kSincosBatch; ++i) {
+      double s1 = 0.0, c1 = 0.0;
+      fast_sincos(x[i], s1, c1);
+      if (std::isnan(x[i])) {
+        EXPECT_TRUE(std::isnan(s[i]) && std::isnan(c[i]));
+        continue;
+      }
+      EXPECT_EQ(s[i], s1) << "round " << round << " lane " << i;
+      EXPECT_EQ(c[i], c1) << "round " << round << " lane " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace isoemp
