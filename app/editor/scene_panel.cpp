@@ -296,6 +296,9 @@ void search_tab(PropertyEditor& p) {
              "A safety fraction of the URDF velocity limits.");
     p.number("effort scale", s.limits.effort_scale, 0.01, 0.01, 10.0, "%.2f",
              "A fraction of the URDF effort limits (torque verdict and the Bullet replay).");
+    p.number("charge from", s.limits.charge_from, 0.01, 0.5, 1.0, "%.2f",
+             "The v4 term charges a joint rate from this fraction of its limit on, so that the "
+             "search aims just inside the limit the verdict checks.");
   }
   if (ImGui::CollapsingHeader("Collision", ImGuiTreeNodeFlags_DefaultOpen)) {
     static const char* modes[] = {"path", "arm"};

@@ -128,7 +128,7 @@ CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
     const auto over = [](const Eigen::MatrixXd& rate, const Eigen::VectorXd& limit) {
       return (rate.array().abs().rowwise() / limit.array().transpose() - 1.0).max(0.0).sum();
     };
-    c.limits = weights_.v4 * (over(qd, limits_.velocity) + over(qdd, limits_.acceleration));
+    c.limits = weights_.v4 * (over(qd, charged_velocity_) + over(qdd, charged_acceleration_));
   }
   c.total = c.ik + c.dissimilarity + c.collision + c.via_point + c.joint_acceleration + c.limits;
   return c;

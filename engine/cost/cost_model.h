@@ -50,8 +50,9 @@ struct TrajectoryView {
 //   max(0, margin - clearance of the link at q_t), via-points v3 sum_v (||X_W(t_v) - p_v||
 //   + ||rotation error of FK(q(t_v))|| when an orientation is given + |speed(t_v) - s_v|
 //   when a speed is given), joint_acceleration sum_t ||q''_t||^2 dt (an integral), limits
-//   v4 sum_t sum_j (max(0, |qd_j,t| / qd_max_j - 1) + max(0, |qdd_j,t| / qdd_max_j - 1)) by the
-//   finite differences of dynamics/joint_rates.h (no term while no limits are set).
+//   v4 sum_t sum_j (max(0, |qd_j,t| / (f qd_max_j) - 1) + max(0, |qdd_j,t| / (f qdd_max_j) - 1))
+//   by the finite differences of dynamics/joint_rates.h, f the fraction of the limits it
+//   charges from (no term while no limits are set).
 class CostModel {
  public:
   CostModel(const CostWeights& weights, std::shared_ptr<const CollisionWorld> world,
@@ -67,9 +68,16 @@ class CostModel {
   const CostWeights& weights() const { return weights_; }
   void set_weights(const CostWeights& weights) { weights_ = weights; }
   const CollisionSettings& collision() const { return collision_; }
-  // The limits the v4 term charges; empty (the default): no limits term.
-  void set_joint_limits(const JointLimits& limits) { limits_ = limits; }
+  // The limits the v4 term charges, from the fraction charge_from of each on (in (0, 1]);
+  // empty (the default): no limits term.
+  void set_joint_limits(const JointLimits& limits, double charge_from = 1.0) {
+    limits_ = limits;
+    charge_from_ = charge_from;
+    charged_velocity_ = charge_from * limits.velocity;
+    charged_acceleration_ = charge_from * limits.acceleration;
+  }
   const JointLimits& joint_limits() const { return limits_; }
+  double charge_from() const { return charge_from_; }
   double dt() const { return dt_; }
   const std::vector<ViaPoint>& via_points() const { return via_points_; }
   const CollisionWorld& world() const { return *world_; }
@@ -86,6 +94,8 @@ class CostModel {
   double dt_;
   std::shared_ptr<const RobotModel> model_;
   JointLimits limits_;
+  double charge_from_ = 1.0;
+  Eigen::VectorXd charged_velocity_, charged_acceleration_;  // charge_from x the limits
 };
 
 }  // namespace isoemp

@@ -15,6 +15,9 @@ struct LimitSettings {
   double velocity_scale = 1.0;       // a safety fraction of the URDF velocity
   std::vector<double> acceleration;  // empty: the robot's rule; one value, or one per joint
   double effort_scale = 1.0;
+  // The v4 cost term charges a joint rate from this fraction of its limit on: the search then
+  // aims just inside the limit that the verdict checks, rather than pressing against it.
+  double charge_from = 0.97;
 };
 
 // The limits a result must keep, per joint [rad/s, rad/s^2, N m; m/s, m/s^2, N for prismatic

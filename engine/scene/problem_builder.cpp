@@ -127,7 +127,8 @@ std::shared_ptr<Problem> assemble(const Scene& scene, std::shared_ptr<const Robo
     }
   }
   CostModel cost(scene.weights, world, collision, via_points, dt, model);
-  cost.set_joint_limits(joint_limits(*model, scene.limits, where + ": limits"));
+  cost.set_joint_limits(joint_limits(*model, scene.limits, where + ": limits"),
+                        scene.limits.charge_from);
 
   auto problem = std::make_shared<Problem>(model, X_H, dt, std::move(basis), std::move(cost));
   problem->theta0.theta_L << scene.location.xyz, scene.location.rpy;

@@ -529,11 +529,12 @@ Scene scene_from_json(const json& root, const std::string& path, const std::stri
   }
   if (top.has("limits")) {
     const Node n = top.at("limits");
-    n.expect_object({"enabled", "velocity_scale", "acceleration", "effort_scale"});
+    n.expect_object({"enabled", "velocity_scale", "acceleration", "effort_scale", "charge_from"});
     LimitSettings& l = s.limits;
     l.enabled = n.boolean("enabled", l.enabled);
     l.velocity_scale = n.number("velocity_scale", l.velocity_scale, 1e-6);
     l.effort_scale = n.number("effort_scale", l.effort_scale, 1e-6);
+    l.charge_from = n.number("charge_from", l.charge_from, 0.5, 1.0);
     if (n.has("acceleration")) {
       const Node a = n.at("acceleration");
       const char* what = "a number > 0 [rad/s^2 or m/s^2], or an array of one per joint";
@@ -704,7 +705,8 @@ std::string scene_to_json(const Scene& s) {
                   {"v4", s.weights.v4}, {"joint_acceleration", s.weights.joint_acceleration}};
   j["limits"] = {{"enabled", s.limits.enabled},
                  {"velocity_scale", s.limits.velocity_scale},
-                 {"effort_scale", s.limits.effort_scale}};
+                 {"effort_scale", s.limits.effort_scale},
+                 {"charge_from", s.limits.charge_from}};
   if (s.limits.acceleration.size() == 1) j["limits"]["acceleration"] = s.limits.acceleration[0];
   if (s.limits.acceleration.size() > 1) j["limits"]["acceleration"] = s.limits.acceleration;
   j["collision"] = {{"mode", s.collision.mode == Scene::Collision::Mode::kArm ? "arm" : "path"},

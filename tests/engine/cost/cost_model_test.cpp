@@ -83,6 +83,15 @@ TEST(CostModel, LimitsTermChargesTheOverLimitFractionsOfVelocityAndAcceleration)
   cost.set_joint_limits(limits);
   // joint 3: qdd = 50 at 1 and 3 (1 over each), -100 at 2 (3 over), ends copy: 50 at 0 and 4.
   EXPECT_NEAR(cost.evaluate({X, X, X, q, e}).limits, 10.0 * (8.0 + 1 + 1 + 3 + 1 + 1), 1e-9);
+  // Charged from 0.97 of each limit: joint 2 at 0.98 rad/s (below the limit of 1) pays
+  // 0.98 / 0.97 - 1 at each of the 5 steps.
+  limits.acceleration = Eigen::Vector3d(100.0, 100.0, 100.0);
+  Eigen::MatrixXd near = Eigen::MatrixXd::Zero(T, 3);
+  for (int t = 0; t < T; ++t) near(t, 1) = 0.098 * t;
+  cost.set_joint_limits(limits);
+  EXPECT_EQ(cost.evaluate({X, X, X, near, e}).limits, 0.0);
+  cost.set_joint_limits(limits, 0.97);
+  EXPECT_NEAR(cost.evaluate({X, X, X, near, e}).limits, 10.0 * 5 * (0.98 / 0.97 - 1.0), 1e-9);
   // No limits set: no term.
   cost.set_joint_limits({});
   EXPECT_EQ(cost.evaluate({X, X, X, q, e}).limits, 0.0);

@@ -187,22 +187,25 @@ TEST(Scene, LimitsBlockAndTimeScale) {
   EXPECT_DOUBLE_EQ(plain->cost.joint_limits().velocity[0], 2.0);
   EXPECT_DOUBLE_EQ(plain->cost.joint_limits().acceleration[0], 10.0);  // 5 x velocity
   EXPECT_DOUBLE_EQ(plain->cost.weights().v4, 100.0);
+  EXPECT_DOUBLE_EQ(plain->cost.charge_from(), 0.97);
 
   const Scene s =
       load_scene(scene_with(", \"limits\": {\"velocity_scale\": 0.5, \"acceleration\": [1, 2, 3], "
-                            "\"effort_scale\": 2}, \"weights\": {\"v4\": 7}",
+                            "\"effort_scale\": 2, \"charge_from\": 0.9}, \"weights\": {\"v4\": 7}",
                             ", \"time_scale\": 2"));
   const auto p = build_problem(s);
   EXPECT_DOUBLE_EQ(p->cost.joint_limits().velocity[1], 1.0);
   EXPECT_DOUBLE_EQ(p->cost.joint_limits().acceleration[2], 3.0);
   EXPECT_DOUBLE_EQ(p->cost.joint_limits().effort[0], 40.0);
   EXPECT_DOUBLE_EQ(p->cost.weights().v4, 7.0);
+  EXPECT_DOUBLE_EQ(p->cost.charge_from(), 0.9);
   EXPECT_DOUBLE_EQ(p->dt, 2.0 * plain->dt);  // twice as slow
   EXPECT_EQ(p->X_H.rows(), plain->X_H.rows());
   // The round trip keeps the block.
   const std::string text = scene_to_json(s);
   EXPECT_NE(text.find("\"time_scale\": 2"), std::string::npos);
   EXPECT_NE(text.find("\"velocity_scale\": 0.5"), std::string::npos);
+  EXPECT_NE(text.find("\"charge_from\": 0.9"), std::string::npos);
   EXPECT_TRUE(build_problem(load_scene(scene_with(", \"limits\": {\"enabled\": false}")))
                   ->cost.joint_limits()
                   .empty());
@@ -232,6 +235,9 @@ TEST(Scene, LimitsBlockAndTimeScale) {
             std::string::npos);
   EXPECT_NE(message(", \"limits\": {\"effort_scale\": 0}").find("limits.effort_scale: expected"),
             std::string::npos);
+  EXPECT_NE(
+      message(", \"limits\": {\"charge_from\": 1.5}").find("limits.charge_from: expected a number"),
+      std::string::npos);
   EXPECT_NE(message(", \"limits\": {\"speed\": 1}").find("limits.speed: unknown key"),
             std::string::npos);
   EXPECT_NE(message("", ", \"time_scale\": 0").find("demonstration.time_scale: expected"),
