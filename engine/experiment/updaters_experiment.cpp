@@ -65,7 +65,7 @@ std::string run_updaters_experiment(const ExperimentContext& cx) {
      << (cx.options.quick ? ", reduced by --quick" : "")
      << "), delivering its best clean roll-out. \"-decay\" multiplies every exploration "
         "std-dev by optimizer.decay = "
-     << OptimizerSettings{}.decay
+     << kDecay
      << " per update down to min_sigma_fraction = " << OptimizerSettings{}.min_sigma_fraction
      << "; \"reps-adapted\" also adapts the covariance by weighted maximum likelihood; "
         "CMA-ES controls its own step size. The delivered cost never rises, so the curves "
