@@ -151,8 +151,8 @@ TEST(ExperimentCommand, SpeedsReportsOffsetAndSpeeds) {
 TEST(ExperimentCommand, UpdatersCompareTheSearchMethods) {
   const auto r = quick("updaters", {"report.md", "results.json", "updaters.png"});
   // The report names the decay its "-decay" methods ran with, not the engine's default (1).
-  const std::string report = isoemp::test::read_text_file(
-      isoemp::test::temp_path("experiment_updaters") + "/report.md");
+  const std::string report =
+      isoemp::test::read_text_file(isoemp::test::temp_path("experiment_updaters") + "/report.md");
   EXPECT_NE(report.find("optimizer.decay = 0.95 per update"), std::string::npos) << report;
   EXPECT_EQ(r["methods"],
             nlohmann::json({"reps", "reps-decay", "reps-adapted", "pi2", "pi2-decay", "cma-es"}));
