@@ -1,8 +1,37 @@
 #include "optim/worker_pool.h"
 
 #include <algorithm>
+#include <chrono>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace isoemp {
+namespace {
+
+// How long a thread spins before it sleeps: an update's serial part between two jobs takes
+// microseconds, while waking a sleeping thread (and the caller once the last index is done)
+// took about 40 us each on these virtual machines, 3 % of a golf_lwr4 update on 2 threads.
+constexpr std::chrono::microseconds kSpin{200};
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#endif
+}
+
+}  // namespace
+
+template <class Pred>
+bool WorkerPool::spin_until(Pred pred) {
+  const auto deadline = std::chrono::steady_clock::now() + kSpin;
+  for (int i = 1;; ++i) {
+    if (pred()) return true;
+    cpu_relax();
+    if (i % 64 == 0 && std::chrono::steady_clock::now() > deadline) return false;
+  }
+}
 
 WorkerPool::WorkerPool(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -36,6 +65,7 @@ void WorkerPool::drain(int worker) {
 void WorkerPool::work(int worker) {
   long seen = 0;
   for (;;) {
+    spin_until([&] { return stop_.load() || generation_.load() != seen; });
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
@@ -66,8 +96,9 @@ void WorkerPool::parallel_for(int count, const std::function<void(int, int)>& jo
   }
   wake_.notify_all();
   drain(0);
-  std::unique_lock<std::mutex> lock(mutex_);
   // Every index is taken once drain(0) returns; wait for the ones still running.
+  if (spin_until([&] { return running_.load() == 0; })) return;
+  std::unique_lock<std::mutex> lock(mutex_);
   done_.wait(lock, [&] { return running_ == 0; });
 }
 

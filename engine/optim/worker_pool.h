@@ -37,6 +37,9 @@ class WorkerPool {
 
   void work(int worker);
   void drain(int worker);
+  // Waits, spinning first for at most kSpin, until pred() holds (read without the lock).
+  template <class Pred>
+  static bool spin_until(Pred pred);
 
   std::vector<std::thread> threads_;
   std::unique_ptr<Block[]> blocks_;
@@ -45,9 +48,11 @@ class WorkerPool {
   // Atomic, as are the blocks: a worker that wakes late may still be draining when the next
   // job is set up.
   std::atomic<const std::function<void(int, int)>*> job_{nullptr};
-  int running_ = 0;
-  long generation_ = 0;
-  bool stop_ = false;
+  // Written under mutex_ (the condition variables' protocol), read by spinning threads
+  // without it.
+  std::atomic<int> running_{0};
+  std::atomic<long> generation_{0};
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace isoemp
