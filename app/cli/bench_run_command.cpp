@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <optional>
+#include <thread>
 
 #include "commands.h"
 #include "core_affinity.h"
@@ -78,12 +79,15 @@ void add_bench_run_command(CLI::App& bench) {
     // on any number of threads.
     scene.ik.method = IkMethod::kLevenbergMarquardt;
     const auto ours = build_problem(scene);
-    // When J is the number of usable cores, one thread pinned to each core in turn as well:
-    // J threads can at best add up the cores' speeds, which on a virtual machine can differ.
+    // When J is the number of usable cores, one thread pinned to each core, alone and then
+    // all side by side (one independent single-thread run per core): J threads can at best
+    // do what J independent runs do at once. Alone, a virtual machine's cores can differ in
+    // speed; side by side, one can also slow the other (a shared physical core, the host).
     const std::vector<int> cores = usable_cores();
     bool per_core = rows[0].threads > 1 && rows[0].threads == static_cast<int>(cores.size());
     std::vector<double> one, all;
     std::vector<std::vector<double>> pinned(per_core ? cores.size() : 0);
+    std::vector<std::vector<double>> side_by_side(pinned.size());
     bool same_result = true;
     for (int i = 0; i < 3; ++i) {
       const Timed a = time_run("", ours, 1);
@@ -97,26 +101,45 @@ void add_bench_run_command(CLI::App& bench) {
                      pinned[c].push_back(time_run("", ours, 1).seconds);
                    });
       }
+      if (per_core) {
+        std::vector<std::thread> runs;
+        std::vector<char> pinned_ok(cores.size(), 0);
+        for (size_t c = 0; c < cores.size(); ++c) {
+          runs.emplace_back([&, c] {
+            pinned_ok[c] = run_on_core(
+                cores[c], [&] { side_by_side[c].push_back(time_run("", ours, 1).seconds); });
+          });
+        }
+        for (std::thread& t : runs) t.join();
+        for (char ok : pinned_ok) per_core = per_core && ok;
+      }
     }
     std::sort(one.begin(), one.end());
     std::sort(all.begin(), all.end());
     std::string cores_line;
     if (per_core) {
-      cores_line = "cores: one thread pinned to each core takes";
-      double throughput = 0.0;  // runs per second of all cores together
-      for (size_t c = 0; c < pinned.size(); ++c) {
-        std::sort(pinned[c].begin(), pinned[c].end());
-        throughput += 1.0 / pinned[c][1];
-        char part[48];
-        std::snprintf(part, sizeof part, "%s %d: %.3f s", c == 0 ? " core" : ", core", cores[c],
-                      pinned[c][1]);
-        cores_line += part;
-      }
-      const double ceiling = one[1] * throughput;
-      char tail[160];
+      // Runs per second of all cores together, and each core's median time.
+      const auto add_up = [&](std::vector<std::vector<double>>& seconds, double& throughput) {
+        std::string part;
+        for (size_t c = 0; c < seconds.size(); ++c) {
+          std::sort(seconds[c].begin(), seconds[c].end());
+          throughput += 1.0 / seconds[c][1];
+          char text[48];
+          std::snprintf(text, sizeof text, "%s %d: %.3f s", c == 0 ? " core" : ", core", cores[c],
+                        seconds[c][1]);
+          part += text;
+        }
+        return part;
+      };
+      double alone = 0.0, together = 0.0;
+      cores_line = "cores: one thread pinned to each core takes, alone," + add_up(pinned, alone);
+      cores_line += "; side by side," + add_up(side_by_side, together);
+      const double ceiling = one[1] * together;
+      char tail[200];
       std::snprintf(tail, sizeof tail,
-                    " (medians of 3): %d threads can reach %.2fx here, the run got %.0f %% of it\n",
-                    rows[0].threads, ceiling, 100.0 * one[1] / all[1] / ceiling);
+                    " (medians of 3): %d threads can reach %.2fx here (%.2fx if the cores did "
+                    "not slow each other), the run got %.0f %% of it\n",
+                    rows[0].threads, ceiling, one[1] * alone, 100.0 * one[1] / all[1] / ceiling);
       cores_line += tail;
     }
     // Whole-arm against end-effector-path collision: both cost models evaluated on the same

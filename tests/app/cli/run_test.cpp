@@ -120,7 +120,8 @@ TEST(BenchRun, PrintsThreeWaysAndTheRatioLine) {
   EXPECT_EQ(J, threads);
   EXPECT_GT(speedup, 0);
   EXPECT_NE(out.find("same final cost"), std::string::npos) << out;
-  // With one thread per usable core, the line of what each core does alone and the ceiling.
+  // With one thread per usable core, the line of what each core does alone and side by side
+  // with the others, and the ceiling.
   const size_t cores = out.find("cores: one thread pinned to each core takes");
   if (threads > 1) {
     ASSERT_NE(cores, std::string::npos) << out;
@@ -128,7 +129,8 @@ TEST(BenchRun, PrintsThreeWaysAndTheRatioLine) {
     const std::regex core_time("core [0-9]+: [0-9.]+ s");
     const auto listed = std::distance(std::sregex_iterator(line.begin(), line.end(), core_time),
                                       std::sregex_iterator());
-    EXPECT_EQ(listed, threads) << line;
+    EXPECT_EQ(listed, 2 * threads) << line;
+    EXPECT_NE(line.find("; side by side, core "), std::string::npos) << line;
     const size_t reach = line.find("threads can reach ");
     ASSERT_NE(reach, std::string::npos) << line;
     EXPECT_GT(std::atof(line.c_str() + reach + 18), 0.5) << line;
