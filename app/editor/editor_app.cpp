@@ -781,8 +781,9 @@ void EditorApp::draw_view(Renderer& renderer, int framebuffer_width, int framebu
   const int y = framebuffer_height - static_cast<int>((view_rect_.y + view_rect_.height) * sy);
   if (!view_) return;
   // The 3D picture is drawn again only when something in it changed: while things move it is
-  // drawn with one sample per pixel (llvmpipe spends most of a frame on multisampling), and
-  // once they stop, once more smoothly, then copied from the renderer's buffer.
+  // drawn with one sample per pixel, straight into the window (llvmpipe spends most of a frame
+  // on multisampling), and once they stop, once more smoothly into the renderer's buffer,
+  // then copied from there.
   const Eigen::Vector4d pose(scene_view_.camera.azimuth, scene_view_.camera.elevation,
                              scene_view_.camera.distance, playback_.time);
   const DynamicsPlayback* simulated =

@@ -186,6 +186,7 @@ struct Renderer::Impl {
   Target multisample, resolved;
   int samples = 4;
   bool has_picture = false;
+  GLint window_depth_bits = -1;  // -1: not asked yet
 
   const GpuMesh& mesh(const LinkShape& s) {
     const std::string key = key_of(s);
@@ -247,12 +248,17 @@ struct Renderer::Impl {
     }
   }
 
-  void draw(const RenderFrame& frame, const OrbitCamera& camera, int w, int h) {
+  // Draws into the bound framebuffer's w x h rectangle at (x, y), clearing only that.
+  void draw(const RenderFrame& frame, const OrbitCamera& camera, int w, int h, int x = 0,
+            int y = 0) {
     width = w;
     height = h;
-    glViewport(0, 0, w, h);
+    glViewport(x, y, w, h);
+    glScissor(x, y, w, h);
+    glEnable(GL_SCISSOR_TEST);
     glClearColor(0.94f, 0.94f, 0.95f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
     glEnable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glEnable(GL_BLEND);
@@ -387,15 +393,43 @@ Renderer::~Renderer() {
 
 void Renderer::set_samples(int samples) { impl_->samples = std::clamp(samples, 0, 16); }
 
+bool Renderer::has_depth(int framebuffer) {
+  GLint bits = 0;
+  if (framebuffer == 0) {  // a window's: asked once, its attachments do not change
+    if (impl_->window_depth_bits < 0) {
+      glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH,
+                                            GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
+                                            &impl_->window_depth_bits);
+    }
+    return impl_->window_depth_bits > 0;
+  }
+  GLint type = GL_NONE;
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+  if (type != GL_NONE) {
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  }
+  return bits > 0;
+}
+
 void Renderer::draw(const RenderFrame& frame, const OrbitCamera& camera, int width, int height,
                     int x, int y) {
-  // Drawn into the renderer's own buffers (multisampled, then resolved), kept for redraw(),
-  // and copied into whatever framebuffer was bound (a window's, or render_image's).
   GLint target = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   const int samples = std::min<GLint>(impl_->samples, max_samples);
+  // One sample per pixel (a moving view) goes straight into the bound framebuffer when it has
+  // a depth buffer: on llvmpipe a picture drawn elsewhere must be rasterized on its own before
+  // it can be copied, which took 1-2.5 ms of a 15-18 ms editor frame at 1280 x 800.
+  if (samples <= 1 && has_depth(target)) {
+    impl_->draw(frame, camera, width, height, x, y);
+    impl_->has_picture = false;
+    return;
+  }
+  // Otherwise drawn into the renderer's own buffers (multisampled, then resolved), kept for
+  // redraw(), and copied into whatever framebuffer was bound (a window's, or render_image's).
   Impl::Target& resolved = impl_->resolved;
   if (!resolved.fit(width, height, 0)) {
     glBindFramebuffer(GL_FRAMEBUFFER, target);

@@ -21,10 +21,12 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Draws into the currently bound framebuffer (a window's), in the width x height rectangle
-  // whose bottom-left corner is at (x, y), with the set multisampling.
+  // whose bottom-left corner is at (x, y), with the set multisampling. With more than one
+  // sample (or into a framebuffer without depth) the picture is drawn in the renderer's own
+  // buffers and copied, and kept for redraw(); with one it is drawn in place and not kept.
   void draw(const RenderFrame& frame, const OrbitCamera& camera, int width, int height, int x = 0,
             int y = 0);
-  // Copies the last picture draw() made to (x, y) again, without drawing; false when there is
+  // Copies the last picture draw() kept to (x, y) again, without drawing; false when there is
   // none. The editor redraws nothing while nothing moves.
   bool redraw(int x, int y);
   // Samples per pixel of draw(): 4 by default; 0 or 1 is much cheaper on a software renderer.
@@ -34,6 +36,8 @@ class Renderer {
   Image render_image(const RenderFrame& frame, const OrbitCamera& camera, int width, int height);
 
  private:
+  // Whether the framebuffer (0: the window's) has a depth buffer to draw a view into.
+  bool has_depth(int framebuffer);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
