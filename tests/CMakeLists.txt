@@ -75,7 +75,7 @@ isoemp_test(render_test
   engine/render/collada_render_test.cpp
   engine/render/driver_heap_test.cpp
   support/golden_image.cpp)
-target_link_libraries(render_test PRIVATE libisoemp_render isoemp_glad)
+target_link_libraries(render_test PRIVATE libisoemp_render)
 target_compile_definitions(render_test PRIVATE ${ISOEMP_TEST_SANITIZED})
 target_compile_definitions(render_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 # A real window needs a display: ctest runs it inside a virtual X server.

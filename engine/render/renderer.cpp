@@ -468,7 +468,7 @@ bool Renderer::redraw(int x, int y) {
 }
 
 Image Renderer::render_image(const RenderFrame& frame, const OrbitCamera& camera, int width,
-                             int height) {
+                             int height, int samples) {
   GLuint fbo = 0, color = 0;
   glGenFramebuffers(1, &fbo);
   glGenRenderbuffers(1, &color);
@@ -476,10 +476,10 @@ Image Renderer::render_image(const RenderFrame& frame, const OrbitCamera& camera
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-  const int samples = impl_->samples;
-  impl_->samples = 4;  // pictures are always smooth
-  draw(frame, camera, width, height);
-  impl_->samples = samples;
+  const int view_samples = impl_->samples;
+  impl_->samples = std::clamp(samples, 0, 16);
+  draw(frame, camera, width, height);  // no depth here: always through the renderer's buffers
+  impl_->samples = view_samples;
   impl_->has_picture = false;  // the view's picture is no longer in the buffers
   Image image = read_framebuffer(0, 0, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -30,10 +30,12 @@ class Renderer {
   // none. The editor redraws nothing while nothing moves.
   bool redraw(int x, int y);
   // Samples per pixel of draw(): 4 by default; 0 or 1 is much cheaper on a software renderer.
-  // render_image() always uses 4.
+  // render_image() has its own.
   void set_samples(int samples);
-  // Draws into an offscreen framebuffer with 4x multisampling and reads it back.
-  Image render_image(const RenderFrame& frame, const OrbitCamera& camera, int width, int height);
+  // Draws into an offscreen framebuffer with `samples` per pixel (pictures are smooth by
+  // default) and reads it back.
+  Image render_image(const RenderFrame& frame, const OrbitCamera& camera, int width, int height,
+                     int samples = 4);
 
  private:
   // Whether the framebuffer (0: the window's) has a depth buffer to draw a view into.

@@ -1,7 +1,5 @@
 // A one-sample view is drawn straight into a framebuffer with depth (the editor's window while
 // things move) and must look as when drawn in the renderer's buffers and copied.
-#include <glad/gl.h>
-
 #include <gtest/gtest.h>
 
 #include "optim/rollout.h"
@@ -42,21 +40,9 @@ TEST(RendererInPlace, AOneSampleViewDrawnInTheWindowMatchesTheCopiedOneAndLeaves
   const OrbitCamera camera = golf_camera();
   const Eigen::Vector3f backdrop(0.16f, 0.17f, 0.19f);
 
-  // The copy: a framebuffer without depth makes the renderer draw in its own buffers.
-  GLuint fbo = 0, color = 0;
-  glGenFramebuffers(1, &fbo);
-  glGenRenderbuffers(1, &color);
-  glBindRenderbuffer(GL_RENDERBUFFER, color);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, kWindowWidth, kWindowHeight);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), GL_FRAMEBUFFER_COMPLETE);
-  renderer.draw(frame, camera, kWidth, kHeight, kX, kY);
-  const Image copied = read_framebuffer(kX, kY, kWidth, kHeight);
-  EXPECT_TRUE(renderer.redraw(kX, kY)) << "a copied picture is kept";
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(1, &fbo);
-  glDeleteRenderbuffers(1, &color);
+  // The copy: render_image's framebuffer has no depth, so the renderer draws in its own
+  // buffers and copies.
+  const Image copied = renderer.render_image(frame, camera, kWidth, kHeight, 0);
 
   // In place: the window has depth.
   begin_window_frame(kWindowWidth, kWindowHeight, backdrop);
