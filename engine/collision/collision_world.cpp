@@ -401,6 +401,11 @@ CollisionWorld::Distance CollisionWorld::point_distance(const Eigen::Vector3d& p
 
 void CollisionWorld::link_clearances(const KinematicsWorkspace& ws, double cutoff,
                                      std::vector<LinkClearance>& out) const {
+  link_clearances(ws.joint_frames.data(), cutoff, out);
+}
+
+void CollisionWorld::link_clearances(const Eigen::Isometry3d* joint_frames, double cutoff,
+                                     std::vector<LinkClearance>& out) const {
   const Impl& w = *impl_;
   const auto& links = w.robot->links();
   const size_t L = w.links.size(), O = w.obstacles.size();
@@ -425,7 +430,7 @@ void CollisionWorld::link_clearances(const KinematicsWorkspace& ws, double cutof
     const LinkGeometry& g = w.links[l];
     const bool moves = links[l].joint >= 0;
     if (g.shapes.empty() || (!moves && !w.self_collision)) continue;  // never checked
-    const Eigen::Isometry3d& T = moves ? ws.joint_frames[links[l].joint] : kBase;
+    const Eigen::Isometry3d& T = moves ? joint_frames[links[l].joint] : kBase;
     Eigen::Vector3d& centre = s.centres[l];
     centre.noalias() = T.linear() * g.centre + T.translation();
     bool needed = w.self_collision;

@@ -61,6 +61,10 @@ class CollisionWorld {
   // can move) are not checked.
   void link_clearances(const KinematicsWorkspace& ws, double cutoff,
                        std::vector<LinkClearance>& out) const;
+  // The same from the joints' frames alone (joint_frames[i]: joint i's frame in the base, as
+  // KinematicsWorkspace::joint_frames), e.g. one step of the frames an IK tracking kept.
+  void link_clearances(const Eigen::Isometry3d* joint_frames, double cutoff,
+                       std::vector<LinkClearance>& out) const;
 
  private:
   struct Impl;

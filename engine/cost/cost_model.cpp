@@ -74,14 +74,16 @@ CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
       Scratch& s = scratch(*model_);
       const int n = model_->dof();
       for (int t = 0; t < T; ++t) {
-        if (x.joint_frames) {  // the IK's own kinematics at q_t: copied, not recomputed
-          const auto first = x.joint_frames->begin() + static_cast<std::ptrdiff_t>(t) * n;
-          std::copy(first, first + n, s.ws->joint_frames.begin());
+        // The IK's own kinematics at q_t where it kept them, read in place (not recomputed).
+        const Eigen::Isometry3d* frames = nullptr;
+        if (x.joint_frames) {
+          frames = x.joint_frames->data() + static_cast<std::ptrdiff_t>(t) * n;
         } else {
           s.q_t = x.q.row(t).transpose();  // a row of q is strided
           forward_kinematics(*model_, s.q_t, *s.ws);
+          frames = s.ws->joint_frames.data();
         }
-        world_->link_clearances(*s.ws, margin, s.clearances);
+        world_->link_clearances(frames, margin, s.clearances);
         for (const auto& link : s.clearances) {
           if (link.distance < margin) penalty += margin - link.distance;
         }
