@@ -211,9 +211,17 @@ double closed_form(const Convex& a, const Placed& pa, const Convex& b, const Pla
   return signed_core - kMargin - r.radius;
 }
 
-// Whether p lies farther than r from the axis-aligned box, without a square root.
-bool farther_than(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& p, double r) {
-  const Eigen::Vector3d gap = ((p - box.center()).cwiseAbs() - 0.5 * box.sizes()).cwiseMax(0.0);
+// An obstacle's world box by its centre and half sizes, as the links' cull reads it at every
+// step (AlignedBox3d's centre and sizes would be computed again each time).
+struct CullBox {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  bool culls = false;  // planes are unbounded: never culled by a box
+};
+
+// Whether p lies farther than r from the box, without a square root.
+bool farther_than(const CullBox& box, const Eigen::Vector3d& p, double r) {
+  const Eigen::Vector3d gap = ((p - box.centre).cwiseAbs() - box.half).cwiseMax(0.0);
   return r >= 0.0 && gap.squaredNorm() > r * r;
 }
 
@@ -233,6 +241,7 @@ struct CollisionWorld::Impl {
   std::vector<Convex> shapes;  // one per obstacle (planes: unused)
   std::vector<Placed> placed;  // the same in W (planes: unused)
   std::vector<Eigen::AlignedBox3d> boxes;
+  std::vector<CullBox> cull_boxes;  // the same boxes for the links' cull
   std::shared_ptr<const RobotModel> robot;
   std::vector<LinkGeometry> links;  // per ChainLink
   size_t link_shape_count = 0;
@@ -326,6 +335,11 @@ int CollisionWorld::add(const Obstacle& o) {
   if (o.type == Obstacle::Type::kPlane) stored.normal.normalize();
   impl_->boxes.push_back(o.type == Obstacle::Type::kPlane ? Eigen::AlignedBox3d()
                                                           : world_box(shape, o.pose));
+  CullBox cull;
+  if (o.type != Obstacle::Type::kPlane) {
+    cull = {impl_->boxes.back().center(), 0.5 * impl_->boxes.back().sizes(), true};
+  }
+  impl_->cull_boxes.push_back(cull);
   Placed placed;
   if (o.type != Obstacle::Type::kPlane) place(shape, o.pose, placed);
   impl_->placed.push_back(placed);
@@ -440,8 +454,8 @@ void CollisionWorld::link_clearances(const Eigen::Isometry3d* joint_frames, doub
         // A link sphere clear of the obstacle's world box by more than the cutoff is never
         // checked against it: known from a squared distance, without the exact bound's
         // rotation and square root (most links at most steps, in arm mode's hot path).
-        if (w.obstacles[i].type != Obstacle::Type::kPlane &&
-            farther_than(w.boxes[i], centre, g.radius + cutoff + kMargin)) {
+        if (w.cull_boxes[i].culls &&
+            farther_than(w.cull_boxes[i], centre, g.radius + cutoff + kMargin)) {
           near[i] = std::numeric_limits<double>::infinity();
           continue;
         }
