@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include "commands.h"
@@ -116,6 +117,10 @@ void add_bench_run_command(CLI::App& bench) {
     }
     std::sort(one.begin(), one.end());
     std::sort(all.begin(), all.end());
+    // One thread's time: the unpinned runs' median, or the faster core's pinned median when
+    // that is less (unpinned runs may land on a slow core and flatter the speed-up).
+    double single = one[1];
+    std::string single_where;
     std::string cores_line;
     if (per_core) {
       // Runs per second of all cores together, and each core's median time.
@@ -134,12 +139,18 @@ void add_bench_run_command(CLI::App& bench) {
       double alone = 0.0, together = 0.0;
       cores_line = "cores: one thread pinned to each core takes, alone," + add_up(pinned, alone);
       cores_line += "; side by side," + add_up(side_by_side, together);
-      const double ceiling = one[1] * together;
+      for (size_t c = 0; c < pinned.size(); ++c) {
+        if (pinned[c][1] < single) {
+          single = pinned[c][1];
+          single_where = ", one thread on core " + std::to_string(cores[c]);
+        }
+      }
+      const double ceiling = single * together;
       char tail[200];
       std::snprintf(tail, sizeof tail,
                     " (medians of 3): %d threads can reach %.2fx here (%.2fx if the cores did "
                     "not slow each other), the run got %.0f %% of it\n",
-                    rows[0].threads, ceiling, one[1] * alone, 100.0 * one[1] / all[1] / ceiling);
+                    rows[0].threads, ceiling, single * alone, 100.0 * single / all[1] / ceiling);
       cores_line += tail;
     }
     // Whole-arm against end-effector-path collision: both cost models evaluated on the same
@@ -233,8 +244,8 @@ void add_bench_run_command(CLI::App& bench) {
     }
     std::printf("%s", arm_line.c_str());
     std::printf("%s", limits_line.c_str());
-    std::printf("threads: 1 -> %d speed-up %.2fx (medians of 3: %.3f s -> %.3f s; %s)\n", threads,
-                one[1] / all[1], one[1], all[1],
+    std::printf("threads: 1 -> %d speed-up %.2fx (medians of 3: %.3f s -> %.3f s%s; %s)\n", threads,
+                single / all[1], single, all[1], single_where.c_str(),
                 same_result ? "same final cost" : "FINAL COSTS DIFFER");
     std::printf("%s", cores_line.c_str());
     std::printf("ratio kdl=%.2f paper=%.2f threads=%d\n", rows[1].seconds / rows[0].seconds,
