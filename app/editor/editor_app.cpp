@@ -64,7 +64,11 @@ EditorApp::EditorApp(const EditorOptions& options, UserFiles files)
   }
   std::sort(shipped_.begin(), shipped_.end());
   if (!options_.scene.empty()) open_scene(options_.scene);
-  if (!options_.interactive) playback_ = {false, 0.0, 1.0, true};
+  if (!options_.interactive) {  // a script or a screenshot: the motion's end, standing still
+    playback_ = Playback{};
+    playback_.playing = false;
+    playback_.follow_end = true;
+  }
 }
 
 EditorApp::~EditorApp() = default;
@@ -762,7 +766,7 @@ void EditorApp::build_ui(double frame_seconds) {
       picker_open_ = false;
     // Over the Scene panel, so that the preview in the view stays in sight.
     if (draw_capture_picker(picker_, picker_open_, 10, view_rect_.y + 40)) use_picker();
-    scene_view_.interact(document_, view, view_rect_);
+    scene_view_.interact(document_, view_rect_);
   } else {
     welcome(view_rect_);
   }

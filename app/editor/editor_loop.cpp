@@ -70,7 +70,7 @@ EditorBenchResult bench_editor(const std::string& scene, int width, int height, 
   options.interactive = false;
   EditorHost host(options, true, width, height);
   EditorApp& app = host.app();
-  app.playback() = {true, 0.0, 1.0, false};  // the robot plays, as in a session
+  app.playback() = Playback{};  // the robot plays from the start, as in a session
   const auto catch_up = [&] {
     for (int i = 0; i < 3 && !app.caught_up(); ++i) {
       host.frame(1.0 / 60.0);

@@ -348,7 +348,7 @@ struct Runner {
 void run_editor_script(EditorHost& host, const std::string& file, bool headless) {
   std::ifstream in(file);
   if (!in) throw ScriptFailure{file + ": cannot open the script"};
-  Runner runner{host, headless, ""};
+  Runner runner{host, headless, "", "", {}, 0};
   // The scene's first picture, framed, before the first line.
   for (int i = 0; i < 3; ++i) runner.frame();
   int n = 0;

@@ -78,7 +78,7 @@ SceneView::Handle SceneView::hovered_handle(const Eigen::Vector3d& centre, const
   return Handle::kNone;
 }
 
-void SceneView::interact(EditorDocument& document, const SessionView& view, const ViewRect& rect) {
+void SceneView::interact(EditorDocument& document, const ViewRect& rect) {
   ImGuiIO& io = ImGui::GetIO();
   const Eigen::Vector2d mouse(io.MousePos.x - rect.x, io.MousePos.y - rect.y);
   const bool inside = mouse.x() >= 0 && mouse.y() >= 0 && mouse.x() < rect.width &&

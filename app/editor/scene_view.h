@@ -27,7 +27,7 @@ struct ViewRect {
 class SceneView {
  public:
   // Call inside the ImGui frame: reads the mouse over `rect` and draws the handles.
-  void interact(EditorDocument& document, const SessionView& view, const ViewRect& rect);
+  void interact(EditorDocument& document, const ViewRect& rect);
   // What the view shows: the search's latest state, with the document's obstacles and
   // via-points as edited (they lead the search by an update), and the selection marked.
   // `simulated`: show the Bullet replay's robot and executed path instead of the search's.
