@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -112,6 +113,29 @@ void check_ply_header(const std::string& path) {
   throw Error(path + ": PLY header without end_header in its first 64 kB");
 }
 
+// assimp's COLLADA reader loops, allocating until memory runs out, on an index list it cannot
+// read (found by fuzzing: a triangle list "<p>0 1//</p>"). The index lists (<p>, <v>,
+// <vcount>) must hold whole numbers and white space only.
+void check_collada_index_lists(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1)) {
+    std::size_t end = at + 1;
+    while (end < text.size() && std::isalnum(static_cast<unsigned char>(text[end]))) ++end;
+    const std::string name = text.substr(at + 1, end - at - 1);
+    if (name != "p" && name != "v" && name != "vcount") continue;
+    const std::size_t open = text.find('>', end);
+    if (open == std::string::npos || text[open - 1] == '/') continue;  // <p/>: an empty list
+    const std::size_t close = text.find('<', open + 1);
+    const std::size_t bad = text.find_first_not_of("0123456789 \t\r\n", open + 1);
+    if (bad != std::string::npos && bad < (close == std::string::npos ? text.size() : close)) {
+      const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n');
+      throw Error(path + ":" + std::to_string(line) + ": COLLADA <" + name +
+                  "> index list: expected whole numbers, got '" + text[bad] + "'");
+    }
+  }
+}
+
 }  // namespace
 
 bool is_collada_file(const std::string& path) {
@@ -132,6 +156,7 @@ TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scal
     throw Error(path + ": not a supported mesh format (expected .stl, .obj, .dae, .zae or .ply)");
   }
   if (extension == ".ply") check_ply_header(path);
+  if (extension == ".dae") check_collada_index_lists(path);
   Assimp::Importer importer;
   const aiScene* scene = nullptr;
   try {
