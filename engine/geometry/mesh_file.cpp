@@ -9,6 +9,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -114,24 +115,70 @@ void check_ply_header(const std::string& path) {
 }
 
 // assimp's COLLADA reader loops, allocating until memory runs out, on an index list it cannot
-// read (found by fuzzing: a triangle list "<p>0 1//</p>"). The index lists (<p>, <v>,
-// <vcount>) must hold whole numbers and white space only.
-void check_collada_index_lists(const std::string& path) {
+// read, and reads past an array shorter than its accessor says (both found by fuzzing: a
+// triangle list "<p>0 1//</p>"; a float_array of count 0 holding 9 values). Index lists (<p>,
+// <v>, <vcount>) must hold whole numbers and white space only, an array as many values as its
+// count, and an accessor no more than its array holds.
+void check_collada_lists(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto fail = [&](std::size_t at, const std::string& what) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+    throw Error(path + ":" + std::to_string(line) + ": COLLADA " + what);
+  };
+  // An attribute of the tag text, or "" when it has none.
+  const auto attribute = [](const std::string& tag, const std::string& name) {
+    const std::size_t at = tag.find(" " + name + "=\"");
+    if (at == std::string::npos) return std::string();
+    const std::size_t from = at + name.size() + 3;
+    return tag.substr(from, tag.find('"', from) - from);
+  };
+  const auto whole = [](const std::string& v) {
+    return !v.empty() && v.size() < 10 && v.find_first_not_of("0123456789") == std::string::npos;
+  };
+  std::map<std::string, long> array_counts;
   for (std::size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1)) {
     std::size_t end = at + 1;
-    while (end < text.size() && std::isalnum(static_cast<unsigned char>(text[end]))) ++end;
+    while (end < text.size() &&
+           (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '_')) {
+      ++end;
+    }
     const std::string name = text.substr(at + 1, end - at - 1);
-    if (name != "p" && name != "v" && name != "vcount") continue;
     const std::size_t open = text.find('>', end);
-    if (open == std::string::npos || text[open - 1] == '/') continue;  // <p/>: an empty list
-    const std::size_t close = text.find('<', open + 1);
-    const std::size_t bad = text.find_first_not_of("0123456789 \t\r\n", open + 1);
-    if (bad != std::string::npos && bad < (close == std::string::npos ? text.size() : close)) {
-      const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n');
-      throw Error(path + ":" + std::to_string(line) + ": COLLADA <" + name +
-                  "> index list: expected whole numbers, got '" + text[bad] + "'");
+    if (open == std::string::npos) break;
+    const std::string tag = text.substr(at, open - at);
+    const bool empty = text[open - 1] == '/';
+    const std::size_t close = std::min(text.find('<', open + 1), text.size());
+    const std::string content = empty ? "" : text.substr(open + 1, close - open - 1);
+    if (name == "p" || name == "v" || name == "vcount") {
+      const std::size_t bad = content.find_first_not_of("0123456789 \t\r\n");
+      if (bad != std::string::npos) {
+        fail(open + 1 + bad,
+             "<" + name + "> index list: expected whole numbers, got '" + content[bad] + "'");
+      }
+    } else if (name.size() > 6 && name.compare(name.size() - 6, 6, "_array") == 0) {
+      const std::string count = attribute(tag, "count");
+      if (!whole(count)) fail(at, "<" + name + ">: expected a whole count, got '" + count + "'");
+      std::istringstream values(content);
+      long n = 0;
+      for (std::string v; values >> v;) ++n;
+      if (n != std::stol(count)) {
+        fail(at, "<" + name + "> holds " + std::to_string(n) + " values, its count says " + count);
+      }
+      array_counts[attribute(tag, "id")] = n;
+    } else if (name == "accessor") {
+      const std::string count = attribute(tag, "count");
+      const std::string stride = attribute(tag, "stride");
+      if (!whole(count) || (!stride.empty() && !whole(stride))) {
+        fail(at, "<accessor>: expected whole count and stride");
+      }
+      const std::string source = attribute(tag, "source");
+      const auto it = array_counts.find(source.empty() ? "" : source.substr(1));
+      const long needed = std::stol(count) * (stride.empty() ? 1 : std::stol(stride));
+      if (it != array_counts.end() && needed > it->second) {
+        fail(at, "<accessor> reads " + std::to_string(needed) + " values of '" + source +
+                     "', which holds " + std::to_string(it->second));
+      }
     }
   }
 }
@@ -156,7 +203,7 @@ TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scal
     throw Error(path + ": not a supported mesh format (expected .stl, .obj, .dae, .zae or .ply)");
   }
   if (extension == ".ply") check_ply_header(path);
-  if (extension == ".dae") check_collada_index_lists(path);
+  if (extension == ".dae") check_collada_lists(path);
   Assimp::Importer importer;
   const aiScene* scene = nullptr;
   try {
