@@ -295,6 +295,26 @@ const std::vector<Case>& cases() {
            s["obstacles"] = {{{"type", "mesh"}, {"file", mesh}}};
          }));
        }},
+      {"M04", "mesh.dae:8: COLLADA <p> index list: expected whole numbers, got '/'",
+       [](const Fixture& f) {
+         // Found by fuzzing: assimp's COLLADA reader allocated until memory ran out.
+         std::string dae = read_text_file(std::string(ISOEMP_FUZZ_REGRESSIONS) +
+                                          "/mesh/collada_index_list_slashes");
+         const std::string mesh = f.write("mesh.dae", dae.substr(1));  // byte 0: the format
+         return f.run(f.scene([&](json& s) {
+           s["obstacles"] = {{{"type", "mesh"}, {"file", mesh}}};
+         }));
+       }},
+      {"M05", "COLLADA <float_array> holds 9 values, its count says 0",
+       [](const Fixture& f) {
+         // Found by fuzzing: assimp's COLLADA reader crashed on the array shorter than said.
+         std::string dae = read_text_file(std::string(ISOEMP_FUZZ_REGRESSIONS) +
+                                          "/mesh/collada_array_shorter_than_accessor");
+         const std::string mesh = f.write("mesh.dae", dae.substr(1));
+         return f.run(f.scene([&](json& s) {
+           s["obstacles"] = {{{"type", "mesh"}, {"file", mesh}}};
+         }));
+       }},
       // Command lines.
       {"C01", "unknown command 'rnu'", [](const Fixture&) { return std::string("rnu"); }},
       {"C02", "--rollouts: Value 1 not in range",
