@@ -78,6 +78,15 @@ std::string urdf_with_limit(const std::string& limit) {
   return text.replace(text.find("LIMIT"), 5, limit);
 }
 
+// The command line of a scene whose obstacle is a mesh read from a fuzzing regression input
+// (byte 0 of which chose the format), written as `name`.
+std::string mesh_regression_scene(const Fixture& f, const std::string& input,
+                                  const std::string& name) {
+  const std::string bytes = read_text_file(std::string(ISOEMP_FUZZ_REGRESSIONS) + "/mesh/" + input);
+  const std::string mesh = f.write(name, bytes.substr(1));
+  return f.run(f.scene([&](json& s) { s["obstacles"] = {{{"type", "mesh"}, {"file", mesh}}}; }));
+}
+
 const std::vector<Case>& cases() {
   static const std::vector<Case> all = {
       // Scenes.
@@ -288,32 +297,17 @@ const std::vector<Case>& cases() {
        [](const Fixture& f) {
          // Found by fuzzing: assimp aborted the process on this OFF file (and read out of bounds
          // on another): OFF is not handed over.
-         std::string off = read_text_file(std::string(ISOEMP_FUZZ_REGRESSIONS) +
-                                          "/mesh/off_face_beyond_vertices");
-         const std::string mesh = f.write("mesh.off", off.substr(1));  // byte 0: the format
-         return f.run(f.scene([&](json& s) {
-           s["obstacles"] = {{{"type", "mesh"}, {"file", mesh}}};
-         }));
+         return mesh_regression_scene(f, "off_face_beyond_vertices", "mesh.off");
        }},
       {"M04", "mesh.dae:8: COLLADA <p> index list: expected whole numbers, got '/'",
        [](const Fixture& f) {
          // Found by fuzzing: assimp's COLLADA reader allocated until memory ran out.
-         std::string dae = read_text_file(std::string(ISOEMP_FUZZ_REGRESSIONS) +
-                                          "/mesh/collada_index_list_slashes");
-         const std::string mesh = f.write("mesh.dae", dae.substr(1));  // byte 0: the format
-         return f.run(f.scene([&](json& s) {
-           s["obstacles"] = {{{"type", "mesh"}, {"file", mesh}}};
-         }));
+         return mesh_regression_scene(f, "collada_index_list_slashes", "mesh.dae");
        }},
       {"M05", "COLLADA <float_array> holds 9 values, its count says 0",
        [](const Fixture& f) {
          // Found by fuzzing: assimp's COLLADA reader crashed on the array shorter than said.
-         std::string dae = read_text_file(std::string(ISOEMP_FUZZ_REGRESSIONS) +
-                                          "/mesh/collada_array_shorter_than_accessor");
-         const std::string mesh = f.write("mesh.dae", dae.substr(1));
-         return f.run(f.scene([&](json& s) {
-           s["obstacles"] = {{{"type", "mesh"}, {"file", mesh}}};
-         }));
+         return mesh_regression_scene(f, "collada_array_shorter_than_accessor", "mesh.dae");
        }},
       // Command lines.
       {"C01", "unknown command 'rnu'", [](const Fixture&) { return std::string("rnu"); }},
