@@ -83,7 +83,7 @@ void IsoempOptimizer::run_clean(Rollout& clean) {
 }
 
 std::shared_ptr<const Snapshot> IsoempOptimizer::evaluate() {
-  Rollout clean;
+  Rollout& clean = clean_workspace_->rollout;
   run_clean(clean);
   return publish(std::move(clean));
 }
@@ -138,7 +138,9 @@ bool IsoempOptimizer::step() {
   std::vector<PolicyParameters> noise(K);
   std::vector<Eigen::VectorXd> z(K), y(K);  // each step's normals and whitened step
   Eigen::VectorXd costs(K);
-  Rollout clean;
+  // Reused: publishing moves its paths out but leaves arm mode's joint frames (320 kB for
+  // golf_lwr4_arm), which a fresh Rollout allocated and paged in again at every update.
+  Rollout& clean = clean_workspace_->rollout;
   pool_->parallel_for(clean_due ? K + 1 : K, [&](int i, int worker) {
     if (i == K) {
       run_clean(clean);
