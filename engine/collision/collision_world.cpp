@@ -219,11 +219,14 @@ struct CullBox {
   bool culls = false;  // planes are unbounded: never culled by a box
 };
 
-// Whether p lies farther than r from the box, without a square root.
-bool farther_than(const CullBox& box, const Eigen::Vector3d& p, double r) {
+// The squared distance from p to the box: compared with a squared radius, no square root.
+double squared_gap(const CullBox& box, const Eigen::Vector3d& p) {
   const Eigen::Vector3d gap = ((p - box.centre).cwiseAbs() - box.half).cwiseMax(0.0);
-  return r >= 0.0 && gap.squaredNorm() > r * r;
+  return gap.squaredNorm();
 }
+
+// A PathCull's slack is kept this much short of the bounds it comes from, for their rounding.
+constexpr double kSlackRounding = 1e-9;
 
 }  // namespace
 
@@ -420,6 +423,16 @@ void CollisionWorld::link_clearances(const KinematicsWorkspace& ws, double cutof
 
 void CollisionWorld::link_clearances(const Eigen::Isometry3d* joint_frames, double cutoff,
                                      std::vector<LinkClearance>& out) const {
+  clearances_at(joint_frames, cutoff, out, nullptr);
+}
+
+void CollisionWorld::link_clearances(const Eigen::Isometry3d* joint_frames, double cutoff,
+                                     std::vector<LinkClearance>& out, PathCull& along) const {
+  clearances_at(joint_frames, cutoff, out, &along);
+}
+
+void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double cutoff,
+                                   std::vector<LinkClearance>& out, PathCull* along) const {
   const Impl& w = *impl_;
   const auto& links = w.robot->links();
   const size_t L = w.links.size(), O = w.obstacles.size();
@@ -439,6 +452,15 @@ void CollisionWorld::link_clearances(const Eigen::Isometry3d* joint_frames, doub
   s.centres.resize(L);
   s.is_placed.assign(L, 0);
   s.near.resize(L * O);
+  // Along a path (without self-collision, whose pairs move with every link): each link's
+  // bounds are 1-Lipschitz in its sphere's centre, so a link that was clear of every obstacle
+  // by more than the cutoff stays so while its centre is nearer than that to where it was
+  // bounded (90 % of golf_lwr4_arm's link steps).
+  const bool cull_along = along != nullptr && !w.self_collision;
+  if (cull_along && along->slack_.size() != L) {
+    along->slack_.assign(L, -std::numeric_limits<double>::infinity());
+    along->centres_.assign(L, Eigen::Vector3d::Zero());
+  }
   static const Eigen::Isometry3d kBase = Eigen::Isometry3d::Identity();
   for (size_t l = 0; l < L; ++l) {
     const LinkGeometry& g = w.links[l];
@@ -447,20 +469,32 @@ void CollisionWorld::link_clearances(const Eigen::Isometry3d* joint_frames, doub
     const Eigen::Isometry3d& T = moves ? joint_frames[links[l].joint] : kBase;
     Eigen::Vector3d& centre = s.centres[l];
     centre.noalias() = T.linear() * g.centre + T.translation();
+    double* slack = nullptr;
+    if (cull_along) {
+      slack = &along->slack_[l];
+      if (*slack > 0.0 && (centre - along->centres_[l]).squaredNorm() < *slack * *slack) continue;
+      along->centres_[l] = centre;
+      *slack = std::numeric_limits<double>::infinity();
+    }
     bool needed = w.self_collision;
     if (moves) {
       double* near = s.near.data() + l * O;
+      const double reach = g.radius + cutoff + kMargin;
       for (size_t i = 0; i < O; ++i) {
         // A link sphere clear of the obstacle's world box by more than the cutoff is never
         // checked against it: known from a squared distance, without the exact bound's
         // rotation and square root (most links at most steps, in arm mode's hot path).
-        if (w.cull_boxes[i].culls &&
-            farther_than(w.cull_boxes[i], centre, g.radius + cutoff + kMargin)) {
-          near[i] = std::numeric_limits<double>::infinity();
-          continue;
+        if (w.cull_boxes[i].culls) {
+          const double gap_sq = squared_gap(w.cull_boxes[i], centre);
+          if (reach >= 0.0 && gap_sq > reach * reach) {
+            near[i] = std::numeric_limits<double>::infinity();
+            if (slack) *slack = std::min(*slack, std::sqrt(gap_sq) - reach - kSlackRounding);
+            continue;
+          }
         }
         near[i] = w.point_bound(i, centre) - g.radius;  // <= each shape's distance
         needed = needed || near[i] <= cutoff;
+        if (slack) *slack = std::min(*slack, near[i] - cutoff - kSlackRounding);
       }
     }
     if (!needed) continue;

@@ -66,7 +66,27 @@ class CollisionWorld {
   void link_clearances(const Eigen::Isometry3d* joint_frames, double cutoff,
                        std::vector<LinkClearance>& out) const;
 
+  // What one step of a path tells the next (the same answers, fewer bounds computed): where
+  // each link was last bounded and how far from there it may move before it can come within
+  // the cutoff of any obstacle. A link whose bounding sphere is still nearer than that is not
+  // checked. start() before each path; the cutoff must stay the same along it.
+  class PathCull {
+   public:
+    void start() { slack_.clear(); }
+
+   private:
+    friend class CollisionWorld;
+    std::vector<Eigen::Vector3d> centres_;  // each link's sphere centre where it was bounded
+    std::vector<double> slack_;             // metres it may move from there
+  };
+  // link_clearances at the next step of the path `along` follows.
+  void link_clearances(const Eigen::Isometry3d* joint_frames, double cutoff,
+                       std::vector<LinkClearance>& out, PathCull& along) const;
+
  private:
+  void clearances_at(const Eigen::Isometry3d* joint_frames, double cutoff,
+                     std::vector<LinkClearance>& out, PathCull* along) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

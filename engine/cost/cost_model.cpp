@@ -18,6 +18,7 @@ struct Scratch {
   std::optional<KinematicsWorkspace> ws;
   Eigen::VectorXd q_t;
   std::vector<CollisionWorld::LinkClearance> clearances;
+  CollisionWorld::PathCull along;
 };
 
 Scratch& scratch(const RobotModel& model) {
@@ -73,6 +74,7 @@ CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
     if (collision_.mode == CollisionSettings::Mode::kArm) {
       Scratch& s = scratch(*model_);
       const int n = model_->dof();
+      s.along.start();
       for (int t = 0; t < T; ++t) {
         // The IK's own kinematics at q_t where it kept them, read in place (not recomputed).
         const Eigen::Isometry3d* frames = nullptr;
@@ -83,7 +85,7 @@ CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
           forward_kinematics(*model_, s.q_t, *s.ws);
           frames = s.ws->joint_frames.data();
         }
-        world_->link_clearances(frames, margin, s.clearances);
+        world_->link_clearances(frames, margin, s.clearances, s.along);
         for (const auto& link : s.clearances) {
           if (link.distance < margin) penalty += margin - link.distance;
         }

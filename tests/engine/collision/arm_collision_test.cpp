@@ -222,6 +222,92 @@ TEST(ArmCollision, CullingKeepsEveryClearanceBelowTheCutoff) {
   EXPECT_GT(below, 50);
 }
 
+// Along a path the cull skips links that cannot yet have come near an obstacle: every step's
+// answer must be the one the step gets alone, for each kind of obstacle, while the arm moves
+// slowly and in jumps, in and out of the cutoff.
+TEST(ArmCollision, PathCullAnswersEveryStepAsTheStepAlone) {
+  const Scene scene = load_scene(test::asset("scenes/golf_lwr4_arm.json"));
+  const auto problem = build_problem(scene);
+  const RobotModel& robot = *problem->model;
+  CollisionWorld world;
+  for (const Obstacle& o : scene.obstacles) world.add(o);  // a plane, a box and a sphere
+  Obstacle capsule;
+  capsule.type = Obstacle::Type::kCapsule;
+  capsule.radius = 0.06;
+  capsule.length = 0.5;
+  capsule.pose.linear() = Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitX()).matrix();
+  capsule.pose.translation() << 0.0, -0.65, 0.3;
+  world.add(capsule);
+  world.add(sphere_at({0.5, -0.3, 0.6}, 0.1));  // the scene's head is at the arm's full reach
+  const std::string obj = test::temp_path("path_cull_cube.obj");
+  std::ofstream(obj) << "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
+                        "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
+                        "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
+                        "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  Obstacle mesh;
+  mesh.type = Obstacle::Type::kMesh;
+  mesh.mesh = obj;
+  mesh.scale << 0.2, 0.2, 0.2;
+  mesh.pose.translation() << -0.6, 0.45, 0.45;
+  world.add(mesh);
+  world.set_robot(problem->model, /*capsules=*/true);
+
+  std::mt19937 rng(11);
+  auto random_q = [&] {
+    Eigen::VectorXd q(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i) {
+      q[i] = std::uniform_real_distribution<double>(robot.joints()[i].lower,
+                                                    robot.joints()[i].upper)(rng);
+    }
+    return q;
+  };
+  KinematicsWorkspace ws(robot);
+  std::vector<CollisionWorld::LinkClearance> along_path, alone;
+  CollisionWorld::PathCull cull;
+  int near = 0, clear = 0;
+  std::vector<int> near_obstacle(world.obstacles().size());
+  for (const double cutoff : {0.02, 0.15}) {
+    for (int path = 0; path < 6; ++path) {
+      // Straight through four random configurations, slowly or fast, with a jump between.
+      cull.start();
+      const double step = path % 2 == 0 ? 0.004 : 0.04;  // rad per step, the fastest joint
+      Eigen::VectorXd q = random_q();
+      for (int leg = 0; leg < 4; ++leg) {
+        const Eigen::VectorXd from = leg == 2 ? random_q() : q, to = random_q();
+        const int steps = static_cast<int>((to - from).cwiseAbs().maxCoeff() / step) + 1;
+        for (int t = 1; t <= steps; ++t) {
+          q = from + (to - from) * (static_cast<double>(t) / steps);
+          forward_kinematics(robot, q, ws);
+          world.link_clearances(ws.joint_frames.data(), cutoff, along_path, cull);
+          world.link_clearances(ws, cutoff, alone);
+          ASSERT_EQ(along_path.size(), alone.size());
+          for (size_t l = 0; l < alone.size(); ++l) {
+            ASSERT_EQ(along_path[l].distance, alone[l].distance)
+                << "path " << path << " link " << l;
+            ASSERT_EQ(along_path[l].obstacle, alone[l].obstacle)
+                << "path " << path << " link " << l;
+            ASSERT_EQ(along_path[l].other_link, alone[l].other_link);
+            if (robot.links()[l].joint < 0) continue;
+            if (alone[l].distance < cutoff) {
+              ++near;
+              ++near_obstacle[alone[l].obstacle];
+            } else {
+              ++clear;
+            }
+          }
+        }
+      }
+    }
+  }
+  // The paths must pass near every obstacle, and stay clear of them mostly.
+  for (size_t i = 0; i < near_obstacle.size(); ++i) {
+    if (world.obstacles()[i].name != "operator's head") {
+      EXPECT_GT(near_obstacle[i], 100) << world.obstacles()[i].name;
+    }
+  }
+  EXPECT_GT(clear, 5 * near);
+}
+
 TEST(ArmCollision, SelfCollisionOfNonAdjacentLinksIsOptional) {
   // Three bars of 0.5, 0.03 and 0.5 m: at q = (0, pi/2, pi/2) the third lies back along the
   // first, 3 cm away, and their 4 cm thick boxes overlap.
