@@ -1,5 +1,6 @@
 #include "ik/levenberg_marquardt_ik.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -132,7 +133,14 @@ LevenbergMarquardtIk::LevenbergMarquardtIk(const RobotModel& model, const IkOpti
       best_q_(model.dof()),
       before_q_(model.dof()),
       seed_q_(model.dof()),
-      rng_(options.seed) {}
+      rng_(options.seed) {
+  lower_.resize(model.dof());
+  upper_.resize(model.dof());
+  for (int j = 0; j < model.dof(); ++j) {
+    lower_[j] = model.joints()[j].lower;
+    upper_[j] = model.joints()[j].upper;
+  }
+}
 
 std::unique_ptr<IkSolver> LevenbergMarquardtIk::clone() const {
   return std::make_unique<LevenbergMarquardtIk>(model_, options_);
@@ -176,16 +184,16 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last,
     // and stall the search; lock them (zero their columns) and let the others do the work.
     bool locked = false;
     for (int j = 0; j < model_.dof(); ++j) {
-      const Joint& joint = model_.joints()[j];
-      if ((q_[j] <= joint.lower && dq_[j] < 0.0) || (q_[j] >= joint.upper && dq_[j] > 0.0)) {
+      if ((q_[j] <= lower_[j] && dq_[j] < 0.0) || (q_[j] >= upper_[j] && dq_[j] > 0.0)) {
         Jm.col(j).setZero();
         locked = true;
         J_current = false;
       }
     }
     if (locked) damped_step<M>(Jm, e_step, lambda, dq_);
-    q_try_ = q_ + dq_;
-    model_.clamp(q_try_);
+    for (int j = 0; j < model_.dof(); ++j) {  // RobotModel::clamp, from the limits at hand
+      q_try_[j] = std::min(std::max(q_[j] + dq_[j], lower_[j]), upper_[j]);
+    }
     forward_kinematics(model_, q_try_, ws_try_);
     const Vector e_try = weighted_pose_error<M>(target, ws_try_.end, w);
     const double E_try = e_try.squaredNorm();

@@ -65,6 +65,9 @@ class LevenbergMarquardtIk : public IkSolver {
   KinematicsWorkspace ws_try_;
   Jacobian J_;
   Eigen::VectorXd q_, q_try_, dq_, best_q_;
+  // The joints' limits side by side (in Joint they lie hundreds of bytes apart): each
+  // iteration reads them all.
+  Eigen::VectorXd lower_, upper_;
   Eigen::Isometry3d best_end_ = Eigen::Isometry3d::Identity();
   Eigen::VectorXd ws_q_;  // the configuration ws_ was computed for
   bool ws_valid_ = false;
