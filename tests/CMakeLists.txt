@@ -24,6 +24,15 @@ isoemp_test(kinematics_test
   engine/kinematics/robot_model_input_test.cpp)
 target_compile_definitions(kinematics_test PRIVATE
   ISOEMP_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
+# forward_kinematics once more, plain x86-64 only and under other names: the oracle for the
+# AVX2 copy the library dispatches to (forward_kinematics_clone_test.cpp).
+add_library(forward_kinematics_plain OBJECT ${PROJECT_SOURCE_DIR}/engine/kinematics/forward_kinematics.cpp)
+target_link_libraries(forward_kinematics_plain PRIVATE libisoemp)
+target_compile_definitions(forward_kinematics_plain PRIVATE ISOEMP_AVX2_CLONE=
+  forward_kinematics=forward_kinematics_plain link_pose=link_pose_plain end_pose=end_pose_plain)
+target_compile_options(forward_kinematics_plain PRIVATE -ffp-contract=off)
+target_sources(kinematics_test PRIVATE engine/kinematics/forward_kinematics_clone_test.cpp
+  $<TARGET_OBJECTS:forward_kinematics_plain>)
 isoemp_test(ik_test
   engine/ik/levenberg_marquardt_ik_test.cpp
   engine/ik/paper_algorithm1_ik_test.cpp
