@@ -404,11 +404,34 @@ int CollisionWorld::link_count() const { return static_cast<int>(impl_->links.si
 
 CollisionWorld::Distance CollisionWorld::point_distance(const Eigen::Vector3d& p,
                                                         double cutoff) const {
+  return distance_at(p, cutoff, nullptr);
+}
+
+CollisionWorld::Distance CollisionWorld::point_distance(const Eigen::Vector3d& p, double cutoff,
+                                                        PathCull& along) const {
+  return distance_at(p, cutoff, &along);
+}
+
+CollisionWorld::Distance CollisionWorld::distance_at(const Eigen::Vector3d& p, double cutoff,
+                                                     PathCull* along) const {
   Distance best;
+  // As for links (clearances_at): the bounds are 1-Lipschitz in p.
+  double* slack = nullptr;
+  if (along != nullptr) {
+    if (along->slack_.size() != 1) {
+      along->slack_.assign(1, -std::numeric_limits<double>::infinity());
+      along->centres_.assign(1, Eigen::Vector3d::Zero());
+    }
+    slack = &along->slack_[0];
+    if (*slack > 0.0 && (p - along->centres_[0]).squaredNorm() < *slack * *slack) return best;
+    along->centres_[0] = p;
+    *slack = std::numeric_limits<double>::infinity();
+  }
   const Eigen::Isometry3d at(Eigen::Translation3d{p});
   const Eigen::AlignedBox3d here(p, p);
   for (size_t i = 0; i < impl_->obstacles.size(); ++i) {
     const double bound = impl_->bound(i, here);  // <= the true distance
+    if (slack) *slack = std::min(*slack, bound - cutoff - kSlackRounding);
     if (bound > cutoff || bound >= best.distance) continue;
     const Pair d = impl_->obstacle_distance(i, impl_->point, at);
     if (d.distance < best.distance) best = {d.distance, static_cast<int>(i), d.on_b};

@@ -67,9 +67,10 @@ class CollisionWorld {
                        std::vector<LinkClearance>& out) const;
 
   // What one step of a path tells the next (the same answers, fewer bounds computed): where
-  // each link was last bounded and how far from there it may move before it can come within
-  // the cutoff of any obstacle. A link whose bounding sphere is still nearer than that is not
-  // checked. start() before each path; the cutoff must stay the same along it.
+  // each link (or the point) was last bounded and how far from there it may move before it
+  // can come within the cutoff of any obstacle. A link whose bounding sphere (a point) is still
+  // nearer than that is not checked. start() before each path; the cutoff must stay the same
+  // along it, and one PathCull serves either links or a point.
   class PathCull {
    public:
     void start() { slack_.clear(); }
@@ -82,10 +83,13 @@ class CollisionWorld {
   // link_clearances at the next step of the path `along` follows.
   void link_clearances(const Eigen::Isometry3d* joint_frames, double cutoff,
                        std::vector<LinkClearance>& out, PathCull& along) const;
+  // point_distance at the next point of the path `along` follows.
+  Distance point_distance(const Eigen::Vector3d& p, double cutoff, PathCull& along) const;
 
  private:
   void clearances_at(const Eigen::Isometry3d* joint_frames, double cutoff,
                      std::vector<LinkClearance>& out, PathCull* along) const;
+  Distance distance_at(const Eigen::Vector3d& p, double cutoff, PathCull* along) const;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -91,9 +91,11 @@ CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
         }
       }
     } else {
+      thread_local CollisionWorld::PathCull along;  // this thread's, as Scratch
+      along.start();
       for (int t = 0; t < T; ++t) {
         const Eigen::Vector3d p = x.X_W.row(t).transpose();
-        const double d = world_->point_distance(p, margin).distance;
+        const double d = world_->point_distance(p, margin, along).distance;
         if (d < margin) penalty += margin - d;
       }
     }

@@ -222,14 +222,9 @@ TEST(ArmCollision, CullingKeepsEveryClearanceBelowTheCutoff) {
   EXPECT_GT(below, 50);
 }
 
-// Along a path the cull skips links that cannot yet have come near an obstacle: every step's
-// answer must be the one the step gets alone, for each kind of obstacle, while the arm moves
-// slowly and in jumps, in and out of the cutoff.
-TEST(ArmCollision, PathCullAnswersEveryStepAsTheStepAlone) {
-  const Scene scene = load_scene(test::asset("scenes/golf_lwr4_arm.json"));
-  const auto problem = build_problem(scene);
-  const RobotModel& robot = *problem->model;
-  CollisionWorld world;
+// The arm scene's obstacles (a plane, a box, a sphere at the arm's full reach) and one of each
+// other kind within its reach, for the path culls.
+void add_path_cull_obstacles(const Scene& scene, CollisionWorld& world) {
   for (const Obstacle& o : scene.obstacles) world.add(o);  // a plane, a box and a sphere
   Obstacle capsule;
   capsule.type = Obstacle::Type::kCapsule;
@@ -250,6 +245,17 @@ TEST(ArmCollision, PathCullAnswersEveryStepAsTheStepAlone) {
   mesh.scale << 0.2, 0.2, 0.2;
   mesh.pose.translation() << -0.6, 0.45, 0.45;
   world.add(mesh);
+}
+
+// Along a path the cull skips links that cannot yet have come near an obstacle: every step's
+// answer must be the one the step gets alone, for each kind of obstacle, while the arm moves
+// slowly and in jumps, in and out of the cutoff.
+TEST(ArmCollision, PathCullAnswersEveryStepAsTheStepAlone) {
+  const Scene scene = load_scene(test::asset("scenes/golf_lwr4_arm.json"));
+  const auto problem = build_problem(scene);
+  const RobotModel& robot = *problem->model;
+  CollisionWorld world;
+  add_path_cull_obstacles(scene, world);
   world.set_robot(problem->model, /*capsules=*/true);
 
   std::mt19937 rng(11);
@@ -305,6 +311,38 @@ TEST(ArmCollision, PathCullAnswersEveryStepAsTheStepAlone) {
       EXPECT_GT(near_obstacle[i], 100) << world.obstacles()[i].name;
     }
   }
+  EXPECT_GT(clear, 5 * near);
+}
+
+// The same for a point (path mode's end effector): along straight paths, slow and fast.
+TEST(ArmCollision, PathCullAnswersEveryPointAsThePointAlone) {
+  const Scene scene = load_scene(test::asset("scenes/golf_lwr4_arm.json"));
+  CollisionWorld world;
+  add_path_cull_obstacles(scene, world);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coordinate(-0.9, 0.9);
+  CollisionWorld::PathCull cull;
+  int near = 0, clear = 0;
+  for (const double cutoff : {0.02, 0.15}) {
+    for (int path = 0; path < 20; ++path) {
+      cull.start();
+      const double step = path % 2 == 0 ? 0.002 : 0.02;  // metres
+      Eigen::Vector3d p(coordinate(rng), coordinate(rng), coordinate(rng) + 0.6);
+      for (int leg = 0; leg < 4; ++leg) {
+        const Eigen::Vector3d from = p, to(coordinate(rng), coordinate(rng), coordinate(rng) + 0.6);
+        const int steps = static_cast<int>((to - from).norm() / step) + 1;
+        for (int t = 1; t <= steps; ++t) {
+          p = from + (to - from) * (static_cast<double>(t) / steps);
+          const CollisionWorld::Distance along_path = world.point_distance(p, cutoff, cull);
+          const CollisionWorld::Distance alone = world.point_distance(p, cutoff);
+          ASSERT_EQ(along_path.distance, alone.distance) << "path " << path;
+          ASSERT_EQ(along_path.obstacle, alone.obstacle) << "path " << path;
+          ++(alone.distance < cutoff ? near : clear);
+        }
+      }
+    }
+  }
+  EXPECT_GT(near, 200);
   EXPECT_GT(clear, 5 * near);
 }
 
