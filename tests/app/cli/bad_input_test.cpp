@@ -199,7 +199,7 @@ const std::vector<Case>& cases() {
       {"O06", "is a folder, expected a file",
        [](const Fixture& f) { return "render " + f.scene() + " --png " + f.path("out"); }},
       {"O07", "--out: cannot write into folder /proc/self",
-       [](const Fixture& f) {
+       [](const Fixture&) {
          return "import " + asset("demos/letter_a.csv") + " --out /proc/self/demo.csv";
        }},
       // Robots.

@@ -294,7 +294,9 @@ TEST(BatchCommand, ResumesAfterSigkillMidBatch) {
   // Whatever was written is whole: every summary.json there parses.
   for (const auto& entry : fs::directory_iterator(out)) {
     const std::string s = entry.path().string() + "/summary.json";
-    if (fs::exists(s)) EXPECT_NO_THROW(nlohmann::json::parse(read_text_file(s))) << s;
+    if (fs::exists(s)) {
+      EXPECT_NO_THROW(nlohmann::json::parse(read_text_file(s))) << s;
+    }
   }
   std::string stdout_text;
   ASSERT_EQ(run_isoemp(args, nullptr, &stdout_text), 0);
