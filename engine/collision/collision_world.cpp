@@ -402,6 +402,17 @@ void CollisionWorld::set_robot(std::shared_ptr<const RobotModel> robot, bool cap
 bool CollisionWorld::has_robot() const { return impl_->robot != nullptr; }
 int CollisionWorld::link_count() const { return static_cast<int>(impl_->links.size()); }
 
+bool CollisionWorld::PathCull::still_clear(size_t i, size_t n, const Eigen::Vector3d& c) {
+  if (slack_.size() != n) {  // a path's first step
+    slack_.assign(n, -std::numeric_limits<double>::infinity());
+    centres_.assign(n, Eigen::Vector3d::Zero());
+  }
+  if (slack_[i] > 0.0 && (c - centres_[i]).squaredNorm() < slack_[i] * slack_[i]) return true;
+  centres_[i] = c;
+  slack_[i] = std::numeric_limits<double>::infinity();
+  return false;
+}
+
 CollisionWorld::Distance CollisionWorld::point_distance(const Eigen::Vector3d& p,
                                                         double cutoff) const {
   return distance_at(p, cutoff, nullptr);
@@ -416,17 +427,8 @@ CollisionWorld::Distance CollisionWorld::distance_at(const Eigen::Vector3d& p, d
                                                      PathCull* along) const {
   Distance best;
   // As for links (clearances_at): the bounds are 1-Lipschitz in p.
-  double* slack = nullptr;
-  if (along != nullptr) {
-    if (along->slack_.size() != 1) {
-      along->slack_.assign(1, -std::numeric_limits<double>::infinity());
-      along->centres_.assign(1, Eigen::Vector3d::Zero());
-    }
-    slack = &along->slack_[0];
-    if (*slack > 0.0 && (p - along->centres_[0]).squaredNorm() < *slack * *slack) return best;
-    along->centres_[0] = p;
-    *slack = std::numeric_limits<double>::infinity();
-  }
+  if (along != nullptr && along->still_clear(0, 1, p)) return best;
+  double* slack = along != nullptr ? &along->slack_[0] : nullptr;
   const Eigen::Isometry3d at(Eigen::Translation3d{p});
   const Eigen::AlignedBox3d here(p, p);
   for (size_t i = 0; i < impl_->obstacles.size(); ++i) {
@@ -480,10 +482,6 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
   // by more than the cutoff stays so while its centre is nearer than that to where it was
   // bounded (90 % of golf_lwr4_arm's link steps).
   const bool cull_along = along != nullptr && !w.self_collision;
-  if (cull_along && along->slack_.size() != L) {
-    along->slack_.assign(L, -std::numeric_limits<double>::infinity());
-    along->centres_.assign(L, Eigen::Vector3d::Zero());
-  }
   static const Eigen::Isometry3d kBase = Eigen::Isometry3d::Identity();
   for (size_t l = 0; l < L; ++l) {
     const LinkGeometry& g = w.links[l];
@@ -492,13 +490,8 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
     const Eigen::Isometry3d& T = moves ? joint_frames[links[l].joint] : kBase;
     Eigen::Vector3d& centre = s.centres[l];
     centre.noalias() = T.linear() * g.centre + T.translation();
-    double* slack = nullptr;
-    if (cull_along) {
-      slack = &along->slack_[l];
-      if (*slack > 0.0 && (centre - along->centres_[l]).squaredNorm() < *slack * *slack) continue;
-      along->centres_[l] = centre;
-      *slack = std::numeric_limits<double>::infinity();
-    }
+    if (cull_along && along->still_clear(l, L, centre)) continue;
+    double* slack = cull_along ? &along->slack_[l] : nullptr;
     bool needed = w.self_collision;
     if (moves) {
       double* near = s.near.data() + l * O;

@@ -77,6 +77,10 @@ class CollisionWorld {
 
    private:
     friend class CollisionWorld;
+    // Whether item i of n (links, or 1 for a point), its centre now at c, is still clear;
+    // if not, c becomes where it is bounded, and its slack is left at infinity to be lowered.
+    bool still_clear(size_t i, size_t n, const Eigen::Vector3d& c);
+
     std::vector<Eigen::Vector3d> centres_;  // each link's sphere centre where it was bounded
     std::vector<double> slack_;             // metres it may move from there
   };
