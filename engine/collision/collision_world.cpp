@@ -402,17 +402,6 @@ void CollisionWorld::set_robot(std::shared_ptr<const RobotModel> robot, bool cap
 bool CollisionWorld::has_robot() const { return impl_->robot != nullptr; }
 int CollisionWorld::link_count() const { return static_cast<int>(impl_->links.size()); }
 
-bool CollisionWorld::PathCull::still_clear(size_t i, size_t n, const Eigen::Vector3d& c) {
-  if (slack_.size() != n) {  // a path's first step
-    slack_.assign(n, -std::numeric_limits<double>::infinity());
-    centres_.assign(n, Eigen::Vector3d::Zero());
-  }
-  if (slack_[i] > 0.0 && (c - centres_[i]).squaredNorm() < slack_[i] * slack_[i]) return true;
-  centres_[i] = c;
-  slack_[i] = std::numeric_limits<double>::infinity();
-  return false;
-}
-
 CollisionWorld::Distance CollisionWorld::point_distance(const Eigen::Vector3d& p,
                                                         double cutoff) const {
   return distance_at(p, cutoff, nullptr);
@@ -461,7 +450,8 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
   const Impl& w = *impl_;
   const auto& links = w.robot->links();
   const size_t L = w.links.size(), O = w.obstacles.size();
-  out.assign(L, LinkClearance{});
+  out.resize(L);
+  std::fill(out.begin(), out.end(), LinkClearance{});  // inline, where assign() was a call
   // Per-thread scratch, so that this hot path (every step of every roll-out) does not
   // allocate: the placed shapes, each link's bounding-sphere centre in W and its lower bound
   // on the distance to each obstacle (infinity where the obstacle is beyond the cutoff).

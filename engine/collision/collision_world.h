@@ -79,7 +79,17 @@ class CollisionWorld {
     friend class CollisionWorld;
     // Whether item i of n (links, or 1 for a point), its centre now at c, is still clear;
     // if not, c becomes where it is bounded, and its slack is left at infinity to be lowered.
-    bool still_clear(size_t i, size_t n, const Eigen::Vector3d& c);
+    // Inline: every link of every step of arm mode asks.
+    bool still_clear(size_t i, size_t n, const Eigen::Vector3d& c) {
+      if (slack_.size() != n) {  // a path's first step
+        slack_.assign(n, -std::numeric_limits<double>::infinity());
+        centres_.assign(n, Eigen::Vector3d::Zero());
+      }
+      if (slack_[i] > 0.0 && (c - centres_[i]).squaredNorm() < slack_[i] * slack_[i]) return true;
+      centres_[i] = c;
+      slack_[i] = std::numeric_limits<double>::infinity();
+      return false;
+    }
 
     std::vector<Eigen::Vector3d> centres_;  // each link's sphere centre where it was bounded
     std::vector<double> slack_;             // metres it may move from there
