@@ -33,6 +33,16 @@ double clearance_at(const CollisionWorld& world, const RobotModel& robot, double
   return out.back().distance;  // the probe link
 }
 
+// A unit cube centred on the origin as an OBJ file in the test folder; returns its path.
+std::string unit_cube_obj(const std::string& name) {
+  const std::string obj = test::temp_path(name);
+  std::ofstream(obj) << "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
+                        "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
+                        "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
+                        "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  return obj;
+}
+
 Obstacle sphere_at(const Eigen::Vector3d& c, double r) {
   Obstacle o;
   o.type = Obstacle::Type::kSphere;
@@ -93,11 +103,7 @@ TEST(ArmCollision, TablePlaneAndMeshObstacles) {
   EXPECT_NEAR(world.point_distance({0, 0, -0.5}).distance, -0.2, 1e-12);
 
   // A unit cube as an OBJ, scaled to 0.4 m, 1 m along x: collides as its hull.
-  const std::string obj = test::temp_path("cube.obj");
-  std::ofstream(obj) << "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
-                        "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
-                        "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
-                        "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  const std::string obj = unit_cube_obj("cube.obj");
   CollisionWorld meshes;
   Obstacle mesh;
   mesh.type = Obstacle::Type::kMesh;
@@ -114,11 +120,7 @@ TEST(ArmCollision, TablePlaneAndMeshObstacles) {
 // Spheres and capsules against boxes have closed forms; a box given as a mesh goes through
 // Bullet's GJK/EPA. Both must agree, apart and penetrating, at any orientation.
 TEST(ArmCollision, ClosedFormsAgreeWithGjkAndEpa) {
-  const std::string obj = test::temp_path("unit_cube.obj");
-  std::ofstream(obj) << "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
-                        "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
-                        "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
-                        "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  const std::string obj = unit_cube_obj("unit_cube.obj");
   Obstacle box;
   box.type = Obstacle::Type::kBox;
   box.size << 0.3, 0.2, 0.4;
@@ -234,11 +236,7 @@ void add_path_cull_obstacles(const Scene& scene, CollisionWorld& world) {
   capsule.pose.translation() << 0.0, -0.65, 0.3;
   world.add(capsule);
   world.add(sphere_at({0.5, -0.3, 0.6}, 0.1));  // the scene's head is at the arm's full reach
-  const std::string obj = test::temp_path("path_cull_cube.obj");
-  std::ofstream(obj) << "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
-                        "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
-                        "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
-                        "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  const std::string obj = unit_cube_obj("path_cull_cube.obj");
   Obstacle mesh;
   mesh.type = Obstacle::Type::kMesh;
   mesh.mesh = obj;
