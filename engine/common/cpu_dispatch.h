@@ -4,9 +4,12 @@
 // AVX2 and pick that copy at load time on a CPU that has it (the build itself targets plain
 // x86-64). Vectors twice as wide, the same IEEE operations: the file that holds such a
 // function is compiled with -ffp-contract=off (engine/CMakeLists.txt), so that neither copy
-// fuses a multiply and an add, and both return the same bits.
+// fuses a multiply and an add, and both return the same bits. Not in sanitizer builds: the
+// sanitizers instrument the resolver that picks the copy, which runs before their runtime is
+// set up (TSan's test binaries crashed at start).
 #ifndef ISOEMP_AVX2_CLONE
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(__AVX2__)
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(__AVX2__) && \
+    !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
 #define ISOEMP_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
 #else
 #define ISOEMP_AVX2_CLONE
