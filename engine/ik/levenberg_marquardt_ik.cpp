@@ -131,16 +131,11 @@ LevenbergMarquardtIk::LevenbergMarquardtIk(const RobotModel& model, const IkOpti
       q_try_(model.dof()),
       dq_(model.dof()),
       best_q_(model.dof()),
+      lower_(model.lower_limits()),
+      upper_(model.upper_limits()),
       before_q_(model.dof()),
       seed_q_(model.dof()),
-      rng_(options.seed) {
-  lower_.resize(model.dof());
-  upper_.resize(model.dof());
-  for (int j = 0; j < model.dof(); ++j) {
-    lower_[j] = model.joints()[j].lower;
-    upper_[j] = model.joints()[j].upper;
-  }
-}
+      rng_(options.seed) {}
 
 std::unique_ptr<IkSolver> LevenbergMarquardtIk::clone() const {
   return std::make_unique<LevenbergMarquardtIk>(model_, options_);
