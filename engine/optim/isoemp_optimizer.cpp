@@ -24,7 +24,7 @@ void IsoempOptimizer::adopt(std::shared_ptr<const Problem> problem) {
   for (int i = 0; i < pool_->size(); ++i) {
     workspaces_.push_back(std::make_unique<RolloutWorkspace>(*problem_));
   }
-  clean_workspace_ = std::make_unique<RolloutWorkspace>(*problem_);
+  clean_workspaces_.clear();
   noise_ = std::make_unique<ExplorationNoise>(problem_->basis.N(), problem_->exploration);
   const OptimizerSettings& o = problem_->optimizer;
   if (o.method == UpdaterMethod::kPi2) {
@@ -76,16 +76,24 @@ void IsoempOptimizer::add_observer(OptimizationObserver* observer) {
   observers_.push_back(observer);
 }
 
-void IsoempOptimizer::run_clean(Rollout& clean) {
+void IsoempOptimizer::run_clean(int update, const PolicyParameters& theta,
+                                RolloutWorkspace& workspace) {
   // Its restarts use index 0 of a stream no noisy roll-out shares.
   const Problem& p = *problem_;
-  run_rollout(p, theta_, derive_seed(p.optimizer.seed, update_, ~0ull), *clean_workspace_, clean);
+  run_rollout(p, theta, derive_seed(p.optimizer.seed, update, ~0ull), workspace, workspace.rollout);
 }
 
 std::shared_ptr<const Snapshot> IsoempOptimizer::evaluate() {
-  Rollout& clean = clean_workspace_->rollout;
-  run_clean(clean);
-  return publish(std::move(clean));
+  RolloutWorkspace& workspace = clean_workspace(0);
+  run_clean(update_, theta_, workspace);
+  return publish(std::move(workspace.rollout));
+}
+
+RolloutWorkspace& IsoempOptimizer::clean_workspace(size_t k) {
+  while (clean_workspaces_.size() <= k) {
+    clean_workspaces_.push_back(std::make_unique<RolloutWorkspace>(*problem_));
+  }
+  return *clean_workspaces_[k];
 }
 
 std::shared_ptr<const Snapshot> IsoempOptimizer::publish(Rollout&& clean) {
@@ -118,32 +126,47 @@ std::shared_ptr<const Snapshot> IsoempOptimizer::publish(Rollout&& clean) {
   return snapshot;
 }
 
-bool IsoempOptimizer::step() {
+bool IsoempOptimizer::step() { return advance(false); }
+
+bool IsoempOptimizer::advance(bool may_hold_back) {
   if (done_) return false;
   const Problem& p = *problem_;
   // This update's clean roll-out, unless evaluate() has just published it. After the last
-  // update it is all there is to do.
+  // update it (and any held back) is all there is to do.
   const bool clean_due = !evaluated_;
   evaluated_ = false;
-  if (clean_due && update_ >= p.optimizer.updates + extra_updates_) {
-    evaluate();
-    return false;
-  }
+  const bool explore = !(clean_due && update_ >= p.optimizer.updates + extra_updates_);
   const std::uint64_t base = p.optimizer.seed;
 
-  // The noisy roll-outs and the clean one (index K) in parallel: each writes only its own
-  // slot. The clean one does not depend on the noisy ones, and they are only used once it has
-  // been published and found the search not yet converged.
-  const int K = p.optimizer.rollouts;
+  // The noisy roll-outs, the held-back clean ones and this update's (from index K on) in
+  // parallel: each writes only its own slot. A clean roll-out does not depend on the noisy
+  // ones, and they are only used once it has been published and found the search not yet
+  // converged.
+  const int K = explore ? p.optimizer.rollouts : 0;
+  // 30 noisy roll-outs and a clean one keep one of 2 threads busy for 16 while the other
+  // waits after 15. So when the noisy ones fill every thread evenly, clean roll-outs are held
+  // back until there is one for each thread, to run beside a later update's noisy ones: on 2
+  // threads every other update runs 32 jobs and the others 30 (golf_lwr4: 1 % faster; the
+  // roll-outs' uneven lengths still leave a thread waiting at the end of most updates).
+  const int n = pool_->size();
+  const int spare = (n - K % n) % n;  // threads the noisy ones leave a round short
+  const int earlier = static_cast<int>(held_.size());
+  const bool hold = may_hold_back && explore && clean_due && earlier + 1 > spare && earlier + 1 < n;
+  if (hold) held_.push_back({update_, theta_, *distribution_});
+  const int cleans = hold ? 0 : earlier + (clean_due ? 1 : 0);
+  const int held = hold ? 0 : earlier;  // the held-back ones that run now, first
+  for (int c = 0; c < cleans; ++c) clean_workspace(c);
   std::vector<PolicyParameters> noise(K);
   std::vector<Eigen::VectorXd> z(K), y(K);  // each step's normals and whitened step
   Eigen::VectorXd costs(K);
-  // Reused: publishing moves its paths out but leaves arm mode's joint frames (320 kB for
-  // golf_lwr4_arm), which a fresh Rollout allocated and paged in again at every update.
-  Rollout& clean = clean_workspace_->rollout;
-  pool_->parallel_for(clean_due ? K + 1 : K, [&](int i, int worker) {
-    if (i == K) {
-      run_clean(clean);
+  pool_->parallel_for(K + cleans, [&](int i, int worker) {
+    if (i >= K) {
+      const int c = i - K;
+      if (c < held) {
+        run_clean(held_[c].update, held_[c].theta, *clean_workspaces_[c]);
+      } else {
+        run_clean(update_, theta_, *clean_workspaces_[c]);
+      }
       return;
     }
     std::mt19937_64 rng(derive_seed(base, update_, i));
@@ -156,11 +179,27 @@ bool IsoempOptimizer::step() {
     run_rollout(p, sample, rng(), *workspaces_[worker], r);
     costs[i] = r.cost.total;
   });
-  if (clean_due) {
-    publish(std::move(clean));
-    evaluated_ = false;
-    if (done_) return false;
+  // Published in update order. One that ends the search puts the search back where it was at
+  // that update, as if the later updates had never been explored.
+  const int now = update_;
+  for (int c = 0; c < held; ++c) {
+    update_ = held_[c].update;
+    publish(std::move(clean_workspaces_[c]->rollout));
+    if (done_) {
+      theta_ = std::move(held_[c].theta);
+      *distribution_ = std::move(held_[c].distribution);
+      held_.clear();
+      evaluated_ = false;
+      return false;
+    }
   }
+  update_ = now;
+  held_.erase(held_.begin(), held_.begin() + held);
+  if (cleans > held) {
+    publish(std::move(clean_workspaces_[held]->rollout));
+    evaluated_ = false;
+  }
+  if (done_ || !explore) return false;
 
   // The weighted mean of the samples, as theta plus the weighted mean of their noise (exact
   // where the noise is zero: locked components, a frozen shape), summed in a fixed order so
@@ -183,7 +222,7 @@ void IsoempOptimizer::resume(int more) {
 }
 
 std::shared_ptr<const Snapshot> IsoempOptimizer::run() {
-  while (step()) {
+  while (advance(true)) {
   }
   return history_.back();
 }

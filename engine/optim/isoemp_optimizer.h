@@ -6,6 +6,7 @@
 
 #include "optim/policy_updater.h"
 #include "optim/problem.h"
+#include "optim/search_distribution.h"
 #include "optim/snapshot.h"
 
 namespace isoemp {
@@ -14,7 +15,6 @@ class WorkerPool;
 class RolloutWorkspace;
 struct Rollout;
 class ExplorationNoise;
-class SearchDistribution;
 
 // The ISOEMP loop (paper Algorithm 2). Per update: a clean roll-out of theta (published as a
 // Snapshot; success ends the search when its total cost < min_total_cost), `rollouts` noisy
@@ -40,7 +40,9 @@ class IsoempOptimizer {
   // the update's result at once (step() then does not repeat it), or after set_problem, to show
   // what the new cost makes of it. It replaces a published snapshot of the same update.
   std::shared_ptr<const Snapshot> evaluate();
-  // Steps until done; returns the last snapshot.
+  // Steps until done; returns the last snapshot. The same snapshots and result as step()
+  // until done, but a clean roll-out may run beside a later update's noisy ones (see
+  // advance), so observers may see a snapshot an update late.
   std::shared_ptr<const Snapshot> run();
   // After the search is done (budget or convergence, not success): allows `more` updates
   // from the current theta and exploration, with a fresh convergence window.
@@ -67,16 +69,29 @@ class IsoempOptimizer {
   double exploration_scale() const;
 
  private:
+  // A clean roll-out held back to run beside a later update's noisy ones, with the state to
+  // return to should it end the search.
+  struct HeldClean {
+    int update;
+    PolicyParameters theta;
+    SearchDistribution distribution;
+  };
+
   void adopt(std::shared_ptr<const Problem> problem);
-  // The clean roll-out of the current theta, in its own workspace (step() runs it beside the
-  // noisy ones); publish() turns it into this update's snapshot.
-  void run_clean(Rollout& clean);
+  // step(); with may_hold_back, this update's clean roll-out may wait for a later update's
+  // parallel run when that evens out the threads' work.
+  bool advance(bool may_hold_back);
+  // The clean roll-out of theta at `update`, into workspace.rollout (advance() runs it beside
+  // the noisy ones); publish() turns it into that update's snapshot.
+  void run_clean(int update, const PolicyParameters& theta, RolloutWorkspace& workspace);
   std::shared_ptr<const Snapshot> publish(Rollout&& clean);
+  RolloutWorkspace& clean_workspace(size_t k);  // made on first use
 
   std::shared_ptr<const Problem> problem_;
   std::unique_ptr<WorkerPool> pool_;
-  std::vector<std::unique_ptr<RolloutWorkspace>> workspaces_;  // one per worker
-  std::unique_ptr<RolloutWorkspace> clean_workspace_;
+  std::vector<std::unique_ptr<RolloutWorkspace>> workspaces_;        // one per worker
+  std::vector<std::unique_ptr<RolloutWorkspace>> clean_workspaces_;  // one per clean in a run
+  std::vector<HeldClean> held_;  // in update order; empty whenever run() returns
   std::unique_ptr<ExplorationNoise> noise_;
   std::unique_ptr<SearchDistribution> distribution_;
   std::unique_ptr<PolicyUpdater> updater_;

@@ -205,5 +205,56 @@ TEST(IsoempOptimizer, ToleranceEndsTheSearchOnceTheBestStopsImproving) {
   EXPECT_NE(optimizer.theta().theta_S, theta.theta_S);
 }
 
+// run() may hold a clean roll-out back to run beside the next update's noisy ones (with 6
+// noisy roll-outs on 2 or 3 threads it does); the search must be the one step() makes, also
+// when a held-back roll-out is the one that ends it and the search goes back to its update.
+TEST(IsoempOptimizer, RunMakesTheSearchStepMakes) {
+  Scene scene = load_scene(test::asset("scenes/letter_a_planar3r.json"));
+  scene.optimizer.updates = 400;
+  scene.optimizer.rollouts = 6;
+  scene.optimizer.tolerance = 1e-3;
+  scene.optimizer.patience = 10;
+  for (const int threads : {2, 3}) {
+    for (const int budget : {400, 7}) {  // ended by convergence, then by the budget
+      scene.optimizer.updates = budget;
+      const auto problem = build_problem(scene);
+      IsoempOptimizer ran(problem, threads), stepped(problem, threads);
+      Recorder seen;
+      ran.add_observer(&seen);
+      ran.run();
+      while (stepped.step()) {
+      }
+      const auto& a = ran.history();
+      const auto& b = stepped.history();
+      ASSERT_EQ(a.size(), b.size()) << threads << " threads, " << budget << " updates";
+      ASSERT_EQ(seen.seen.size(), a.size());
+      for (size_t k = 0; k < a.size(); ++k) {
+        EXPECT_EQ(a[k]->update, b[k]->update);
+        EXPECT_EQ(seen.seen[k]->update, b[k]->update);  // in update order
+        EXPECT_EQ(a[k]->cost.total, b[k]->cost.total);
+        EXPECT_EQ(a[k]->converged, b[k]->converged);
+      }
+      EXPECT_EQ(ran.result()->q, stepped.result()->q);
+      EXPECT_EQ(ran.update(), stepped.update());
+      EXPECT_EQ(ran.theta().theta_S, stepped.theta().theta_S);
+      EXPECT_EQ(ran.theta().theta_L, stepped.theta().theta_L);
+      EXPECT_EQ(ran.exploration_scale(), stepped.exploration_scale());
+      if (budget == 400) {
+        EXPECT_TRUE(a.back()->converged);
+        EXPECT_LT(ran.update(), 400);
+        // Resumed, both go on alike.
+        ran.resume(4);
+        stepped.resume(4);
+        ran.run();
+        while (stepped.step()) {
+        }
+        EXPECT_EQ(ran.history().size(), stepped.history().size());
+        EXPECT_EQ(ran.theta().theta_S, stepped.theta().theta_S);
+        EXPECT_EQ(ran.history().back()->cost.total, stepped.history().back()->cost.total);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace isoemp
