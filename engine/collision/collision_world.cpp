@@ -458,19 +458,19 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
   struct Scratch {
     std::vector<Placed> placed;
     std::vector<Eigen::Vector3d> centres;
+    std::vector<int> to_bound;  // the links whose bounds this step computes, in order
     std::vector<char> is_placed;
     std::vector<double> near;
   };
   thread_local Scratch scratch;
   Scratch& s = scratch;
-  s.placed.resize(w.link_shape_count);
   s.centres.resize(L);
-  s.is_placed.assign(L, 0);
-  s.near.resize(L * O);
+  s.to_bound.clear();
   // Along a path (without self-collision, whose pairs move with every link): each link's
   // bounds are 1-Lipschitz in its sphere's centre, so a link that was clear of every obstacle
   // by more than the cutoff stays so while its centre is nearer than that to where it was
-  // bounded (90 % of golf_lwr4_arm's link steps).
+  // bounded (90 % of golf_lwr4_arm's link steps). The centres come first, so that the links still
+  // clear cost nothing more, and a step where all are ends there.
   const bool cull_along = along != nullptr && !w.self_collision;
   static const Eigen::Isometry3d kBase = Eigen::Isometry3d::Identity();
   for (size_t l = 0; l < L; ++l) {
@@ -481,6 +481,18 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
     Eigen::Vector3d& centre = s.centres[l];
     centre.noalias() = T.linear() * g.centre + T.translation();
     if (cull_along && along->still_clear(l, L, centre)) continue;
+    s.to_bound.push_back(static_cast<int>(l));
+  }
+  if (s.to_bound.empty()) return;
+  s.placed.resize(w.link_shape_count);
+  s.is_placed.assign(L, 0);
+  s.near.resize(L * O);
+  for (const int link : s.to_bound) {
+    const size_t l = static_cast<size_t>(link);
+    const LinkGeometry& g = w.links[l];
+    const bool moves = links[l].joint >= 0;
+    const Eigen::Isometry3d& T = moves ? joint_frames[links[l].joint] : kBase;
+    const Eigen::Vector3d& centre = s.centres[l];
     double* slack = cull_along ? &along->slack_[l] : nullptr;
     bool needed = w.self_collision;
     if (moves) {
@@ -509,7 +521,8 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
   }
   // Pairs in a fixed order (shape by shape, obstacles then other links). A link's first
   // penetration found ends its search: bounds cannot rank penetrations.
-  for (size_t l = 0; l < L; ++l) {
+  for (const int link : s.to_bound) {
+    const size_t l = static_cast<size_t>(link);
     // Links fixed to the base cannot move: their contact with a table or a mount is by design.
     if (links[l].joint < 0 || !s.is_placed[l]) continue;
     const LinkGeometry& g = w.links[l];
