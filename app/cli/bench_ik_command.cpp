@@ -151,6 +151,10 @@ void bench_ik(const std::string& urdf, const std::string& base, const std::strin
   const CaseResult* ours_random = find("isoemp lm", "random");
   const CaseResult* peer_warm = nr_jl_solver ? find("kdl NR_JL", "warm") : find("kdl LMA", "warm");
   const CaseResult* peer_random = find("kdl LMA", "random");
+  // Means weigh in the peers' failed solves, which run to their iteration caps; medians show
+  // the typical solve.
+  std::printf("by medians: warm=%.2f random=%.2f\n", peer_warm->median_us / ours_warm->median_us,
+              peer_random->median_us / ours_random->median_us);
   std::printf("ratio warm=%.2f random=%.2f success=%.2f\n", peer_warm->mean_us / ours_warm->mean_us,
               peer_random->mean_us / ours_random->mean_us,
               std::min(ours_warm->success_percent, ours_random->success_percent));

@@ -157,6 +157,14 @@ TEST(Cli, BenchIkPrintsTableAndRatioLine) {
   EXPECT_GT(warm, 0.0);
   EXPECT_GT(random, 0.0);
   EXPECT_GT(success, 90.0);
+  const size_t medians = r.out.find("by medians: ");
+  ASSERT_NE(medians, std::string::npos) << r.out;
+  double warm_median = 0, random_median = 0;
+  ASSERT_EQ(std::sscanf(r.out.c_str() + medians, "by medians: warm=%lf random=%lf", &warm_median,
+                        &random_median),
+            2);
+  EXPECT_GT(warm_median, 0.0);
+  EXPECT_GT(random_median, 0.0);
 }
 
 }  // namespace
