@@ -150,14 +150,30 @@ bool IsoempOptimizer::advance(bool may_hold_back) {
   // roll-outs' uneven lengths still leave a thread waiting at the end of most updates).
   const int n = pool_->size();
   const int spare = (n - K % n) % n;  // threads the noisy ones leave a round short
-  const int earlier = static_cast<int>(held_.size());
+  const int earlier = held_count_;
   const bool hold = may_hold_back && explore && clean_due && earlier + 1 > spare && earlier + 1 < n;
-  if (hold) held_.push_back({update_, theta_, *distribution_});
+  if (hold) {
+    // Into the storage of an earlier one where there is one: the same sizes, no allocation.
+    if (held_count_ == static_cast<int>(held_.size())) {
+      held_.push_back({update_, theta_, *distribution_});
+    } else {
+      HeldClean& h = held_[held_count_];  // member by member: Eigen keeps the storage
+      h.update = update_;
+      h.theta = theta_;
+      h.distribution = *distribution_;
+    }
+    ++held_count_;
+  }
   const int cleans = hold ? 0 : earlier + (clean_due ? 1 : 0);
   const int held = hold ? 0 : earlier;  // the held-back ones that run now, first
   for (int c = 0; c < cleans; ++c) clean_workspace(c);
-  std::vector<PolicyParameters> noise(K);
-  std::vector<Eigen::VectorXd> z(K), y(K);  // each step's normals and whitened step
+  // Kept from update to update, so that their storage is reused.
+  std::vector<PolicyParameters>& noise = noise_samples_;
+  std::vector<Eigen::VectorXd>& z = z_;
+  std::vector<Eigen::VectorXd>& y = y_;
+  noise.resize(K);
+  z.resize(K);
+  y.resize(K);
   Eigen::VectorXd costs(K);
   pool_->parallel_for(K + cleans, [&](int i, int worker) {
     if (i >= K) {
@@ -186,15 +202,15 @@ bool IsoempOptimizer::advance(bool may_hold_back) {
     update_ = held_[c].update;
     publish(std::move(clean_workspaces_[c]->rollout));
     if (done_) {
-      theta_ = std::move(held_[c].theta);
-      *distribution_ = std::move(held_[c].distribution);
-      held_.clear();
+      theta_ = held_[c].theta;
+      *distribution_ = held_[c].distribution;
+      held_count_ = 0;
       evaluated_ = false;
       return false;
     }
   }
   update_ = now;
-  held_.erase(held_.begin(), held_.begin() + held);
+  held_count_ -= held;  // all of them, or none
   if (cleans > held) {
     publish(std::move(clean_workspaces_[held]->rollout));
     evaluated_ = false;

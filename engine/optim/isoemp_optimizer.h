@@ -91,7 +91,11 @@ class IsoempOptimizer {
   std::unique_ptr<WorkerPool> pool_;
   std::vector<std::unique_ptr<RolloutWorkspace>> workspaces_;        // one per worker
   std::vector<std::unique_ptr<RolloutWorkspace>> clean_workspaces_;  // one per clean in a run
-  std::vector<HeldClean> held_;  // in update order; empty whenever run() returns
+  std::vector<HeldClean> held_;  // the first held_count_, in update order
+  int held_count_ = 0;           // 0 whenever run() returns
+  // An update's noise: theta-space steps, their normals and whitened steps.
+  std::vector<PolicyParameters> noise_samples_;
+  std::vector<Eigen::VectorXd> z_, y_;
   std::unique_ptr<ExplorationNoise> noise_;
   std::unique_ptr<SearchDistribution> distribution_;
   std::unique_ptr<PolicyUpdater> updater_;
