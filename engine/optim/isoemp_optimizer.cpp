@@ -20,11 +20,11 @@ IsoempOptimizer::IsoempOptimizer(std::shared_ptr<const Problem> problem, int thr
 
 void IsoempOptimizer::adopt(std::shared_ptr<const Problem> problem) {
   problem_ = std::move(problem);
+  // Each worker makes its own: see WorkerPool::on_each_worker.
   workspaces_.clear();
-  for (int i = 0; i < pool_->size(); ++i) {
-    workspaces_.push_back(std::make_unique<RolloutWorkspace>(*problem_));
-  }
-  clean_workspaces_.clear();
+  workspaces_.resize(pool_->size());
+  pool_->on_each_worker(
+      [&](int worker) { workspaces_[worker] = std::make_unique<RolloutWorkspace>(*problem_); });
   noise_ = std::make_unique<ExplorationNoise>(problem_->basis.N(), problem_->exploration);
   const OptimizerSettings& o = problem_->optimizer;
   if (o.method == UpdaterMethod::kPi2) {
@@ -77,23 +77,16 @@ void IsoempOptimizer::add_observer(OptimizationObserver* observer) {
 }
 
 void IsoempOptimizer::run_clean(int update, const PolicyParameters& theta,
-                                RolloutWorkspace& workspace) {
+                                RolloutWorkspace& workspace, Rollout& out) {
   // Its restarts use index 0 of a stream no noisy roll-out shares.
   const Problem& p = *problem_;
-  run_rollout(p, theta, derive_seed(p.optimizer.seed, update, ~0ull), workspace, workspace.rollout);
+  run_rollout(p, theta, derive_seed(p.optimizer.seed, update, ~0ull), workspace, out);
 }
 
 std::shared_ptr<const Snapshot> IsoempOptimizer::evaluate() {
-  RolloutWorkspace& workspace = clean_workspace(0);
-  run_clean(update_, theta_, workspace);
-  return publish(std::move(workspace.rollout));
-}
-
-RolloutWorkspace& IsoempOptimizer::clean_workspace(size_t k) {
-  while (clean_workspaces_.size() <= k) {
-    clean_workspaces_.push_back(std::make_unique<RolloutWorkspace>(*problem_));
-  }
-  return *clean_workspaces_[k];
+  if (clean_rollouts_.empty()) clean_rollouts_.resize(1);
+  run_clean(update_, theta_, *workspaces_[0], clean_rollouts_[0]);  // on this thread: worker 0
+  return publish(std::move(clean_rollouts_[0]));
 }
 
 std::shared_ptr<const Snapshot> IsoempOptimizer::publish(Rollout&& clean) {
@@ -166,22 +159,21 @@ bool IsoempOptimizer::advance(bool may_hold_back) {
   }
   const int cleans = hold ? 0 : earlier + (clean_due ? 1 : 0);
   const int held = hold ? 0 : earlier;  // the held-back ones that run now, first
-  for (int c = 0; c < cleans; ++c) clean_workspace(c);
-  // Kept from update to update, so that their storage is reused.
-  std::vector<PolicyParameters>& noise = noise_samples_;
-  std::vector<Eigen::VectorXd>& z = z_;
-  std::vector<Eigen::VectorXd>& y = y_;
-  noise.resize(K);
-  z.resize(K);
-  y.resize(K);
+  // Reused: publishing moves their paths out but leaves arm mode's joint frames (320 kB for
+  // golf_lwr4_arm), which a fresh Rollout allocated and paged in again at every update.
+  if (static_cast<int>(clean_rollouts_.size()) < cleans) clean_rollouts_.resize(cleans);
+  // Fresh at every update, each allocated by the thread that draws it (see
+  // WorkerPool::on_each_worker): reused, they were written by one thread in another's arena.
+  std::vector<PolicyParameters> noise(K);
+  std::vector<Eigen::VectorXd> z(K), y(K);  // each step's normals and whitened step
   Eigen::VectorXd costs(K);
   pool_->parallel_for(K + cleans, [&](int i, int worker) {
     if (i >= K) {
       const int c = i - K;
       if (c < held) {
-        run_clean(held_[c].update, held_[c].theta, *clean_workspaces_[c]);
+        run_clean(held_[c].update, held_[c].theta, *workspaces_[worker], clean_rollouts_[c]);
       } else {
-        run_clean(update_, theta_, *clean_workspaces_[c]);
+        run_clean(update_, theta_, *workspaces_[worker], clean_rollouts_[c]);
       }
       return;
     }
@@ -200,7 +192,7 @@ bool IsoempOptimizer::advance(bool may_hold_back) {
   const int now = update_;
   for (int c = 0; c < held; ++c) {
     update_ = held_[c].update;
-    publish(std::move(clean_workspaces_[c]->rollout));
+    publish(std::move(clean_rollouts_[c]));
     if (done_) {
       theta_ = held_[c].theta;
       *distribution_ = held_[c].distribution;
@@ -212,7 +204,7 @@ bool IsoempOptimizer::advance(bool may_hold_back) {
   update_ = now;
   held_count_ -= held;  // all of them, or none
   if (cleans > held) {
-    publish(std::move(clean_workspaces_[held]->rollout));
+    publish(std::move(clean_rollouts_[held]));
     evaluated_ = false;
   }
   if (done_ || !explore) return false;

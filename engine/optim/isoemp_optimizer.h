@@ -6,6 +6,7 @@
 
 #include "optim/policy_updater.h"
 #include "optim/problem.h"
+#include "optim/rollout.h"
 #include "optim/search_distribution.h"
 #include "optim/snapshot.h"
 
@@ -13,7 +14,6 @@ namespace isoemp {
 
 class WorkerPool;
 class RolloutWorkspace;
-struct Rollout;
 class ExplorationNoise;
 
 // The ISOEMP loop (paper Algorithm 2). Per update: a clean roll-out of theta (published as a
@@ -81,21 +81,19 @@ class IsoempOptimizer {
   // step(); with may_hold_back, this update's clean roll-out may wait for a later update's
   // parallel run when that evens out the threads' work.
   bool advance(bool may_hold_back);
-  // The clean roll-out of theta at `update`, into workspace.rollout (advance() runs it beside
-  // the noisy ones); publish() turns it into that update's snapshot.
-  void run_clean(int update, const PolicyParameters& theta, RolloutWorkspace& workspace);
+  // The clean roll-out of theta at `update`, into out (advance() runs it beside the noisy
+  // ones, in the workspace of the worker that takes it); publish() turns it into that
+  // update's snapshot.
+  void run_clean(int update, const PolicyParameters& theta, RolloutWorkspace& workspace,
+                 Rollout& out);
   std::shared_ptr<const Snapshot> publish(Rollout&& clean);
-  RolloutWorkspace& clean_workspace(size_t k);  // made on first use
 
   std::shared_ptr<const Problem> problem_;
   std::unique_ptr<WorkerPool> pool_;
-  std::vector<std::unique_ptr<RolloutWorkspace>> workspaces_;        // one per worker
-  std::vector<std::unique_ptr<RolloutWorkspace>> clean_workspaces_;  // one per clean in a run
-  std::vector<HeldClean> held_;  // the first held_count_, in update order
-  int held_count_ = 0;           // 0 whenever run() returns
-  // An update's noise: theta-space steps, their normals and whitened steps.
-  std::vector<PolicyParameters> noise_samples_;
-  std::vector<Eigen::VectorXd> z_, y_;
+  std::vector<std::unique_ptr<RolloutWorkspace>> workspaces_;  // one per worker
+  std::vector<Rollout> clean_rollouts_;  // one per clean roll-out of a parallel run
+  std::vector<HeldClean> held_;          // the first held_count_, in update order
+  int held_count_ = 0;                   // 0 whenever run() returns
   std::unique_ptr<ExplorationNoise> noise_;
   std::unique_ptr<SearchDistribution> distribution_;
   std::unique_ptr<PolicyUpdater> updater_;

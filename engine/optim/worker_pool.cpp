@@ -51,7 +51,8 @@ WorkerPool::~WorkerPool() {
 void WorkerPool::drain(int worker) {
   const int n = size();
   // Its own block first, then the others' in turn.
-  for (int k = 0; k < n; ++k) {
+  const int blocks = steal_.load() ? n : 1;
+  for (int k = 0; k < blocks; ++k) {
     Block& block = blocks_[(worker + k) % n];
     for (;;) {
       const unsigned long long range = block.range.fetch_add(1);
@@ -83,10 +84,21 @@ void WorkerPool::work(int worker) {
 }
 
 void WorkerPool::parallel_for(int count, const std::function<void(int, int)>& job) {
+  run(count, job, /*steal=*/true);
+}
+
+void WorkerPool::on_each_worker(const std::function<void(int)>& f) {
+  // One index per worker, and no worker takes another's.
+  const auto each = [&](int, int worker) { f(worker); };
+  run(size(), each, /*steal=*/false);
+}
+
+void WorkerPool::run(int count, const std::function<void(int, int)>& job, bool steal) {
   const int n = size();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_.store(&job);
+    steal_.store(steal);
     for (int w = 0; w < n; ++w) {  // contiguous blocks as even as integers allow
       const unsigned long long begin = static_cast<unsigned long long>(count) * w / n;
       const unsigned long long end = static_cast<unsigned long long>(count) * (w + 1) / n;
@@ -96,10 +108,19 @@ void WorkerPool::parallel_for(int count, const std::function<void(int, int)>& jo
   }
   wake_.notify_all();
   drain(0);
-  // Every index is taken once drain(0) returns; wait for the ones still running.
-  if (spin_until([&] { return running_.load() == 0; })) return;
+  // With stealing every index is taken once drain(0) returns; without, each worker's block
+  // waits for that worker. Then wait for the ones still running. (Blocks first: a worker
+  // counts itself running before it takes from its block.)
+  const auto finished = [&] {
+    for (int w = 0; !steal && w < n; ++w) {
+      const unsigned long long range = blocks_[w].range.load();
+      if ((range & 0xffffffffull) < (range >> 32)) return false;
+    }
+    return running_.load() == 0;
+  };
+  if (spin_until(finished)) return;
   std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [&] { return running_ == 0; });
+  done_.wait(lock, finished);
 }
 
 }  // namespace isoemp

@@ -26,6 +26,11 @@ class WorkerPool {
   int size() const { return static_cast<int>(threads_.size()) + 1; }
   // Calls job(index, worker) for index in [0, count), worker in [0, size()).
   void parallel_for(int count, const std::function<void(int index, int worker)>& job);
+  // Calls f(worker) once on every worker, each on its own thread: for what a worker alone
+  // will write, so that it lies in that thread's malloc arena. Made by one thread, two
+  // workers' small buffers (an IK solver's vectors) can share cache lines, and a search
+  // on 2 threads then ran up to twice as slow in a process that had run others before.
+  void on_each_worker(const std::function<void(int worker)>& f);
 
  private:
   // One worker's block [next, end) as one word (end in the high half, next in the low half,
@@ -37,6 +42,7 @@ class WorkerPool {
 
   void work(int worker);
   void drain(int worker);
+  void run(int count, const std::function<void(int, int)>& job, bool steal);
   // Waits, spinning first for at most kSpin, until pred() holds (read without the lock).
   template <class Pred>
   static bool spin_until(Pred pred);
@@ -48,6 +54,7 @@ class WorkerPool {
   // Atomic, as are the blocks: a worker that wakes late may still be draining when the next
   // job is set up.
   std::atomic<const std::function<void(int, int)>*> job_{nullptr};
+  std::atomic<bool> steal_{true};  // whether a worker helps with the others' blocks
   // Written under mutex_ (the condition variables' protocol), read by spinning threads
   // without it.
   std::atomic<int> running_{0};
