@@ -96,7 +96,10 @@ void WorkerPool::on_each_worker(const std::function<void(int)>& f) {
 void WorkerPool::run(int count, const std::function<void(int, int)>& job, bool steal) {
   const int n = size();
   {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
+    // A worker that woke late for the last job may still be in its drain (finding nothing
+    // left); it must not take from the owner-only blocks set up below.
+    if (!steal) done_.wait(lock, [&] { return running_ == 0; });
     job_.store(&job);
     steal_.store(steal);
     for (int w = 0; w < n; ++w) {  // contiguous blocks as even as integers allow
