@@ -20,11 +20,12 @@ IsoempOptimizer::IsoempOptimizer(std::shared_ptr<const Problem> problem, int thr
 
 void IsoempOptimizer::adopt(std::shared_ptr<const Problem> problem) {
   problem_ = std::move(problem);
-  // Each worker makes its own: see WorkerPool::on_each_worker.
-  workspaces_.clear();
+  // Each worker frees and makes its own: see WorkerPool::on_each_worker.
   workspaces_.resize(pool_->size());
-  pool_->on_each_worker(
-      [&](int worker) { workspaces_[worker] = std::make_unique<RolloutWorkspace>(*problem_); });
+  pool_->on_each_worker([&](int worker) {
+    workspaces_[worker].reset();
+    workspaces_[worker] = std::make_unique<RolloutWorkspace>(*problem_);
+  });
   noise_ = std::make_unique<ExplorationNoise>(problem_->basis.N(), problem_->exploration);
   const OptimizerSettings& o = problem_->optimizer;
   if (o.method == UpdaterMethod::kPi2) {
@@ -68,7 +69,9 @@ void IsoempOptimizer::set_problem(std::shared_ptr<const Problem> problem) {
   best_.reset();
 }
 
-IsoempOptimizer::~IsoempOptimizer() = default;
+IsoempOptimizer::~IsoempOptimizer() {
+  pool_->on_each_worker([&](int worker) { workspaces_[worker].reset(); });  // as in adopt()
+}
 
 int IsoempOptimizer::threads() const { return pool_->size(); }
 

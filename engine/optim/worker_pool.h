@@ -26,10 +26,12 @@ class WorkerPool {
   int size() const { return static_cast<int>(threads_.size()) + 1; }
   // Calls job(index, worker) for index in [0, count), worker in [0, size()).
   void parallel_for(int count, const std::function<void(int index, int worker)>& job);
-  // Calls f(worker) once on every worker, each on its own thread: for what a worker alone
-  // will write, so that it lies in that thread's malloc arena. Made by one thread, two
-  // workers' small buffers (an IK solver's vectors) can share cache lines, and a search
-  // on 2 threads then ran up to twice as slow in a process that had run others before.
+  // Calls f(worker) once on every worker, each on its own thread: to make and free what a
+  // worker alone will write, so that it lies in that thread's malloc arena. Made by one
+  // thread, two workers' small buffers (an IK solver's vectors) can share cache lines; freed
+  // by another, a worker's memory passes through that thread's cache of free chunks to its
+  // next allocations. A search on 2 threads ran up to twice as slow in a process that had
+  // run others before.
   void on_each_worker(const std::function<void(int worker)>& f);
 
  private:
