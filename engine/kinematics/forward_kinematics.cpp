@@ -58,6 +58,17 @@ inline void turn_about_principal_axis(const Joint& joint, double s, double c, Ei
   }
 }
 
+// p += R t, skipping the terms that are exact zeros (every LWR 4+ origin: 15 flops -> 6).
+inline void add_rotated(const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
+                        const FixedTransformShortcuts& shortcuts, Eigen::Vector3d& p) {
+  const int k = shortcuts.translation_axis;
+  if (k >= 0) {
+    p += R.col(k) * t[k];
+  } else {
+    p += R * t;
+  }
+}
+
 }  // namespace
 
 // With AVX2 the batched sines take two vector passes instead of four: 80 -> 62 ns per LWR 4+
@@ -79,7 +90,7 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
   fast_sincos_batch(angles, sines, cosines);
   for (int i = 0; i < model.dof(); ++i) {
     const Joint& joint = joints[i];
-    p += R * joint.origin.translation();
+    add_rotated(R, joint.origin.translation(), joint.origin_shortcuts, p);
     double s, c;
     if (i < batched) {
       s = sines[i];
@@ -87,7 +98,7 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
     } else {
       fast_sincos(joint_angle(joint, q[i]), s, c);
     }
-    if (!joint.origin_is_translation) R = (R * joint.origin.linear()).eval();
+    if (!joint.origin_shortcuts.is_translation) R = (R * joint.origin.linear()).eval();
     const int k = joint.principal_axis;
     if (joint.is_revolute()) {
       if (k >= 0) {
@@ -108,8 +119,14 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
     ws.joint_frames[i].translation() = p;
   }
   const Eigen::Isometry3d& end = model.end_offset();
-  ws.end.linear().noalias() = R * end.linear();
-  ws.end.translation() = p + R * end.translation();
+  const FixedTransformShortcuts& end_shortcuts = model.end_offset_shortcuts();
+  if (end_shortcuts.is_translation) {
+    ws.end.linear() = R;
+  } else {
+    ws.end.linear().noalias() = R * end.linear();
+  }
+  add_rotated(R, end.translation(), end_shortcuts, p);
+  ws.end.translation() = p;
 }
 
 Eigen::Isometry3d link_pose(const KinematicsWorkspace& ws, const ChainLink& link) {

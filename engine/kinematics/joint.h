@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -7,6 +8,26 @@
 namespace isoemp {
 
 enum class JointType { kRevolute, kContinuous, kPrismatic };
+
+// What forward kinematics may skip when it applies a fixed transform, derived at load: the
+// rotation when there is none; R t's zero terms when the translation lies on x, y or z
+// (translation_axis 0, 1, 2; -1 otherwise). The terms skipped are exact zeros: same bits.
+struct FixedTransformShortcuts {
+  bool is_translation = false;
+  int translation_axis = -1;
+};
+
+inline FixedTransformShortcuts shortcuts_of(const Eigen::Isometry3d& transform) {
+  FixedTransformShortcuts shortcuts;
+  shortcuts.is_translation = transform.linear().isIdentity(0.0);
+  const Eigen::Vector3d& t = transform.translation();
+  for (int k = 0; k < 3; ++k) {
+    if (t[(k + 1) % 3] == 0.0 && t[(k + 2) % 3] == 0.0 && std::isfinite(t[k])) {
+      shortcuts.translation_axis = k;  // zero translation: z
+    }
+  }
+  return shortcuts;
+}
 
 // One movable joint of a serial chain. `origin` places the joint frame in the frame of the
 // previous movable joint's child link (fixed joints in between are folded into it).
@@ -29,9 +50,9 @@ struct Joint {
   // folded into `origin`. Empty and 1 for an ordinary joint.
   std::string mimics;
   double multiplier = 1.0;
-  // Derived at load, for fast forward kinematics: the origin has no rotation; the axis is
-  // +-x, +-y or +-z (principal_axis 0, 1, 2; -1 otherwise).
-  bool origin_is_translation = false;
+  // Derived at load, for fast forward kinematics: the origin's shortcuts; the axis is +-x,
+  // +-y or +-z (principal_axis 0, 1, 2; -1 otherwise).
+  FixedTransformShortcuts origin_shortcuts;
   int principal_axis = -1;
 
   bool is_revolute() const { return type != JointType::kPrismatic; }

@@ -436,7 +436,6 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
     if (joint.axis.norm() < 1e-12)
       throw Error(source + ": joint '" + uj->name + "' has a zero axis");
     joint.axis.normalize();
-    joint.origin_is_translation = joint.origin.linear().isIdentity(0.0);
     for (int k = 0; k < 3; ++k) {
       if (std::abs(std::abs(joint.axis[k]) - 1.0) == 0.0) joint.principal_axis = k;
     }
@@ -448,8 +447,8 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
               ? Eigen::Isometry3d(Eigen::Translation3d(offset * joint.axis))
               : Eigen::Isometry3d(Eigen::AngleAxisd(offset, joint.axis));
       joint.origin = joint.origin * rest;
-      joint.origin_is_translation = joint.origin.linear().isIdentity(0.0);
     }
+    joint.origin_shortcuts = shortcuts_of(joint.origin);
     if (variable->type == urdf::Joint::CONTINUOUS) {
       joint.type =
           uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kContinuous;
@@ -486,7 +485,7 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
                 robot.tip_link_ + "'");
   }
   robot.tip_offset_ = pending;
-  robot.end_offset_ = robot.tip_offset_ * robot.tool_;
+  robot.set_tool(robot.tool_);
 
   // Every link whose pose the chain determines: follow chain joints and fixed joints.
   std::map<std::string, int> joint_index;
@@ -512,6 +511,7 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
 void RobotModel::set_tool(const Eigen::Isometry3d& tool) {
   tool_ = tool;
   end_offset_ = tip_offset_ * tool_;
+  end_offset_shortcuts_ = shortcuts_of(end_offset_);
 }
 
 Eigen::VectorXd RobotModel::lower_limits() const {

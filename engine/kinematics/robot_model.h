@@ -55,6 +55,7 @@ class RobotModel {
   void set_tool(const Eigen::Isometry3d& tool);
   // tip_offset * tool: maps the tool frame into the last joint's child frame.
   const Eigen::Isometry3d& end_offset() const { return end_offset_; }
+  const FixedTransformShortcuts& end_offset_shortcuts() const { return end_offset_shortcuts_; }
 
   Eigen::VectorXd lower_limits() const;
   Eigen::VectorXd upper_limits() const;
@@ -77,6 +78,7 @@ class RobotModel {
   Eigen::Isometry3d tip_offset_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d tool_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d end_offset_ = Eigen::Isometry3d::Identity();
+  FixedTransformShortcuts end_offset_shortcuts_ = shortcuts_of(end_offset_);
 };
 
 }  // namespace isoemp
