@@ -1,6 +1,7 @@
 // Inverse dynamics (RNEA) against orocos-kdl's ChainIdSolver_RNE, and the finite differences.
 #include "dynamics/inverse_dynamics.h"
 
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -92,6 +93,41 @@ TEST(JointRates, FiniteDifferencesAreExactForAQuadratic) {
   for (int t = 0; t < 50; ++t) {
     EXPECT_NEAR(qdd(t, 0), 6.0, 1e-6);
     EXPECT_NEAR(qdd(t, 1), 0.0, 1e-6);
+  }
+}
+
+// Every entry is its textbook difference, to the bit, at every length (short ones are zero);
+// a reused output of another size is resized.
+TEST(JointRates, EveryEntryIsItsDifferenceAtEveryLength) {
+  const double dt = 0.004;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> angle(-2.0, 2.0);
+  Eigen::MatrixXd qd(9, 9), qdd(1, 4);
+  for (int T : {0, 1, 2, 3, 4, 37}) {
+    Eigen::MatrixXd q(T, 3);
+    for (Eigen::Index k = 0; k < q.size(); ++k) q.data()[k] = angle(rng);
+    joint_velocities(q, dt, qd);
+    joint_accelerations(q, dt, qdd);
+    ASSERT_EQ(qd.rows(), T);
+    ASSERT_EQ(qdd.rows(), T);
+    ASSERT_EQ(qd.cols(), 3);
+    ASSERT_EQ(qdd.cols(), 3);
+    for (int t = 0; t < T; ++t) {
+      for (int j = 0; j < 3; ++j) {
+        double v = 0.0, a = 0.0;
+        if (T >= 2) {
+          v = t == 0       ? (q(1, j) - q(0, j)) / dt
+              : t == T - 1 ? (q(T - 1, j) - q(T - 2, j)) / dt
+                           : (q(t + 1, j) - q(t - 1, j)) / (2.0 * dt);
+        }
+        if (T >= 3) {
+          const int c = std::clamp(t, 1, T - 2);  // the ends repeat their neighbours
+          a = (q(c + 1, j) - 2.0 * q(c, j) + q(c - 1, j)) / (dt * dt);
+        }
+        EXPECT_EQ(qd(t, j), v) << "T " << T << " t " << t << " j " << j;
+        EXPECT_EQ(qdd(t, j), a) << "T " << T << " t " << t << " j " << j;
+      }
+    }
   }
 }
 
