@@ -186,9 +186,7 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last,
       }
     }
     if (locked) damped_step<M>(Jm, e_step, lambda, dq_);
-    for (int j = 0; j < model_.dof(); ++j) {  // RobotModel::clamp, from the limits at hand
-      q_try_[j] = std::min(std::max(q_[j] + dq_[j], lower_[j]), upper_[j]);
-    }
+    for (int j = 0; j < model_.dof(); ++j) q_try_[j] = clamped(q_[j] + dq_[j], j);
     forward_kinematics(model_, q_try_, ws_try_);
     const Vector e_try = weighted_pose_error<M>(target, ws_try_.end, w);
     const double E_try = e_try.squaredNorm();
@@ -219,8 +217,7 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
                                  const Eigen::Ref<const Eigen::VectorXd>& seed, IkResult& result) {
   const bool pose = options_.mode == IkMode::kPose;
   const double tolerance_sq = options_.tolerance * options_.tolerance;
-  q_ = seed;
-  model_.clamp(q_);
+  for (int j = 0; j < model_.dof(); ++j) q_[j] = clamped(seed[j], j);
   // The next step of a path: the seed is the last answer (ws_ holds its kinematics). From
   // an answer out of reach the damping carries on; from a converged one that itself
   // continued from a converged one, their difference predicts this step's curvature.

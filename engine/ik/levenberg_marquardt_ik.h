@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+
 #include "common/random_stream.h"
 #include "ik/ik_solver.h"
 #include "kinematics/geometric_jacobian.h"
@@ -65,6 +67,9 @@ class LevenbergMarquardtIk : public IkSolver {
   KinematicsWorkspace ws_try_;
   Jacobian J_;
   Eigen::VectorXd q_, q_try_, dq_, best_q_;
+  // x within joint j's limits: RobotModel::clamp from the limits at hand.
+  double clamped(double x, int j) const { return std::min(std::max(x, lower_[j]), upper_[j]); }
+
   // The joints' limits side by side (in Joint they lie hundreds of bytes apart): each
   // iteration reads them all.
   Eigen::VectorXd lower_, upper_;
