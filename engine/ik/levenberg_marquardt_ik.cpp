@@ -105,10 +105,16 @@ void task_jacobian(const RobotModel& model, const KinematicsWorkspace& ws, doubl
 template <int M, class JacobianRows>
 void damped_step(const JacobianRows& J, const Eigen::Matrix<double, M, 1>& e, double lambda,
                  Eigen::VectorXd& dq) {
+  // Only the lower triangle of J J^T, which is all the solves read: 6 products a column
+  // instead of 9 in position mode, 21 instead of 36 in pose mode.
   Eigen::Matrix<double, M, M> A = Eigen::Matrix<double, M, M>::Identity() * lambda;
   for (int j = 0; j < J.cols(); ++j) {
     const Eigen::Matrix<double, M, 1> c = J.col(j);
-    A.noalias() += c * c.transpose();
+#pragma GCC unroll 6
+    for (int s = 0; s < M; ++s) {
+#pragma GCC unroll 6
+      for (int r = s; r < M; ++r) A(r, s) += c[r] * c[s];
+    }
   }
   Eigen::Matrix<double, M, 1> y;
   if constexpr (M == 3) {
