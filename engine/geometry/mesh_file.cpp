@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +13,8 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <system_error>
 
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -88,9 +91,14 @@ void check_indices(const aiScene& scene, const std::string& path) {
 }
 
 // assimp's PLY reader loops without end on a header it cannot read (found by fuzzing: an
-// element count "/4" and no end_header). The header must end, within 64 kB, and every element
-// count must be a whole number.
+// element count "/4" and no end_header), and allocates the element count's storage before
+// reading it (found by fuzzing: 42949672953 vertices in a 338-byte file, 48 GB, which aborts
+// an ASan build and can exhaust a real machine). The header must end, within 64 kB, and every
+// element count must be a whole number no larger than the file's size in bytes: an element
+// takes at least one byte, in ASCII and in binary.
 void check_ply_header(const std::string& path) {
+  std::error_code size_error;
+  const std::uintmax_t file_size = std::filesystem::file_size(path, size_error);
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::size_t read = 0;
@@ -105,10 +113,16 @@ void check_ply_header(const std::string& path) {
     std::istringstream words(line);
     std::string keyword, name, count;
     words >> keyword >> name >> count;
-    if (keyword == "element" &&
-        (count.empty() || count.find_first_not_of("0123456789") != std::string::npos)) {
+    if (keyword != "element") continue;
+    if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos) {
       throw Error(path + ": PLY element '" + name + "': expected a whole count, got '" + count +
                   "'");
+    }
+    const std::string digits = count.substr(std::min(count.find_first_not_of('0'), count.size()));
+    if (!size_error &&
+        (digits.size() > 19 || (!digits.empty() && std::stoull(digits) > file_size))) {
+      throw Error(path + ": PLY element '" + name + "': " + count + " of them cannot fit in a " +
+                  std::to_string(file_size) + "-byte file");
     }
   }
   throw Error(path + ": PLY header without end_header in its first 64 kB");

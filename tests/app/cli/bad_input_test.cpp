@@ -309,6 +309,11 @@ const std::vector<Case>& cases() {
          // Found by fuzzing: assimp's COLLADA reader crashed on the array shorter than said.
          return mesh_regression_scene(f, "collada_array_shorter_than_accessor", "mesh.dae");
        }},
+      {"M06", "mesh.ply: PLY element 'vertex': 42949672953 of them cannot fit in a 198-byte file",
+       [](const Fixture& f) {
+         // Found by fuzzing: assimp's PLY reader asked for 48 GB before reading a vertex.
+         return mesh_regression_scene(f, "ply_count_beyond_file", "mesh.ply");
+       }},
       // Command lines.
       {"C01", "unknown command 'rnu'", [](const Fixture&) { return std::string("rnu"); }},
       {"C02", "--rollouts: Value 1 not in range",
