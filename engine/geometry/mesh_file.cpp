@@ -92,7 +92,7 @@ void check_indices(const aiScene& scene, const std::string& path) {
 
 // assimp's PLY reader loops without end on a header it cannot read (found by fuzzing: an
 // element count "/4" and no end_header), and allocates the element count's storage before
-// reading it (found by fuzzing: 42949672953 vertices in a 338-byte file, 48 GB, which aborts
+// reading it (found by fuzzing: 42949672953 vertices in a 198-byte file, 48 GB, which aborts
 // an ASan build and can exhaust a real machine). The header must end, within 64 kB, and every
 // element count must be a whole number no larger than the file's size in bytes: an element
 // takes at least one byte, in ASCII and in binary.
