@@ -139,6 +139,7 @@ LevenbergMarquardtIk::LevenbergMarquardtIk(const RobotModel& model, const IkOpti
       best_q_(model.dof()),
       lower_(model.lower_limits()),
       upper_(model.upper_limits()),
+      ws_q_(model.dof()),
       before_q_(model.dof()),
       seed_q_(model.dof()),
       rng_(options.seed) {}
@@ -148,14 +149,13 @@ std::unique_ptr<IkSolver> LevenbergMarquardtIk::clone() const {
 }
 
 template <int M>
-double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool last, bool curved,
-                                     double lambda_floor, int& iterations) {
+double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool ws_at_q, bool last,
+                                     bool curved, double lambda_floor, int& iterations) {
   using Vector = Eigen::Matrix<double, M, 1>;
   const double w = options_.orientation_weight;
   const double tolerance_sq = options_.tolerance * options_.tolerance;
 
-  // Warm starts usually begin at the previous answer, whose kinematics ws_ still holds.
-  if (!ws_valid_ || q_ != ws_q_) forward_kinematics(model_, q_, ws_);
+  if (!ws_at_q) forward_kinematics(model_, q_, ws_);
   Vector e = weighted_pose_error<M>(target, ws_.end, w);
   double E = e.squaredNorm();
   double lambda = std::max({kLambdaFromError * E, lambda_floor, kLambdaMin});
@@ -224,10 +224,12 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
   const bool pose = options_.mode == IkMode::kPose;
   const double tolerance_sq = options_.tolerance * options_.tolerance;
   for (int j = 0; j < model_.dof(); ++j) q_[j] = clamped(seed[j], j);
+  // Warm starts usually begin at the previous answer, whose kinematics ws_ still holds.
+  const bool seed_at_ws = ws_valid_ && q_ == ws_q_;
   // The next step of a path: the seed is the last answer (ws_ holds its kinematics). From
   // an answer out of reach the damping carries on; from a converged one that itself
   // continued from a converged one, their difference predicts this step's curvature.
-  const bool next_step = path_.last_answer && ws_is_result_ && q_ == ws_q_;
+  const bool next_step = path_.last_answer && ws_is_result_ && seed_at_ws;
   const bool continues = next_step && path_.last_converged;
   const bool curved = !pose && continues && path_.last_continued;
   const double lambda_floor = next_step && path_.last_far ? path_.end_lambda : 0.0;
@@ -245,8 +247,9 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
     const bool last = round == options_.restarts;
     const bool first = round == 0;
     const double floor = first ? lambda_floor : 0.0;
-    const double E = pose ? attempt<6>(target, last, false, floor, iterations)
-                          : attempt<3>(target, last, curved && first, floor, iterations);
+    const bool ws_at_q = first && seed_at_ws;
+    const double E = pose ? attempt<6>(target, ws_at_q, last, false, floor, iterations)
+                          : attempt<3>(target, ws_at_q, last, curved && first, floor, iterations);
     if (E < best) {
       best = E;
       best_q_ = q_;
@@ -264,7 +267,8 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
   }
   path_.last_converged = converged;
   path_.last_far = best > kFarFromTolerance * kFarFromTolerance * tolerance_sq;
-  ws_q_ = q_;  // ws_ holds the kinematics of the last attempt's q_
+  ws_q_.swap(
+      q_);  // ws_ holds the kinematics of the last attempt's q_ (q_ is free until the next seed)
   ws_valid_ = true;
   ws_is_result_ = best_round == restarts;
   fill_ik_result(options_, target, best_q_, best_end_, result);

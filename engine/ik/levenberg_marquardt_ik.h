@@ -56,12 +56,12 @@ class LevenbergMarquardtIk : public IkSolver {
     double end_lambda = 0.0;      // the damping its last attempt ended with
   };
 
-  // One attempt from q_; leaves the best configuration in q_, returns ||e||^2. curved: the
-  // first step allows for the curvature between before_q_ and q_ (M = 3 only); the damping
-  // starts at no less than lambda_floor.
+  // One attempt from q_; leaves the best configuration in q_, returns ||e||^2. ws_at_q: ws_
+  // already holds q_'s kinematics. curved: the first step allows for the curvature between
+  // before_q_ and q_ (M = 3 only); the damping starts at no less than lambda_floor.
   template <int M>
-  double attempt(const Eigen::Isometry3d& target, bool last, bool curved, double lambda_floor,
-                 int& iterations);
+  double attempt(const Eigen::Isometry3d& target, bool ws_at_q, bool last, bool curved,
+                 double lambda_floor, int& iterations);
 
   KinematicsWorkspace ws_;
   KinematicsWorkspace ws_try_;
