@@ -267,8 +267,8 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
   }
   path_.last_converged = converged;
   path_.last_far = best > kFarFromTolerance * kFarFromTolerance * tolerance_sq;
-  ws_q_.swap(
-      q_);  // ws_ holds the kinematics of the last attempt's q_ (q_ is free until the next seed)
+  // ws_ holds the kinematics of the last attempt's q_; q_ is free until the next seed.
+  ws_q_.swap(q_);
   ws_valid_ = true;
   ws_is_result_ = best_round == restarts;
   fill_ik_result(options_, target, best_q_, best_end_, result);
