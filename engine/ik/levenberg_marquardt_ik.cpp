@@ -34,6 +34,11 @@ constexpr int kStallStepsWithRestarts = 2;
 constexpr double kStallImprovementLast = 1e-3;
 constexpr int kStallStepsLast = 2;
 
+// x within [lower, upper]: RobotModel::clamp for one joint, from the limits at hand.
+inline double clamped(double x, double lower, double upper) {
+  return std::min(std::max(x, lower), upper);
+}
+
 // A y = e for a symmetric positive definite 3x3 A, by its adjugate: a closed form without
 // the branches and square roots of a Cholesky factorization (position mode's every step).
 inline Eigen::Vector3d solve_spd3(const Eigen::Matrix3d& A, const Eigen::Vector3d& e) {
@@ -81,35 +86,49 @@ void solve_spd(Eigen::Matrix<double, M, M>& A, Eigen::Matrix<double, M, 1>& y) {
   }
 }
 
+// Column j of a 6 x n Jacobian's storage, its first M rows. The hot loops below reach the
+// Jacobian, the configurations and the workspace through pointers held in locals: Eigen's
+// vector stores may alias anything, so every read through a member (a size, a data pointer)
+// would be redone after each store.
+template <int M>
+using JacobianColumn = Eigen::Map<Eigen::Matrix<double, M, 1>>;
+template <int M>
+using ConstJacobianColumn = Eigen::Map<const Eigen::Matrix<double, M, 1>>;
+
 // The rows of the geometric Jacobian that the task error has (M = 3: position only), the
 // orientation rows scaled by the orientation weight w: one pass over the joint frames.
 template <int M>
-void task_jacobian(const RobotModel& model, const KinematicsWorkspace& ws, double w, Jacobian& J) {
+void task_jacobian(const RobotModel& model, const KinematicsWorkspace& ws, double w, double* J) {
   const Eigen::Vector3d p_end = ws.end.translation();
-  const auto& joints = model.joints();
-  for (int i = 0; i < model.dof(); ++i) {
-    const Eigen::Vector3d& z = ws.axes[i];
+  const int n = model.dof();
+  const Joint* const joints = model.joints().data();
+  const Eigen::Vector3d* const axes = ws.axes.data();
+  const Eigen::Isometry3d* const frames = ws.joint_frames.data();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d& z = axes[i];
+    Eigen::Map<Eigen::Matrix<double, 6, 1>> column(J + 6 * i);
     if (joints[i].is_revolute()) {
-      J.col(i).head<3>() = z.cross(p_end - ws.joint_frames[i].translation());
-      if constexpr (M == 6) J.col(i).tail<3>() = w * z;
+      column.head<3>() = z.cross(p_end - frames[i].translation());
+      if constexpr (M == 6) column.tail<3>() = w * z;
     } else {
-      J.col(i).head<3>() = z;
-      if constexpr (M == 6) J.col(i).tail<3>().setZero();
+      column.head<3>() = z;
+      if constexpr (M == 6) column.tail<3>().setZero();
     }
   }
 }
 
 // dq = J^T (J J^T + lambda I)^-1 e: the damped least-squares step in its m x m form, written
 // column by column so that every product has a fixed size (Eigen's dynamic-width products
-// cost more than the arithmetic here).
-template <int M, class JacobianRows>
-void damped_step(const JacobianRows& J, const Eigen::Matrix<double, M, 1>& e, double lambda,
-                 Eigen::VectorXd& dq) {
+// cost more than the arithmetic here). J: the 6 x n Jacobian's storage, of which the first M
+// rows count.
+template <int M>
+void damped_step(const double* J, int n, const Eigen::Matrix<double, M, 1>& e, double lambda,
+                 double* dq) {
   // Only the lower triangle of J J^T, which is all the solves read: 6 products a column
   // instead of 9 in position mode, 21 instead of 36 in pose mode.
   Eigen::Matrix<double, M, M> A = Eigen::Matrix<double, M, M>::Identity() * lambda;
-  for (int j = 0; j < J.cols(); ++j) {
-    const Eigen::Matrix<double, M, 1> c = J.col(j);
+  for (int j = 0; j < n; ++j) {
+    const Eigen::Matrix<double, M, 1> c = ConstJacobianColumn<M>(J + 6 * j);
 #pragma GCC unroll 6
     for (int s = 0; s < M; ++s) {
 #pragma GCC unroll 6
@@ -123,15 +142,14 @@ void damped_step(const JacobianRows& J, const Eigen::Matrix<double, M, 1>& e, do
     y = e;
     solve_spd<M>(A, y);
   }
-  for (int j = 0; j < J.cols(); ++j) dq[j] = J.col(j).dot(y);
+  for (int j = 0; j < n; ++j) dq[j] = ConstJacobianColumn<M>(J + 6 * j).dot(y);
 }
 
 }  // namespace
 
 LevenbergMarquardtIk::LevenbergMarquardtIk(const RobotModel& model, const IkOptions& options)
     : IkSolver(model, options),
-      ws_(model),
-      ws_try_(model),
+      workspaces_{KinematicsWorkspace(model), KinematicsWorkspace(model)},
       J_(6, model.dof()),
       q_(model.dof()),
       q_try_(model.dof()),
@@ -155,8 +173,8 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool ws_at
   const double w = options_.orientation_weight;
   const double tolerance_sq = options_.tolerance * options_.tolerance;
 
-  if (!ws_at_q) forward_kinematics(model_, q_, ws_);
-  Vector e = weighted_pose_error<M>(target, ws_.end, w);
+  if (!ws_at_q) forward_kinematics(model_, q_, *ws_);
+  Vector e = weighted_pose_error<M>(target, ws_->end, w);
   double E = e.squaredNorm();
   double lambda = std::max({kLambdaFromError * E, lambda_floor, kLambdaMin});
   const double stall_improvement = last ? kStallImprovementLast : kStallImprovementWithRestarts;
@@ -164,43 +182,53 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool ws_at
   int slow_steps = 0;
   bool rejected = false;   // the last step was rejected
   bool J_current = false;  // J_ holds the Jacobian at q_ (a rejected step leaves q_ as it was)
+  const int n = model_.dof();
+  double* const J = J_.data();
+  const double* const lower = lower_.data();
+  const double* const upper = upper_.data();
   for (int it = 0; it < options_.max_iterations && E >= tolerance_sq; ++it) {
     ++iterations;
-    if (!J_current) task_jacobian<M>(model_, ws_, w, J_);
+    if (!J_current) task_jacobian<M>(model_, *ws_, w, J);
     J_current = true;
-    auto Jm = J_.topRows<M>();
+    // q_ and q_try_ trade storage on every accepted step.
+    const double* const q = q_.data();
+    double* const q_try = q_try_.data();
+    double* const dq = dq_.data();
     // The first step aims at e less the curvature the last step of the path met (see the
     // header); the others at e.
     Vector e_step = e;
     if constexpr (M == 3) {
       if (curved) {
-        dq_ = q_ - before_q_;
-        Vector half_curvature = before_p_ - ws_.end.translation();
-        for (int j = 0; j < model_.dof(); ++j) half_curvature += Jm.col(j) * dq_[j];
+        const double* const before_q = before_q_.data();
+        Vector half_curvature = before_p_ - ws_->end.translation();
+        for (int j = 0; j < n; ++j) {
+          dq[j] = q[j] - before_q[j];
+          half_curvature += ConstJacobianColumn<M>(J + 6 * j) * dq[j];
+        }
         e_step -= half_curvature;
       }
     }
-    damped_step<M>(Jm, e_step, lambda, dq_);
+    damped_step<M>(J, n, e_step, lambda, dq);
     // Joints resting on a limit that the step pushes further out would only be clamped back
     // and stall the search; lock them (zero their columns) and let the others do the work.
     bool locked = false;
-    for (int j = 0; j < model_.dof(); ++j) {
-      if ((q_[j] <= lower_[j] && dq_[j] < 0.0) || (q_[j] >= upper_[j] && dq_[j] > 0.0)) {
-        Jm.col(j).setZero();
+    for (int j = 0; j < n; ++j) {
+      if ((q[j] <= lower[j] && dq[j] < 0.0) || (q[j] >= upper[j] && dq[j] > 0.0)) {
+        JacobianColumn<M>(J + 6 * j).setZero();
         locked = true;
         J_current = false;
       }
     }
-    if (locked) damped_step<M>(Jm, e_step, lambda, dq_);
-    for (int j = 0; j < model_.dof(); ++j) q_try_[j] = clamped(q_[j] + dq_[j], j);
-    forward_kinematics(model_, q_try_, ws_try_);
-    const Vector e_try = weighted_pose_error<M>(target, ws_try_.end, w);
+    if (locked) damped_step<M>(J, n, e_step, lambda, dq);
+    for (int j = 0; j < n; ++j) q_try[j] = clamped(q[j] + dq[j], lower[j], upper[j]);
+    forward_kinematics(model_, q_try_, *ws_try_);
+    const Vector e_try = weighted_pose_error<M>(target, ws_try_->end, w);
     const double E_try = e_try.squaredNorm();
     if (E_try < E) {
       curved = false;
       slow_steps = (E - E_try < stall_improvement * E) ? slow_steps + 1 : 0;
       q_.swap(q_try_);
-      std::swap(ws_, ws_try_);
+      std::swap(ws_, ws_try_);  // by pointer: no copy between the kinematics and the Jacobian
       J_current = false;
       e = e_try;
       E = E_try;
@@ -223,7 +251,7 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
                                  const Eigen::Ref<const Eigen::VectorXd>& seed, IkResult& result) {
   const bool pose = options_.mode == IkMode::kPose;
   const double tolerance_sq = options_.tolerance * options_.tolerance;
-  for (int j = 0; j < model_.dof(); ++j) q_[j] = clamped(seed[j], j);
+  for (int j = 0; j < model_.dof(); ++j) q_[j] = clamped(seed[j], lower_[j], upper_[j]);
   // Warm starts usually begin at the previous answer, whose kinematics ws_ still holds.
   const bool seed_at_ws = ws_valid_ && q_ == ws_q_;
   // The next step of a path: the seed is the last answer (ws_ holds its kinematics). From
@@ -233,7 +261,7 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
   const bool continues = next_step && path_.last_converged;
   const bool curved = !pose && continues && path_.last_continued;
   const double lambda_floor = next_step && path_.last_far ? path_.end_lambda : 0.0;
-  const Eigen::Vector3d seed_p = ws_.end.translation();
+  const Eigen::Vector3d seed_p = ws_->end.translation();
   if (continues) seed_q_ = q_;
   int iterations = 0;
   double best = std::numeric_limits<double>::infinity();
@@ -253,7 +281,7 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
     if (E < best) {
       best = E;
       best_q_ = q_;
-      best_end_ = ws_.end;  // attempt() leaves ws_ at q_
+      best_end_ = ws_->end;  // attempt() leaves ws_ at q_
       best_round = round;
     }
     if (best < tolerance_sq) break;

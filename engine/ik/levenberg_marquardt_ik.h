@@ -36,6 +36,8 @@ namespace isoemp {
 class LevenbergMarquardtIk : public IkSolver {
  public:
   LevenbergMarquardtIk(const RobotModel& model, const IkOptions& options);
+  LevenbergMarquardtIk(const LevenbergMarquardtIk&) = delete;  // ws_ points into itself
+  LevenbergMarquardtIk& operator=(const LevenbergMarquardtIk&) = delete;
   using IkSolver::solve;
   void solve(const Eigen::Isometry3d& target, const Eigen::Ref<const Eigen::VectorXd>& seed,
              IkResult& result) override;
@@ -43,7 +45,7 @@ class LevenbergMarquardtIk : public IkSolver {
   void start_path() override { path_ = PathState(); }
   void reseed(std::uint64_t seed) override { rng_.seed(seed); }
   const KinematicsWorkspace* result_kinematics() const override {
-    return ws_is_result_ ? &ws_ : nullptr;
+    return ws_is_result_ ? ws_ : nullptr;
   }
 
  private:
@@ -63,13 +65,12 @@ class LevenbergMarquardtIk : public IkSolver {
   double attempt(const Eigen::Isometry3d& target, bool ws_at_q, bool last, bool curved,
                  double lambda_floor, int& iterations);
 
-  KinematicsWorkspace ws_;
-  KinematicsWorkspace ws_try_;
+  // The kinematics at q_ and at the trial step; an accepted step swaps the pointers.
+  KinematicsWorkspace workspaces_[2];
+  KinematicsWorkspace* ws_ = &workspaces_[0];
+  KinematicsWorkspace* ws_try_ = &workspaces_[1];
   Jacobian J_;
   Eigen::VectorXd q_, q_try_, dq_, best_q_;
-  // x within joint j's limits: RobotModel::clamp from the limits at hand.
-  double clamped(double x, int j) const { return std::min(std::max(x, lower_[j]), upper_[j]); }
-
   // The joints' limits side by side (in Joint they lie hundreds of bytes apart): each
   // iteration reads them all.
   Eigen::VectorXd lower_, upper_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 
 #include "common/cpu_dispatch.h"
 #include "kinematics/fast_sincos.h"
@@ -81,14 +82,29 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
   // Rotation and translation composed by hand: Eigen's Isometry3d product multiplies 4x4.
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  const auto& joints = model.joints();
+  // Sizes and data pointers in locals: Eigen's vector stores may alias anything, so reads
+  // through the vectors would be redone (a division for size()) after every store.
+  const int n = model.dof();
+  const Joint* const joints = model.joints().data();
+  const double* const qi = q.data();
+  Eigen::Isometry3d* const frames = ws.joint_frames.data();
+  Eigen::Vector3d* const axes = ws.axes.data();
   // Every joint's sine and cosine first: they depend on q alone, so they run side by side
-  // instead of waiting, joint by joint, for the chain of rotations.
-  double angles[kSincosBatch] = {}, sines[kSincosBatch], cosines[kSincosBatch];
-  const int batched = std::min(model.dof(), kSincosBatch);
-  for (int i = 0; i < batched; ++i) angles[i] = joint_angle(joints[i], q[i]);
+  // instead of waiting, joint by joint, for the chain of rotations. The angles are assembled
+  // in registers and stored four at a time, as the batch loads them: its vector loads could
+  // not be forwarded from eight single stores and would wait for the cache (3 % of a
+  // golf_lwr4 run).
+  static_assert(kSincosBatch == 8, "two stores of four angles");
+  typedef double FourAngles __attribute__((vector_size(32)));
+  const int batched = std::min(n, kSincosBatch);
+  const auto angle = [&](int i) { return i < batched ? joint_angle(joints[i], qi[i]) : 0.0; };
+  const FourAngles low = {angle(0), angle(1), angle(2), angle(3)};
+  const FourAngles high = {angle(4), angle(5), angle(6), angle(7)};
+  double angles[kSincosBatch], sines[kSincosBatch], cosines[kSincosBatch];
+  std::memcpy(angles, &low, sizeof low);
+  std::memcpy(angles + 4, &high, sizeof high);
   fast_sincos_batch(angles, sines, cosines);
-  for (int i = 0; i < model.dof(); ++i) {
+  for (int i = 0; i < n; ++i) {
     const Joint& joint = joints[i];
     add_rotated(R, joint.origin.translation(), joint.origin_shortcuts, p);
     double s, c;
@@ -96,27 +112,27 @@ void forward_kinematics(const RobotModel& model, const Eigen::Ref<const Eigen::V
       s = sines[i];
       c = cosines[i];
     } else {
-      fast_sincos(joint_angle(joint, q[i]), s, c);
+      fast_sincos(joint_angle(joint, qi[i]), s, c);
     }
     if (!joint.origin_shortcuts.is_translation) R = (R * joint.origin.linear()).eval();
     const int k = joint.principal_axis;
     if (joint.is_revolute()) {
       if (k >= 0) {
-        turn_about_principal_axis(joint, s, c, R, ws.axes[i]);  // every shipped arm
+        turn_about_principal_axis(joint, s, c, R, axes[i]);  // every shipped arm
       } else {
-        ws.axes[i].noalias() = R * joint.axis;
+        axes[i].noalias() = R * joint.axis;
         R = (R * axis_rotation(joint.axis, s, c)).eval();
       }
     } else {
       if (k >= 0) {
-        ws.axes[i] = joint.axis[k] * R.col(k);
+        axes[i] = joint.axis[k] * R.col(k);
       } else {
-        ws.axes[i].noalias() = R * joint.axis;
+        axes[i].noalias() = R * joint.axis;
       }
-      p += ws.axes[i] * (joint.multiplier * q[i]);  // a mimic joint's multiplier, else 1
+      p += axes[i] * (joint.multiplier * qi[i]);  // a mimic joint's multiplier, else 1
     }
-    ws.joint_frames[i].linear() = R;
-    ws.joint_frames[i].translation() = p;
+    frames[i].linear() = R;
+    frames[i].translation() = p;
   }
   const Eigen::Isometry3d& end = model.end_offset();
   const FixedTransformShortcuts& end_shortcuts = model.end_offset_shortcuts();
