@@ -106,7 +106,7 @@ void task_jacobian(const RobotModel& model, const KinematicsWorkspace& ws, doubl
   const Eigen::Isometry3d* const frames = ws.joint_frames.data();
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d& z = axes[i];
-    Eigen::Map<Eigen::Matrix<double, 6, 1>> column(J + 6 * i);
+    JacobianColumn<6> column(J + 6 * i);
     if (joints[i].is_revolute()) {
       column.head<3>() = z.cross(p_end - frames[i].translation());
       if constexpr (M == 6) column.tail<3>() = w * z;
