@@ -46,9 +46,10 @@ inline Eigen::Vector3d solve_spd3(const Eigen::Matrix3d& A, const Eigen::Vector3
   const double c00 = d * g - f * f, c01 = c * f - b * g, c02 = b * f - c * d;
   const double c11 = a * g - c * c, c12 = b * c - a * f, c22 = a * d - b * b;
   const double inv_det = 1.0 / (a * c00 + b * c01 + c * c02);
-  return inv_det * Eigen::Vector3d(c00 * e[0] + c01 * e[1] + c02 * e[2],
-                                   c01 * e[0] + c11 * e[1] + c12 * e[2],
-                                   c02 * e[0] + c12 * e[1] + c22 * e[2]);
+  // Scaled coordinate by coordinate (inv_det times a Vector3d put the sums on the stack).
+  return Eigen::Vector3d(inv_det * (c00 * e[0] + c01 * e[1] + c02 * e[2]),
+                         inv_det * (c01 * e[0] + c11 * e[1] + c12 * e[2]),
+                         inv_det * (c02 * e[0] + c12 * e[1] + c22 * e[2]));
 }
 
 // A y = e for a symmetric positive definite M x M A, by A = L D L^T with loops of fixed
@@ -135,14 +136,22 @@ void damped_step(const double* J, int n, const Eigen::Matrix<double, M, 1>& e, d
       for (int r = s; r < M; ++r) A(r, s) += c[r] * c[s];
     }
   }
-  Eigen::Matrix<double, M, 1> y;
   if constexpr (M == 3) {
-    y = solve_spd3(A, e);
+    // Eigen's dot, (c_0 y_0 + c_1 y_1) + c_2 y_2, written out on y's coordinates in
+    // registers. With Eigen's expressions here and in solve_spd3, y went through the stack:
+    // two 8-byte stores, then a 16-byte load that cannot be forwarded from them and waits
+    // for the cache (4 % of a golf_lwr4 run).
+    const Eigen::Vector3d y = solve_spd3(A, e);
+    const double y0 = y[0], y1 = y[1], y2 = y[2];
+    for (int j = 0; j < n; ++j) {
+      const double* c = J + 6 * j;
+      dq[j] = (c[0] * y0 + c[1] * y1) + c[2] * y2;
+    }
   } else {
-    y = e;
+    Eigen::Matrix<double, M, 1> y = e;
     solve_spd<M>(A, y);
+    for (int j = 0; j < n; ++j) dq[j] = ConstJacobianColumn<M>(J + 6 * j).dot(y);
   }
-  for (int j = 0; j < n; ++j) dq[j] = ConstJacobianColumn<M>(J + 6 * j).dot(y);
 }
 
 }  // namespace
