@@ -60,13 +60,23 @@ inline void turn_about_principal_axis(const Joint& joint, double s, double c, Ei
 }
 
 // p += R t, skipping the terms that are exact zeros (every LWR 4+ origin: 15 flops -> 6).
+// The column by cases, as in turn_about_principal_axis: R.col(k) with k known only at run
+// time kept R on the stack, and each joint's p waited for a load of it.
 inline void add_rotated(const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
                         const FixedTransformShortcuts& shortcuts, Eigen::Vector3d& p) {
-  const int k = shortcuts.translation_axis;
-  if (k >= 0) {
-    p += R.col(k) * t[k];
-  } else {
-    p += R * t;
+  switch (shortcuts.translation_axis) {
+    case 0:
+      p += R.col(0) * t[0];
+      break;
+    case 1:
+      p += R.col(1) * t[1];
+      break;
+    case 2:
+      p += R.col(2) * t[2];
+      break;
+    default:
+      p += R * t;
+      break;
   }
 }
 
