@@ -220,6 +220,8 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool ws_at
     damped_step<M>(J, n, e_step, lambda, dq);
     // Joints resting on a limit that the step pushes further out would only be clamped back
     // and stall the search; lock them (zero their columns) and let the others do the work.
+    // The clamped trial step in the same pass, joint by joint: a vectorized clamp's 16-byte
+    // loads of dq could not be forwarded from damped_step's 8-byte stores.
     bool locked = false;
     for (int j = 0; j < n; ++j) {
       if ((q[j] <= lower[j] && dq[j] < 0.0) || (q[j] >= upper[j] && dq[j] > 0.0)) {
@@ -227,9 +229,12 @@ double LevenbergMarquardtIk::attempt(const Eigen::Isometry3d& target, bool ws_at
         locked = true;
         J_current = false;
       }
+      q_try[j] = clamped(q[j] + dq[j], lower[j], upper[j]);
     }
-    if (locked) damped_step<M>(J, n, e_step, lambda, dq);
-    for (int j = 0; j < n; ++j) q_try[j] = clamped(q[j] + dq[j], lower[j], upper[j]);
+    if (locked) {
+      damped_step<M>(J, n, e_step, lambda, dq);
+      for (int j = 0; j < n; ++j) q_try[j] = clamped(q[j] + dq[j], lower[j], upper[j]);
+    }
     forward_kinematics(model_, q_try_, *ws_try_);
     const Vector e_try = weighted_pose_error<M>(target, ws_try_->end, w);
     const double E_try = e_try.squaredNorm();
