@@ -44,7 +44,7 @@ void run_rollout(const Problem& problem, const PolicyParameters& theta, std::uin
   out.theta = theta;
   out.T_WD = location_to_transform(theta.theta_L);
   // Into out's storage: a reused Rollout allocates nothing.
-  out.X_D.noalias() = problem.basis.Phi() * theta.theta_S;
+  problem.basis.reconstruct(theta.theta_S, out.X_D);
   out.X_W.noalias() = out.X_D * out.T_WD.linear().transpose();
   out.X_W.rowwise() += out.T_WD.translation().transpose();
   const Eigen::Matrix3d orientation_W = out.T_WD.linear() * problem.orientation_D;

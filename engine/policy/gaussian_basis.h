@@ -25,6 +25,9 @@ class GaussianBasis {
   Eigen::MatrixXd fit(const Eigen::MatrixXd& X_H) const;
   // X_D = Phi theta_S (T x D).
   Eigen::MatrixXd reconstruct(const Eigen::MatrixXd& theta_S) const;
+  // The same into X_D's storage: a roll-out's every call, allocation-free once X_D has its
+  // size.
+  void reconstruct(const Eigen::MatrixXd& theta_S, Eigen::MatrixXd& X_D) const;
 
  private:
   double width_;

@@ -1,5 +1,8 @@
 #include "policy/gaussian_basis.h"
 
+#include <cstdlib>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "common/error.h"
@@ -37,6 +40,26 @@ TEST(GaussianBasis, ConstantOffsetsOfThetaShiftTheWholeTrajectory) {
   const GaussianBasis basis(100, 10);
   const Eigen::MatrixXd theta = Eigen::MatrixXd::Constant(10, 3, 0.25);
   EXPECT_LT((basis.reconstruct(theta).array() - 0.25).abs().maxCoeff(), 1e-12);
+}
+
+// The roll-outs' reconstruction into storage gives the bits of Eigen's matrix product, which
+// it replaced (the same sums in the same order): every shipped scene's result stays as it was.
+TEST(GaussianBasis, ReconstructsIntoStorageWithTheBitsOfEigensProduct) {
+  std::srand(7);
+  for (const auto& [T, N] : {std::pair{360, 20}, {363, 20}, {240, 80}, {1000, 10}}) {
+    const GaussianBasis basis(T, N);
+    for (int D : {1, 3, 4}) {
+      const Eigen::MatrixXd theta = Eigen::MatrixXd::Random(N, D);
+      const Eigen::MatrixXd expected = basis.Phi() * theta;
+      Eigen::MatrixXd X_D = Eigen::MatrixXd::Constant(T, D, 7.0);  // storage reused
+      basis.reconstruct(theta, X_D);
+      ASSERT_EQ(X_D.rows(), T);
+      ASSERT_EQ(X_D.cols(), D);
+      EXPECT_TRUE((X_D.array() == expected.array()).all()) << "T " << T << " N " << N << " D " << D;
+    }
+  }
+  Eigen::MatrixXd X_D;
+  EXPECT_THROW(GaussianBasis(100, 10).reconstruct(Eigen::MatrixXd::Zero(9, 3), X_D), Error);
 }
 
 TEST(GaussianBasis, RejectsImpossibleSizes) {
