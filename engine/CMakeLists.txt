@@ -53,8 +53,9 @@ add_library(libisoemp
 )
 # Files with functions cloned for AVX2 (common/cpu_dispatch.h): no fused multiply-adds, so
 # that every copy rounds as the plain x86-64 one does.
-set_property(SOURCE kinematics/forward_kinematics.cpp policy/gaussian_basis.cpp APPEND PROPERTY COMPILE_OPTIONS
-             -ffp-contract=off)
+set_property(SOURCE kinematics/forward_kinematics.cpp policy/gaussian_basis.cpp
+                    dynamics/joint_rates.cpp
+             APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(libisoemp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp
   PUBLIC Eigen3::Eigen Threads::Threads

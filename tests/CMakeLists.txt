@@ -47,6 +47,7 @@ isoemp_test(geometry_test engine/geometry/triangle_mesh_test.cpp
   engine/geometry/collada_mesh_test.cpp)
 isoemp_test(cost_test engine/cost/cost_model_test.cpp)
 isoemp_test(dynamics_test
+  engine/dynamics/joint_rates_test.cpp
   engine/dynamics/inverse_dynamics_test.cpp
   engine/dynamics/dynamics_replay_test.cpp)
 isoemp_test(demonstration_test

@@ -117,6 +117,10 @@ void add_bench_run_command(CLI::App& bench) {
     }
     std::sort(one.begin(), one.end());
     std::sort(all.begin(), all.end());
+    // Ours in the table and the ratios: the median of its three J-thread runs, the first of
+    // them the table's own. A single run of under a second swings with the machine's other
+    // load; KDL's and Algorithm 1's runs last a hundred times longer and average it out.
+    rows[0].seconds = all[1];
     // One thread's time: the unpinned runs' median, or the faster core's pinned median when
     // that is less (unpinned runs may land on a slow core and flatter the speed-up).
     double single = one[1];

@@ -128,13 +128,20 @@ CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {
     c.joint_acceleration = weights_.joint_acceleration * integral;
   }
   if (weights_.v4 != 0.0 && !limits_.empty() && T >= 2) {
-    thread_local Eigen::MatrixXd qd, qdd;  // per-thread: the term allocates nothing once sized
-    joint_velocities(x.q, dt_, qd);
-    joint_accelerations(x.q, dt_, qdd);
-    const auto over = [](const Eigen::MatrixXd& rate, const Eigen::VectorXd& limit) {
-      return (rate.array().abs().rowwise() / limit.array().transpose() - 1.0).max(0.0).sum();
-    };
-    c.limits = weights_.v4 * (over(qd, charged_velocity_) + over(qdd, charged_acceleration_));
+    // Exactly zero when every rate is within its charged limit, which joint_rates_within tells
+    // without the rates' divisions: computed, it took 7 us of a golf_lwr4 roll-out's 100, and
+    // about half of that search's roll-outs are within.
+    if (joint_rates_within(x.q, dt_, charged_velocity_, charged_acceleration_)) {
+      c.limits = weights_.v4 * 0.0;  // the bits of the sum below when it has only zeros
+    } else {
+      thread_local Eigen::MatrixXd qd, qdd;  // per-thread: the term allocates nothing once sized
+      joint_velocities(x.q, dt_, qd);
+      joint_accelerations(x.q, dt_, qdd);
+      const auto over = [](const Eigen::MatrixXd& rate, const Eigen::VectorXd& limit) {
+        return (rate.array().abs().rowwise() / limit.array().transpose() - 1.0).max(0.0).sum();
+      };
+      c.limits = weights_.v4 * (over(qd, charged_velocity_) + over(qdd, charged_acceleration_));
+    }
   }
   c.total = c.ik + c.dissimilarity + c.collision + c.via_point + c.joint_acceleration + c.limits;
   return c;

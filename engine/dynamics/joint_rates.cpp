@@ -1,7 +1,27 @@
 #include "dynamics/joint_rates.h"
 
-namespace isoemp {
+#include <cmath>
+#include <limits>
 
+#include "common/cpu_dispatch.h"
+
+namespace isoemp {
+namespace {
+
+// A difference x with |x| <= rate_bound(L, h) has fl(|x| / h) <= L: the bound, L h (1 -
+// 2^-50) rounded twice, stays below L h (1 - 2^-51), and rounding a quotient below L gives at
+// most L. NaN unless the bound is a finite normal number (then no such guarantee).
+double rate_bound(double limit, double divisor) {
+  const double bound = limit * divisor * (1.0 - 0x1p-50);
+  return bound >= std::numeric_limits<double>::min() && bound <= std::numeric_limits<double>::max()
+             ? bound
+             : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+// AVX2 clones: twice as many of the divisions at once, the same bits.
+ISOEMP_AVX2_CLONE
 void joint_velocities(const Eigen::MatrixXd& q, double dt, Eigen::MatrixXd& qd) {
   const Eigen::Index T = q.rows();
   if (T < 2) {
@@ -16,6 +36,7 @@ void joint_velocities(const Eigen::MatrixXd& q, double dt, Eigen::MatrixXd& qd) 
   qd.row(T - 1) = (q.row(T - 1) - q.row(T - 2)) / dt;
 }
 
+ISOEMP_AVX2_CLONE
 void joint_accelerations(const Eigen::MatrixXd& q, double dt, Eigen::MatrixXd& qdd) {
   const Eigen::Index T = q.rows();
   if (T < 3) {
@@ -27,6 +48,30 @@ void joint_accelerations(const Eigen::MatrixXd& q, double dt, Eigen::MatrixXd& q
       (q.bottomRows(T - 2) - 2.0 * q.middleRows(1, T - 2) + q.topRows(T - 2)) / (dt * dt);
   qdd.row(0) = qdd.row(1);
   qdd.row(T - 1) = qdd.row(T - 2);
+}
+
+bool joint_rates_within(const Eigen::MatrixXd& q, double dt, const Eigen::VectorXd& max_velocity,
+                        const Eigen::VectorXd& max_acceleration) {
+  const Eigen::Index T = q.rows();
+  if (T < 3 || max_velocity.size() != q.cols() || max_acceleration.size() != q.cols()) {
+    return false;
+  }
+  // The differences exactly as joint_velocities and joint_accelerations form them, each
+  // against the bound for its divisor (a NaN bound or difference fails every comparison).
+  for (Eigen::Index j = 0; j < q.cols(); ++j) {
+    const double at_ends = rate_bound(max_velocity[j], dt);
+    const double central = rate_bound(max_velocity[j], 2.0 * dt);
+    const double second = rate_bound(max_acceleration[j], dt * dt);
+    const double* const x = q.col(j).data();
+    // The accelerations at the ends repeat their neighbours'.
+    bool within = std::abs(x[1] - x[0]) <= at_ends && std::abs(x[T - 1] - x[T - 2]) <= at_ends;
+    for (Eigen::Index t = 1; t + 1 < T; ++t) {
+      within &= std::abs(x[t + 1] - x[t - 1]) <= central;
+      within &= std::abs(x[t + 1] - 2.0 * x[t] + x[t - 1]) <= second;
+    }
+    if (!within) return false;
+  }
+  return true;
 }
 
 Eigen::MatrixXd joint_velocities(const Eigen::MatrixXd& q, double dt) {

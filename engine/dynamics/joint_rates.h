@@ -14,4 +14,11 @@ Eigen::MatrixXd joint_accelerations(const Eigen::MatrixXd& q, double dt);
 void joint_velocities(const Eigen::MatrixXd& q, double dt, Eigen::MatrixXd& qd);
 void joint_accelerations(const Eigen::MatrixXd& q, double dt, Eigen::MatrixXd& qdd);
 
+// True only if every entry of joint_velocities and joint_accelerations of q is at most its
+// joint's limit in magnitude (limits: dof entries each), told without their divisions: each
+// difference against the limit times the divisor, less a margin for that product's
+// rounding. False also when too close to tell, or when a limit is not finite and positive.
+bool joint_rates_within(const Eigen::MatrixXd& q, double dt, const Eigen::VectorXd& max_velocity,
+                        const Eigen::VectorXd& max_acceleration);
+
 }  // namespace isoemp
