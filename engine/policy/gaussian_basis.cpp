@@ -1,6 +1,8 @@
 #include "policy/gaussian_basis.h"
 
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <string>
 
 #include <Eigen/Cholesky>
@@ -53,9 +55,38 @@ Eigen::MatrixXd GaussianBasis::reconstruct(const Eigen::MatrixXd& theta_S) const
   return X_D;
 }
 
+namespace {
+
+// Rows t .. t + 7 of D columns of X = Phi theta, each entry summed from zero over n in order:
+// 2 D accumulators of four rows, each Phi load shared by the D columns. GCC's vectors, so
+// that the AVX2 clone uses its full width (Eigen picks its packets at compile time).
+typedef double FourRows __attribute__((vector_size(32)));
+template <int D>
+[[gnu::always_inline]] inline void sum_eight_rows(const double* Phi, const double* theta, int T,
+                                                  int N, int t, double* X) {
+  FourRows sum[D][2] = {};
+  for (int n = 0; n < N; ++n) {
+    FourRows low, high;
+    std::memcpy(&low, Phi + static_cast<std::ptrdiff_t>(n) * T + t, sizeof low);
+    std::memcpy(&high, Phi + static_cast<std::ptrdiff_t>(n) * T + t + 4, sizeof high);
+    for (int d = 0; d < D; ++d) {
+      const double w = theta[static_cast<std::ptrdiff_t>(d) * N + n];
+      sum[d][0] += low * w;
+      sum[d][1] += high * w;
+    }
+  }
+  for (int d = 0; d < D; ++d) {
+    double* const x = X + static_cast<std::ptrdiff_t>(d) * T + t;
+    std::memcpy(x, &sum[d][0], sizeof sum[d][0]);
+    std::memcpy(x + 4, &sum[d][1], sizeof sum[d][1]);
+  }
+}
+
+}  // namespace
+
 // Each X_D(t, d) summed from zero over n in order, as Eigen's matrix product kernel sums it
-// (the same bits), eight rows at a time in registers for every column d. Eigen's product
-// copied (packed) all of Phi at every call: 4 % of a golf_lwr4 run.
+// (the same bits). Eigen's product copied (packed) all of Phi at every call: 4 % of a
+// golf_lwr4 run, now 1 %.
 ISOEMP_AVX2_CLONE
 void GaussianBasis::reconstruct(const Eigen::MatrixXd& theta_S, Eigen::MatrixXd& X_D) const {
   if (theta_S.rows() != N()) {
@@ -65,30 +96,28 @@ void GaussianBasis::reconstruct(const Eigen::MatrixXd& theta_S, Eigen::MatrixXd&
   const int T = this->T(), N = this->N();
   const int D = static_cast<int>(theta_S.cols());
   X_D.resize(T, D);
-  constexpr int kRows = 8;
-  using Block = Eigen::Matrix<double, kRows, 1>;
   const double* const Phi = Phi_.data();
   const double* const theta = theta_S.data();
   double* const X = X_D.data();
   int t = 0;
-  for (; t + kRows <= T; t += kRows) {
-    for (int d = 0; d < D; ++d) {
-      Block sum = Block::Zero();
-      for (int n = 0; n < N; ++n) {
-        sum += Eigen::Map<const Block>(Phi + static_cast<Eigen::Index>(n) * T + t) *
-               theta[static_cast<Eigen::Index>(d) * N + n];
+  for (; t + 8 <= T; t += 8) {
+    if (D == 3) {  // Cartesian: every roll-out
+      sum_eight_rows<3>(Phi, theta, T, N, t, X);
+    } else {
+      for (int d = 0; d < D; ++d) {
+        sum_eight_rows<1>(Phi, theta + static_cast<std::ptrdiff_t>(d) * N, T, N, t,
+                          X + static_cast<std::ptrdiff_t>(d) * T);
       }
-      Eigen::Map<Block>(X + static_cast<Eigen::Index>(d) * T + t) = sum;
     }
   }
   for (; t < T; ++t) {
     for (int d = 0; d < D; ++d) {
       double sum = 0.0;
       for (int n = 0; n < N; ++n) {
-        sum +=
-            Phi[static_cast<Eigen::Index>(n) * T + t] * theta[static_cast<Eigen::Index>(d) * N + n];
+        sum += Phi[static_cast<std::ptrdiff_t>(n) * T + t] *
+               theta[static_cast<std::ptrdiff_t>(d) * N + n];
       }
-      X[static_cast<Eigen::Index>(d) * T + t] = sum;
+      X[static_cast<std::ptrdiff_t>(d) * T + t] = sum;
     }
   }
 }
