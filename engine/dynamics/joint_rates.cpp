@@ -1,6 +1,7 @@
 #include "dynamics/joint_rates.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "common/cpu_dispatch.h"
@@ -50,26 +51,47 @@ void joint_accelerations(const Eigen::MatrixXd& q, double dt, Eigen::MatrixXd& q
   qdd.row(T - 1) = qdd.row(T - 2);
 }
 
+// Four steps at a time in GCC's vectors (the AVX2 clone runs them in one register): |d| <= b
+// as -b <= d <= b, which a NaN fails as it fails every comparison.
+ISOEMP_AVX2_CLONE
 bool joint_rates_within(const Eigen::MatrixXd& q, double dt, const Eigen::VectorXd& max_velocity,
                         const Eigen::VectorXd& max_acceleration) {
+  typedef double Four __attribute__((vector_size(32)));
+  typedef long long FourMasks __attribute__((vector_size(32)));
   const Eigen::Index T = q.rows();
   if (T < 3 || max_velocity.size() != q.cols() || max_acceleration.size() != q.cols()) {
     return false;
   }
+  const auto within = [](double d, double bound) { return -bound <= d && d <= bound; };
   // The differences exactly as joint_velocities and joint_accelerations form them, each
-  // against the bound for its divisor (a NaN bound or difference fails every comparison).
+  // against the bound for its divisor (a NaN bound fails every comparison too).
   for (Eigen::Index j = 0; j < q.cols(); ++j) {
     const double at_ends = rate_bound(max_velocity[j], dt);
     const double central = rate_bound(max_velocity[j], 2.0 * dt);
     const double second = rate_bound(max_acceleration[j], dt * dt);
     const double* const x = q.col(j).data();
     // The accelerations at the ends repeat their neighbours'.
-    bool within = std::abs(x[1] - x[0]) <= at_ends && std::abs(x[T - 1] - x[T - 2]) <= at_ends;
-    for (Eigen::Index t = 1; t + 1 < T; ++t) {
-      within &= std::abs(x[t + 1] - x[t - 1]) <= central;
-      within &= std::abs(x[t + 1] - 2.0 * x[t] + x[t - 1]) <= second;
+    if (!within(x[1] - x[0], at_ends) || !within(x[T - 1] - x[T - 2], at_ends)) return false;
+    const Four v = {central, central, central, central};
+    const Four a = {second, second, second, second};
+    FourMasks ok = {-1, -1, -1, -1};
+    Eigen::Index t = 1;
+    for (; t + 4 < T; t += 4) {  // steps t .. t + 3, each with both neighbours
+      Four before, at, after;
+      std::memcpy(&before, x + t - 1, sizeof before);
+      std::memcpy(&at, x + t, sizeof at);
+      std::memcpy(&after, x + t + 1, sizeof after);
+      const Four velocity = after - before;
+      const Four acceleration = after - 2.0 * at + before;
+      ok &= (-v <= velocity) & (velocity <= v) & (-a <= acceleration) & (acceleration <= a);
     }
-    if (!within) return false;
+    if (!(ok[0] & ok[1] & ok[2] & ok[3])) return false;
+    for (; t + 1 < T; ++t) {
+      if (!within(x[t + 1] - x[t - 1], central) ||
+          !within(x[t + 1] - 2.0 * x[t] + x[t - 1], second)) {
+        return false;
+      }
+    }
   }
   return true;
 }

@@ -70,6 +70,16 @@ TEST(JointRates, WithinIsFalseWhenItCannotTell) {
   EXPECT_FALSE(joint_rates_within(q.topRows(2), dt, roomy, roomy));  // no central differences
   q(2, 1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(joint_rates_within(q, dt, roomy, roomy));
+  // Long enough for the four-step vectors, a NaN or an excess at any step.
+  for (int t = 0; t < 13; ++t) {
+    for (double bad : {std::numeric_limits<double>::quiet_NaN(), 0.3, -0.3}) {
+      Eigen::MatrixXd path = Eigen::MatrixXd::Zero(13, 2);
+      EXPECT_TRUE(joint_rates_within(path, dt, roomy, Eigen::VectorXd::Constant(2, 100.0)));
+      path(t, 1) = bad;  // 1.5 rad/s (3 at an end) against 1
+      EXPECT_FALSE(joint_rates_within(path, dt, roomy, Eigen::VectorXd::Constant(2, 100.0)))
+          << "step " << t << " value " << bad;
+    }
+  }
 }
 
 }  // namespace
