@@ -105,21 +105,38 @@ std::shared_ptr<const Snapshot> IsoempOptimizer::publish(Rollout&& clean) {
   const size_t index = static_cast<size_t>(update_ - epoch_update_);
   best_so_far_.resize(std::min(best_so_far_.size(), index));
   const bool better =
-      best_so_far_.empty() || snapshot->cost.total < best_so_far_.back()->cost.total;
-  best_so_far_.push_back(better ? snapshot : best_so_far_.back());
-  best_ = best_so_far_.back();
+      best_so_far_.empty() || snapshot->cost.total < history_[best_so_far_.back()]->cost.total;
+  history_.push_back(snapshot);
+  best_so_far_.push_back(better ? history_.size() - 1 : best_so_far_.back());
+  best_ = history_[best_so_far_.back()];
   bool stalled = false;
   const int patience = p.optimizer.patience;
   if (p.optimizer.tolerance > 0.0 && update_ - patience >= std::max(epoch_update_, window_start_)) {
-    const double before = best_so_far_[index - patience]->cost.total;
+    const double before = history_[best_so_far_[index - patience]]->cost.total;
     stalled = before - best_->cost.total <= p.optimizer.tolerance * std::abs(before);
   }
   snapshot->converged = snapshot->success || stalled;
   done_ = snapshot->converged || update_ >= p.optimizer.updates + extra_updates_;
-  history_.push_back(snapshot);
+  thin_history();
   for (OptimizationObserver* o : observers_) o->on_snapshot(snapshot);
   evaluated_ = true;
   return snapshot;
+}
+
+// What nothing reads loses its paths: a search's memory stays that of a few roll-outs
+// however long it runs, and the next clean roll-out reuses the storage freed here. Kept, every
+// update's paths took new memory (12 MB for golf_lwr4, 3000 first-touch page faults: 3 % of
+// its run on these machines, on the one thread that waits for it).
+void IsoempOptimizer::thin_history() {
+  // Re-pricing the latest (evaluate() again) cannot hand the title back to an earlier best:
+  // within a problem the same update prices the same, and set_problem() starts the best anew.
+  std::vector<size_t> keep = {0, best_so_far_.back(), history_.size() - 1};
+  for (size_t i : with_paths_) {
+    if (i < history_.size() && std::find(keep.begin(), keep.end(), i) == keep.end()) {
+      history_[i] = std::make_shared<const Snapshot>(without_paths(*history_[i]));
+    }
+  }
+  with_paths_ = std::move(keep);
 }
 
 bool IsoempOptimizer::step() { return advance(false); }

@@ -59,6 +59,9 @@ class IsoempOptimizer {
   int update() const { return update_; }
   int threads() const;
   bool done() const { return done_; }
+  // Every published update's snapshot, in order. Only the first, the best and the latest keep
+  // their paths; the others keep their parameters and costs, with X_D, X_W, q and e empty (see
+  // without_paths). Observers get every snapshot whole.
   const std::vector<std::shared_ptr<const Snapshot>>& history() const { return history_; }
   // What the search delivers: the best clean roll-out under the current problem (the first of
   // equals), or the latest with Delivery::kLast.
@@ -87,6 +90,9 @@ class IsoempOptimizer {
   void run_clean(int update, const PolicyParameters& theta, RolloutWorkspace& workspace,
                  Rollout& out);
   std::shared_ptr<const Snapshot> publish(Rollout&& clean);
+  // Drops the paths of the snapshots that publish() has just made neither the first, the best
+  // nor the latest (see history()).
+  void thin_history();
 
   std::shared_ptr<const Problem> problem_;
   std::unique_ptr<WorkerPool> pool_;
@@ -100,11 +106,13 @@ class IsoempOptimizer {
   std::vector<OptimizationObserver*> observers_;
   std::vector<std::shared_ptr<const Snapshot>> history_;
   std::shared_ptr<const Snapshot> best_;
-  // The best clean roll-out up to each update since the problem was last swapped in.
-  std::vector<std::shared_ptr<const Snapshot>> best_so_far_;
-  int epoch_update_ = 0;   // the update at which the current problem was swapped in
-  int extra_updates_ = 0;  // resume(): the budget is optimizer.updates + this
-  int window_start_ = 0;   // the first update the convergence test may look back to
+  // The best clean roll-out up to each update since the problem was last swapped in, as its
+  // index in history_.
+  std::vector<size_t> best_so_far_;
+  std::vector<size_t> with_paths_;  // the indices in history_ whose snapshots keep their paths
+  int epoch_update_ = 0;            // the update at which the current problem was swapped in
+  int extra_updates_ = 0;           // resume(): the budget is optimizer.updates + this
+  int window_start_ = 0;            // the first update the convergence test may look back to
   PolicyParameters theta_;
   int update_ = 0;
   bool done_ = false;

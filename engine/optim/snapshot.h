@@ -28,6 +28,20 @@ struct Snapshot {
   double seconds = 0.0;  // wall time since the search started
 };
 
+// The snapshot with X_D, X_W, q and e empty: what an optimizer's history keeps of an update
+// that is neither its first, its best nor its latest (IsoempOptimizer::history()).
+inline Snapshot without_paths(const Snapshot& s) {
+  Snapshot thin;
+  thin.update = s.update;
+  thin.theta = s.theta;
+  thin.T_WD = s.T_WD;
+  thin.cost = s.cost;
+  thin.success = s.success;
+  thin.converged = s.converged;
+  thin.seconds = s.seconds;
+  return thin;
+}
+
 class OptimizationObserver {
  public:
   virtual ~OptimizationObserver() = default;

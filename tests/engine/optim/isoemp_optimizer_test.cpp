@@ -205,6 +205,62 @@ TEST(IsoempOptimizer, ToleranceEndsTheSearchOnceTheBestStopsImproving) {
   EXPECT_NE(optimizer.theta().theta_S, theta.theta_S);
 }
 
+// The history keeps every update's parameters and costs, but paths only where they are read:
+// the first, the best and the latest.
+TEST(IsoempOptimizer, HistoryKeepsPathsOnlyForTheFirstTheBestAndTheLatest) {
+  Scene scene = load_scene(test::asset("scenes/letter_a_planar3r.json"));
+  scene.optimizer.updates = 40;
+  const auto problem = build_problem(scene);
+  const Eigen::Index T = problem->X_H.rows();
+  const auto check = [&](const IsoempOptimizer& optimizer, const char* when) {
+    const auto& h = optimizer.history();
+    int with_paths = 0;
+    for (size_t k = 0; k < h.size(); ++k) {
+      const Snapshot& s = *h[k];
+      const bool paths = s.q.rows() == T;
+      with_paths += paths ? 1 : 0;
+      EXPECT_TRUE(paths ||
+                  (s.q.size() == 0 && s.X_D.size() == 0 && s.X_W.size() == 0 && s.e.size() == 0))
+          << when << " update " << s.update;
+      EXPECT_EQ(s.theta.theta_S.rows(), problem->theta0.theta_S.rows());
+      EXPECT_GT(s.cost.total, 0.0);
+      if (k == 0 || k + 1 == h.size() || h[k] == optimizer.best()) {
+        EXPECT_TRUE(paths) << when << " update " << s.update;
+      }
+    }
+    EXPECT_LE(with_paths, 3) << when;
+    EXPECT_EQ(optimizer.result()->q.rows(), T) << when;
+    EXPECT_EQ(optimizer.result()->X_W.rows(), T) << when;
+  };
+  IsoempOptimizer ran(problem, 2);
+  Recorder seen;
+  ran.add_observer(&seen);
+  ran.run();
+  ASSERT_EQ(ran.history().size(), 41u);
+  check(ran, "after run()");
+  // Observers got every snapshot whole, and the history kept the same costs.
+  for (size_t k = 0; k < seen.seen.size(); ++k) {
+    EXPECT_EQ(seen.seen[k]->q.rows(), T);
+    EXPECT_EQ(seen.seen[k]->cost.total, ran.history()[k]->cost.total);
+  }
+  EXPECT_LT(ran.best()->cost.total, ran.history().front()->cost.total);
+
+  // The editor's way: a step, then its result at once; re-priced twice over; a swapped-in
+  // problem, re-priced.
+  IsoempOptimizer stepped(problem, 1);
+  stepped.evaluate();
+  for (int i = 0; i < 12; ++i) {
+    if (stepped.step()) stepped.evaluate();
+    check(stepped, "stepping");
+  }
+  stepped.evaluate();
+  stepped.evaluate();
+  check(stepped, "re-priced");
+  stepped.set_problem(problem);
+  stepped.evaluate();
+  check(stepped, "after set_problem");
+}
+
 // run() may hold a clean roll-out back to run beside the next update's noisy ones (with 6
 // noisy roll-outs on 2 or 3 threads it does); the search must be the one step() makes, also
 // when a held-back roll-out is the one that ends it and the search goes back to its update.
