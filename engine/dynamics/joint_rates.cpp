@@ -57,7 +57,7 @@ ISOEMP_AVX2_CLONE
 bool joint_rates_within(const Eigen::MatrixXd& q, double dt, const Eigen::VectorXd& max_velocity,
                         const Eigen::VectorXd& max_acceleration) {
   typedef double Four __attribute__((vector_size(32)));
-  typedef long long FourMasks __attribute__((vector_size(32)));
+  typedef decltype(Four{} <= Four{}) FourMasks;  // all bits set where true
   const Eigen::Index T = q.rows();
   if (T < 3 || max_velocity.size() != q.cols() || max_acceleration.size() != q.cols()) {
     return false;
@@ -74,7 +74,7 @@ bool joint_rates_within(const Eigen::MatrixXd& q, double dt, const Eigen::Vector
     if (!within(x[1] - x[0], at_ends) || !within(x[T - 1] - x[T - 2], at_ends)) return false;
     const Four v = {central, central, central, central};
     const Four a = {second, second, second, second};
-    FourMasks ok = {-1, -1, -1, -1};
+    FourMasks ok = ~FourMasks{};
     Eigen::Index t = 1;
     for (; t + 4 < T; t += 4) {  // steps t .. t + 3, each with both neighbours
       Four before, at, after;

@@ -125,8 +125,8 @@ std::shared_ptr<const Snapshot> IsoempOptimizer::publish(Rollout&& clean) {
 
 // What nothing reads loses its paths: a search's memory stays that of a few roll-outs
 // however long it runs, and the next clean roll-out reuses the storage freed here. Kept, every
-// update's paths took new memory (12 MB for golf_lwr4, 3000 first-touch page faults: 3 % of
-// its run on these machines, on the one thread that waits for it).
+// update's paths took new memory (12 MB for golf_lwr4, 3000 first-touch page faults of about
+// 10 us each on these machines, on the thread the others wait for): one thread 0.87 -> 0.83 s.
 void IsoempOptimizer::thin_history() {
   // Re-pricing the latest (evaluate() again) cannot hand the title back to an earlier best:
   // within a problem the same update prices the same, and set_problem() starts the best anew.

@@ -49,12 +49,6 @@ Eigen::MatrixXd GaussianBasis::fit(const Eigen::MatrixXd& X_H) const {
   return fit_operator_ * X_H;
 }
 
-Eigen::MatrixXd GaussianBasis::reconstruct(const Eigen::MatrixXd& theta_S) const {
-  Eigen::MatrixXd X_D;
-  reconstruct(theta_S, X_D);
-  return X_D;
-}
-
 namespace {
 
 // Rows t .. t + 7 of D columns of X = Phi theta, each entry summed from zero over n in order:
@@ -86,7 +80,7 @@ template <int D>
 
 // Each X_D(t, d) summed from zero over n in order, as Eigen's matrix product kernel sums it
 // (the same bits). Eigen's product copied (packed) all of Phi at every call: 4 % of a
-// golf_lwr4 run, now 1 %.
+// golf_lwr4 run, now 2 %.
 ISOEMP_AVX2_CLONE
 void GaussianBasis::reconstruct(const Eigen::MatrixXd& theta_S, Eigen::MatrixXd& X_D) const {
   if (theta_S.rows() != N()) {
@@ -120,6 +114,13 @@ void GaussianBasis::reconstruct(const Eigen::MatrixXd& theta_S, Eigen::MatrixXd&
       X[static_cast<std::ptrdiff_t>(d) * T + t] = sum;
     }
   }
+}
+
+// After the definition above: Clang cannot make a function multiversioned once it is used.
+Eigen::MatrixXd GaussianBasis::reconstruct(const Eigen::MatrixXd& theta_S) const {
+  Eigen::MatrixXd X_D;
+  reconstruct(theta_S, X_D);
+  return X_D;
 }
 
 }  // namespace isoemp
