@@ -247,6 +247,14 @@ struct CollisionWorld::Impl {
   std::vector<CullBox> cull_boxes;  // the same boxes for the links' cull
   std::shared_ptr<const RobotModel> robot;
   std::vector<LinkGeometry> links;  // per ChainLink
+  // The links a query checks (with shapes, and moving unless self-collision is on): each with
+  // the joint it rides on (-1: the base) and its bounding sphere's centre in that frame.
+  struct CheckedLink {
+    size_t link;
+    int joint;
+    Eigen::Vector3d centre;
+  };
+  std::vector<CheckedLink> checked;
   size_t link_shape_count = 0;
   bool self_collision = false;
   Convex point = sphere(0.0, Eigen::Isometry3d::Identity());
@@ -395,6 +403,12 @@ void CollisionWorld::set_robot(std::shared_ptr<const RobotModel> robot, bool cap
     impl_->link_shape_count += g.shapes.size();
     impl_->links.push_back(std::move(g));
   }
+  impl_->checked.clear();
+  for (size_t l = 0; l < impl_->links.size(); ++l) {
+    const int joint = robot->links()[l].joint;
+    if (impl_->links[l].shapes.empty() || (joint < 0 && !self_collision)) continue;
+    impl_->checked.push_back({l, joint, impl_->links[l].centre});
+  }
   impl_->robot = std::move(robot);
   impl_->self_collision = self_collision;
 }
@@ -473,15 +487,13 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
   // clear cost nothing more, and a step where all are ends there.
   const bool cull_along = along != nullptr && !w.self_collision;
   static const Eigen::Isometry3d kBase = Eigen::Isometry3d::Identity();
-  for (size_t l = 0; l < L; ++l) {
-    const LinkGeometry& g = w.links[l];
-    const bool moves = links[l].joint >= 0;
-    if (g.shapes.empty() || (!moves && !w.self_collision)) continue;  // never checked
-    const Eigen::Isometry3d& T = moves ? joint_frames[links[l].joint] : kBase;
-    Eigen::Vector3d& centre = s.centres[l];
-    centre.noalias() = T.linear() * g.centre + T.translation();
-    if (cull_along && along->still_clear(l, L, centre)) continue;
-    s.to_bound.push_back(static_cast<int>(l));
+  if (cull_along) along->size_for(L);
+  for (const Impl::CheckedLink& checked : w.checked) {
+    const Eigen::Isometry3d& T = checked.joint >= 0 ? joint_frames[checked.joint] : kBase;
+    Eigen::Vector3d& centre = s.centres[checked.link];
+    centre.noalias() = T.linear() * checked.centre + T.translation();
+    if (cull_along && along->still_clear(checked.link, centre)) continue;
+    s.to_bound.push_back(static_cast<int>(checked.link));
   }
   if (s.to_bound.empty()) return;
   s.placed.resize(w.link_shape_count);

@@ -81,10 +81,18 @@ class CollisionWorld {
     // if not, c becomes where it is bounded, and its slack is left at infinity to be lowered.
     // Inline: every link of every step of arm mode asks.
     bool still_clear(size_t i, size_t n, const Eigen::Vector3d& c) {
-      if (slack_.size() != n) {  // a path's first step
+      size_for(n);
+      return still_clear(i, c);
+    }
+    // A path's first step makes room for n items, none of them bounded yet.
+    void size_for(size_t n) {
+      if (slack_.size() != n) {
         slack_.assign(n, -std::numeric_limits<double>::infinity());
         centres_.assign(n, Eigen::Vector3d::Zero());
       }
+    }
+    // still_clear once size_for(n) has run at this step.
+    bool still_clear(size_t i, const Eigen::Vector3d& c) {
       if (slack_[i] > 0.0 && (c - centres_[i]).squaredNorm() < slack_[i] * slack_[i]) return true;
       centres_[i] = c;
       slack_[i] = std::numeric_limits<double>::infinity();
