@@ -76,23 +76,10 @@ template <int D>
   }
 }
 
-}  // namespace
-
-// Each X_D(t, d) summed from zero over n in order, as Eigen's matrix product kernel sums it
-// (the same bits). Eigen's product copied (packed) all of Phi at every call: 4 % of a
-// golf_lwr4 run, now 2 %.
+// X (T x D) = Phi (T x N) theta (N x D), column-major storage, each entry summed from zero
+// over n in order. A free function: Clang 14 emits no callable symbol for a cloned member.
 ISOEMP_AVX2_CLONE
-void GaussianBasis::reconstruct(const Eigen::MatrixXd& theta_S, Eigen::MatrixXd& X_D) const {
-  if (theta_S.rows() != N()) {
-    throw Error("basis: expected " + std::to_string(N()) + " weights a column, got " +
-                std::to_string(theta_S.rows()));
-  }
-  const int T = this->T(), N = this->N();
-  const int D = static_cast<int>(theta_S.cols());
-  X_D.resize(T, D);
-  const double* const Phi = Phi_.data();
-  const double* const theta = theta_S.data();
-  double* const X = X_D.data();
+void basis_product(const double* Phi, const double* theta, int T, int N, int D, double* X) {
   int t = 0;
   for (; t + 8 <= T; t += 8) {
     if (D == 3) {  // Cartesian: every roll-out
@@ -116,7 +103,26 @@ void GaussianBasis::reconstruct(const Eigen::MatrixXd& theta_S, Eigen::MatrixXd&
   }
 }
 
-// After the definition above: Clang cannot make a function multiversioned once it is used.
+}  // namespace
+
+// Summed as Eigen's matrix product kernel sums up to three columns (each entry from zero over
+// n in order, for N within its depth block of a few hundred): the same bits as Phi * theta_S
+// had for every roll-out. Eigen's product copied (packed) all of Phi at every call: 4 % of a
+// golf_lwr4 run, now 2 %.
+void GaussianBasis::reconstruct(const Eigen::MatrixXd& theta_S, Eigen::MatrixXd& X_D) const {
+  if (theta_S.rows() != N()) {
+    throw Error("basis: expected " + std::to_string(N()) + " weights a column, got " +
+                std::to_string(theta_S.rows()));
+  }
+  if (&X_D == &theta_S) {  // resizing X_D would lose the weights
+    X_D = reconstruct(theta_S);
+    return;
+  }
+  X_D.resize(T(), theta_S.cols());
+  basis_product(Phi_.data(), theta_S.data(), T(), N(), static_cast<int>(theta_S.cols()),
+                X_D.data());
+}
+
 Eigen::MatrixXd GaussianBasis::reconstruct(const Eigen::MatrixXd& theta_S) const {
   Eigen::MatrixXd X_D;
   reconstruct(theta_S, X_D);

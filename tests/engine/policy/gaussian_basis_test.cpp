@@ -43,12 +43,13 @@ TEST(GaussianBasis, ConstantOffsetsOfThetaShiftTheWholeTrajectory) {
 }
 
 // The roll-outs' reconstruction into storage gives the bits of Eigen's matrix product, which
-// it replaced (the same sums in the same order): every shipped scene's result stays as it was.
+// it replaced, for up to three columns (the same sums in the same order; Eigen's kernel for
+// four columns and more pairs the terms otherwise): every shipped scene stays as it was.
 TEST(GaussianBasis, ReconstructsIntoStorageWithTheBitsOfEigensProduct) {
   std::srand(7);
   for (const auto& [T, N] : {std::pair{360, 20}, {363, 20}, {240, 80}, {1000, 10}}) {
     const GaussianBasis basis(T, N);
-    for (int D : {1, 3, 4}) {
+    for (int D : {1, 2, 3}) {
       const Eigen::MatrixXd theta = Eigen::MatrixXd::Random(N, D);
       const Eigen::MatrixXd expected = basis.Phi() * theta;
       Eigen::MatrixXd X_D = Eigen::MatrixXd::Constant(T, D, 7.0);  // storage reused
@@ -60,6 +61,12 @@ TEST(GaussianBasis, ReconstructsIntoStorageWithTheBitsOfEigensProduct) {
   }
   Eigen::MatrixXd X_D;
   EXPECT_THROW(GaussianBasis(100, 10).reconstruct(Eigen::MatrixXd::Zero(9, 3), X_D), Error);
+  // Into the weights' own storage, and with four columns: Phi theta all the same.
+  const GaussianBasis square(20, 20);
+  Eigen::MatrixXd theta = Eigen::MatrixXd::Random(20, 4);
+  const Eigen::MatrixXd expected = square.Phi() * theta;
+  square.reconstruct(theta, theta);
+  EXPECT_LT((theta - expected).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(GaussianBasis, RejectsImpossibleSizes) {
