@@ -248,7 +248,8 @@ struct CollisionWorld::Impl {
   std::shared_ptr<const RobotModel> robot;
   std::vector<LinkGeometry> links;  // per ChainLink
   // The links a query checks (with shapes, and moving unless self-collision is on): each with
-  // the joint it rides on (-1: the base) and its bounding sphere's centre in that frame.
+  // the joint it rides on (-1: the base) and its bounding sphere's centre in that frame, copied
+  // from `links` so that every step's first pass reads one short array.
   struct CheckedLink {
     size_t link;
     int joint;

@@ -130,13 +130,13 @@ std::shared_ptr<const Snapshot> IsoempOptimizer::publish(Rollout&& clean) {
 void IsoempOptimizer::thin_history() {
   // Re-pricing the latest (evaluate() again) cannot hand the title back to an earlier best:
   // within a problem the same update prices the same, and set_problem() starts the best anew.
-  std::vector<size_t> keep = {0, best_so_far_.back(), history_.size() - 1};
+  const std::array<size_t, 3> keep = {0, best_so_far_.back(), history_.size() - 1};
   for (size_t i : with_paths_) {
     if (i < history_.size() && std::find(keep.begin(), keep.end(), i) == keep.end()) {
       history_[i] = std::make_shared<const Snapshot>(without_paths(*history_[i]));
     }
   }
-  with_paths_ = std::move(keep);
+  with_paths_ = keep;
 }
 
 bool IsoempOptimizer::step() { return advance(false); }

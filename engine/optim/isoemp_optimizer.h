@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -109,10 +110,11 @@ class IsoempOptimizer {
   // The best clean roll-out up to each update since the problem was last swapped in, as its
   // index in history_.
   std::vector<size_t> best_so_far_;
-  std::vector<size_t> with_paths_;  // the indices in history_ whose snapshots keep their paths
-  int epoch_update_ = 0;            // the update at which the current problem was swapped in
-  int extra_updates_ = 0;           // resume(): the budget is optimizer.updates + this
-  int window_start_ = 0;            // the first update the convergence test may look back to
+  // The indices in history_ whose snapshots keep their paths: the first, the best, the latest.
+  std::array<size_t, 3> with_paths_ = {0, 0, 0};
+  int epoch_update_ = 0;   // the update at which the current problem was swapped in
+  int extra_updates_ = 0;  // resume(): the budget is optimizer.updates + this
+  int window_start_ = 0;   // the first update the convergence test may look back to
   PolicyParameters theta_;
   int update_ = 0;
   bool done_ = false;
