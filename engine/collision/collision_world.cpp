@@ -145,12 +145,15 @@ Pair plane_distance(const Convex& a, const Eigen::Isometry3d& pa, const Obstacle
   return {d, lowest - d * n};
 }
 
-// A convex placed in W: its pose, the ends of its core (a point: a == b) and, only when a
-// Bullet query needs it, its world bounding box.
+// A convex placed in W: the ends of its core (a point: a == b) and, only when a query needs
+// them (boxes, planes, Bullet), its pose and its world bounding box. The closed forms read a
+// point's or a segment's ends alone: most link shapes placed are never posed.
 struct Placed {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d* owner = nullptr;  // the frame pose is composed from, until posed
   Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
   Eigen::AlignedBox3d box;
+  bool posed = false;
   bool boxed = false;
 };
 
@@ -163,27 +166,43 @@ Eigen::Isometry3d compose(const Eigen::Isometry3d& x, const Eigen::Isometry3d& y
   return xy;
 }
 
+bool rounded(const Convex& c) {
+  return c.kind == Convex::Kind::kPoint || c.kind == Convex::Kind::kSegment;
+}
+
+const Eigen::Isometry3d& pose_of(const Convex& c, Placed& at) {
+  if (!at.posed) {
+    at.pose = compose(*at.owner, c.local);
+    at.posed = true;
+  }
+  return at.pose;
+}
+
+// c at `owner`, which must outlive `out` unless c is posed at once (all but points and
+// segments are). The ends are compose()'s translation and axis, term for term: the same bits.
 void place(const Convex& c, const Eigen::Isometry3d& owner, Placed& out) {
-  out.pose = compose(owner, c.local);
-  out.a = out.b = out.pose.translation();
+  out.owner = &owner;
+  out.posed = false;
+  out.boxed = false;
+  if (!rounded(c)) {
+    out.a = out.b = pose_of(c, out).translation();
+    return;
+  }
+  out.a.noalias() = owner.linear() * c.local.translation() + owner.translation();
+  out.b = out.a;
   if (c.kind == Convex::Kind::kSegment) {
-    const Eigen::Vector3d axis = c.half_length * out.pose.linear().col(2);
+    const Eigen::Vector3d axis = c.half_length * (owner.linear() * c.local.linear().col(2));
     out.a -= axis;
     out.b += axis;
   }
-  out.boxed = false;
 }
 
 const Eigen::AlignedBox3d& box_of(const Convex& c, Placed& at) {
   if (!at.boxed) {
-    at.box = world_box(c, at.pose);
+    at.box = world_box(c, pose_of(c, at));
     at.boxed = true;
   }
   return at.box;
-}
-
-bool rounded(const Convex& c) {
-  return c.kind == Convex::Kind::kPoint || c.kind == Convex::Kind::kSegment;
 }
 
 // The signed distance of two placed convexes by closed forms, or NaN where none applies
@@ -201,7 +220,7 @@ double closed_form(const Convex& a, const Placed& pa, const Convex& b, const Pla
   const Placed& pr = a_in_box ? pa : pb;
   const Convex& box = a_in_box ? b : a;
   const Placed& pbox = a_in_box ? pb : pa;
-  const Eigen::Matrix3d& R = pbox.pose.linear();
+  const Eigen::Matrix3d& R = pbox.pose.linear();  // boxes are posed when placed
   const Eigen::Vector3d from = R.transpose() * (pr.a - pbox.pose.translation());
   if (r.kind == Convex::Kind::kPoint)
     return point_box_distance(from, box.half_size) - kMargin - r.radius;
@@ -308,7 +327,7 @@ struct CollisionWorld::Impl {
     if (!std::isnan(exact)) return exact;
     const double gap = box_gap(box_of(c, at), boxes[i]);
     if (gap > cutoff || gap >= best) return std::numeric_limits<double>::infinity();
-    return convex_distance(c, at.pose, shapes[i], o.pose).distance;
+    return convex_distance(c, pose_of(c, at), shapes[i], o.pose).distance;
   }
 };
 
@@ -353,7 +372,11 @@ int CollisionWorld::add(const Obstacle& o) {
   }
   impl_->cull_boxes.push_back(cull);
   Placed placed;
-  if (o.type != Obstacle::Type::kPlane) place(shape, o.pose, placed);
+  if (o.type != Obstacle::Type::kPlane) {
+    place(shape, o.pose, placed);
+    pose_of(shape, placed);  // o is the caller's
+    placed.owner = nullptr;
+  }
   impl_->placed.push_back(placed);
   impl_->shapes.push_back(std::move(shape));
   impl_->obstacles.push_back(stored);
@@ -392,9 +415,10 @@ void CollisionWorld::set_robot(std::shared_ptr<const RobotModel> robot, bool cap
     Eigen::AlignedBox3d all;
     for (const Convex& c : g.shapes) all.extend(world_box(c, c.local));
     if (!g.shapes.empty()) g.centre = all.center();
+    const Eigen::Isometry3d joint_frame = Eigen::Isometry3d::Identity();
     for (const Convex& c : g.shapes) {
       Placed at;
-      place(c, Eigen::Isometry3d::Identity(), at);
+      place(c, joint_frame, at);
       const double reach =
           rounded(c) ? std::max((at.a - g.centre).norm(), (at.b - g.centre).norm()) + c.radius
                      : (c.local * c.box_centre - g.centre).norm() + c.half_extent.norm();
@@ -511,6 +535,7 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
     if (moves) {
       double* near = s.near.data() + l * O;
       const double reach = g.radius + cutoff + kMargin;
+      double culled_gap_sq = std::numeric_limits<double>::infinity();
       for (size_t i = 0; i < O; ++i) {
         // A link sphere clear of the obstacle's world box by more than the cutoff is never
         // checked against it: known from a squared distance, without the exact bound's
@@ -519,7 +544,7 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
           const double gap_sq = squared_gap(w.cull_boxes[i], centre);
           if (reach >= 0.0 && gap_sq > reach * reach) {
             near[i] = std::numeric_limits<double>::infinity();
-            if (slack) *slack = std::min(*slack, std::sqrt(gap_sq) - reach - kSlackRounding);
+            culled_gap_sq = std::min(culled_gap_sq, gap_sq);
             continue;
           }
         }
@@ -527,6 +552,9 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
         needed = needed || near[i] <= cutoff;
         if (slack) *slack = std::min(*slack, near[i] - cutoff - kSlackRounding);
       }
+      // The culled obstacles' slack from the nearest one's gap: the square root is monotonic.
+      if (slack && culled_gap_sq < std::numeric_limits<double>::infinity())
+        *slack = std::min(*slack, std::sqrt(culled_gap_sq) - reach - kSlackRounding);
     }
     if (!needed) continue;
     for (size_t k = 0; k < g.shapes.size(); ++k) place(g.shapes[k], T, s.placed[g.first + k]);
@@ -561,7 +589,9 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
           if (std::isnan(d)) {
             const double gap = box_gap(box_of(g.shapes[k], at), box_of(h.shapes[j], other));
             if (gap > cutoff || (gap >= out[l].distance && gap >= out[m].distance)) continue;
-            d = convex_distance(g.shapes[k], at.pose, h.shapes[j], other.pose).distance;
+            d = convex_distance(g.shapes[k], pose_of(g.shapes[k], at), h.shapes[j],
+                                pose_of(h.shapes[j], other))
+                    .distance;
           }
           if (d < out[l].distance) out[l] = {d, -1, static_cast<int>(m)};
           if (d < out[m].distance) out[m] = {d, -1, static_cast<int>(l)};
