@@ -155,7 +155,15 @@ struct Placed {
   Eigen::AlignedBox3d box;
   bool posed = false;
   bool boxed = false;
+  bool unrotated = false;  // posed, and its rotation exactly the identity (obstacles only)
 };
+
+// p in the frame of `at`'s pose: R^T (p - t), or p - t when R is the identity (the same
+// values: each product by 1 or 0 and each sum with 0 is exact).
+Eigen::Vector3d to_local(const Placed& at, const Eigen::Vector3d& p) {
+  if (at.unrotated) return p - at.pose.translation();
+  return at.pose.linear().transpose() * (p - at.pose.translation());
+}
 
 // x * y, composed by hand: Eigen's Isometry3d product multiplies full 4x4 matrices.
 Eigen::Isometry3d compose(const Eigen::Isometry3d& x, const Eigen::Isometry3d& y) {
@@ -184,6 +192,7 @@ void place(const Convex& c, const Eigen::Isometry3d& owner, Placed& out) {
   out.owner = &owner;
   out.posed = false;
   out.boxed = false;
+  out.unrotated = false;
   if (!rounded(c)) {
     out.a = out.b = pose_of(c, out).translation();
     return;
@@ -220,11 +229,10 @@ double closed_form(const Convex& a, const Placed& pa, const Convex& b, const Pla
   const Placed& pr = a_in_box ? pa : pb;
   const Convex& box = a_in_box ? b : a;
   const Placed& pbox = a_in_box ? pb : pa;
-  const Eigen::Matrix3d& R = pbox.pose.linear();  // boxes are posed when placed
-  const Eigen::Vector3d from = R.transpose() * (pr.a - pbox.pose.translation());
+  const Eigen::Vector3d from = to_local(pbox, pr.a);  // boxes are posed when placed
   if (r.kind == Convex::Kind::kPoint)
     return point_box_distance(from, box.half_size) - kMargin - r.radius;
-  const Eigen::Vector3d to = R.transpose() * (pr.b - pbox.pose.translation());
+  const Eigen::Vector3d to = to_local(pbox, pr.b);
   const double core = segment_box_distance(from, to, box.half_size);
   const double signed_core = core > 0.0 ? core : -segment_box_depth(from, to, box.half_size);
   return signed_core - kMargin - r.radius;
@@ -304,9 +312,7 @@ struct CollisionWorld::Impl {
       case Obstacle::Type::kCapsule:
         return point_segment_distance(p, placed[i].a, placed[i].b) - shapes[i].radius;
       case Obstacle::Type::kBox:
-        return point_box_distance(o.pose.linear().transpose() * (p - o.pose.translation()),
-                                  shapes[i].half_size) -
-               kMargin;
+        return point_box_distance(to_local(placed[i], p), shapes[i].half_size) - kMargin;
       case Obstacle::Type::kMesh:
         break;
     }
@@ -376,6 +382,7 @@ int CollisionWorld::add(const Obstacle& o) {
     place(shape, o.pose, placed);
     pose_of(shape, placed);  // o is the caller's
     placed.owner = nullptr;
+    placed.unrotated = placed.pose.linear().isIdentity(0.0);
   }
   impl_->placed.push_back(placed);
   impl_->shapes.push_back(std::move(shape));
