@@ -47,6 +47,10 @@ double segment_box_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                             const Eigen::Vector3d& half) {
   // The squared distance f(t) of a + t (b - a) to the box is convex and piecewise quadratic,
   // its pieces split where a coordinate crosses a face plane: minimize each piece exactly.
+  // An end inside (or on) the box: the distance is 0, which the pieces below find too (but
+  // for rounding), after six divisions. Most of golf_lwr4_arm's penetrations are so.
+  if ((a.cwiseAbs() - half).maxCoeff() <= 0.0 || (b.cwiseAbs() - half).maxCoeff() <= 0.0)
+    return 0.0;
   const Eigen::Vector3d d = b - a;
   auto squared = [&](double t) {
     const Eigen::Vector3d x = a + t * d;

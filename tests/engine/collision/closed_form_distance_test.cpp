@@ -61,6 +61,11 @@ TEST(ClosedFormDistance, PointsAndSegmentsAgainstABox) {
   // Along a principal axis (a degenerate direction) and a point.
   EXPECT_NEAR(segment_box_distance({0.3, 0, -1}, {0.3, 0, 1}, half), 0.2, 1e-15);
   EXPECT_NEAR(segment_box_distance({0.3, 0.5, 0}, {0.3, 0.5, 0}, half), std::sqrt(0.13), 1e-15);
+  // An end inside or on the box: exactly 0, wherever the other end is.
+  EXPECT_EQ(segment_box_distance({0.05, -0.1, 0.2}, {2, 3, -4}, half), 0.0);
+  EXPECT_EQ(segment_box_distance({5, 5, 5}, {0.1, 0.2, 0.3}, half), 0.0);  // a corner
+  EXPECT_EQ(segment_box_distance({0.1, 0, 0}, {0.1, 0, 0}, half), 0.0);    // a point on a face
+  EXPECT_GT(segment_box_distance({0.1 + 1e-12, 0, 0}, {0.1 + 1e-12, 0, 0}, half), 0.0);
 }
 
 TEST(ClosedFormDistance, SegmentPenetrationDepthIntoABox) {
