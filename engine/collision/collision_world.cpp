@@ -281,6 +281,11 @@ struct CollisionWorld::Impl {
     size_t link;
     int joint;
     Eigen::Vector3d centre;
+    // Wherever the joints turn, the centre stays within `reach` of `pivot` (in the base): so
+    // the sphere is never nearer to any obstacle than `floor` (infinity: no obstacles).
+    Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+    double reach = std::numeric_limits<double>::infinity();
+    double floor = -std::numeric_limits<double>::infinity();
   };
   std::vector<CheckedLink> checked;
   size_t link_shape_count = 0;
@@ -299,6 +304,19 @@ struct CollisionWorld::Impl {
       return std::max(0.0, n.dot(centre) - half.dot(n.cwiseAbs()) - obstacles[i].offset);
     }
     return box_gap(box, boxes[i]);
+  }
+
+  // Each checked link's floor, when the obstacles or the robot change. With self-collision
+  // every link is placed at every step, for its pairs.
+  void update_floors() {
+    for (CheckedLink& c : checked) {
+      c.floor = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < obstacles.size(); ++i)
+        c.floor = std::min(c.floor, point_bound(i, c.pivot) - c.reach - links[c.link].radius);
+      c.floor -= kSlackRounding;
+      if (self_collision || !std::isfinite(c.reach))
+        c.floor = -std::numeric_limits<double>::infinity();
+    }
   }
 
   // A lower bound on the signed distance from p to obstacle i; exact but for meshes.
@@ -387,6 +405,7 @@ int CollisionWorld::add(const Obstacle& o) {
   impl_->placed.push_back(placed);
   impl_->shapes.push_back(std::move(shape));
   impl_->obstacles.push_back(stored);
+  impl_->update_floors();
   return static_cast<int>(impl_->obstacles.size()) - 1;
 }
 
@@ -436,13 +455,33 @@ void CollisionWorld::set_robot(std::shared_ptr<const RobotModel> robot, bool cap
     impl_->links.push_back(std::move(g));
   }
   impl_->checked.clear();
+  const std::vector<Joint>& joints = robot->joints();
   for (size_t l = 0; l < impl_->links.size(); ++l) {
     const int joint = robot->links()[l].joint;
     if (impl_->links[l].shapes.empty() || (joint < 0 && !self_collision)) continue;
-    impl_->checked.push_back({l, joint, impl_->links[l].centre});
+    Impl::CheckedLink checked{l, joint, impl_->links[l].centre};
+    // Joint j turning keeps a point on its axis and moves the rest on circles about it: a
+    // ball in j's frame sweeps the ball about its centre's foot on the axis, wider by the
+    // centre's distance from the axis. From the link's joint down to the base, any angle.
+    Eigen::Vector3d pivot = checked.centre;
+    double reach = 0.0;
+    for (int j = joint; j >= 0; --j) {
+      const Joint& turning = joints[static_cast<size_t>(j)];
+      if (!turning.is_revolute()) {  // a slide may go beyond its limits in a user's q
+        reach = std::numeric_limits<double>::infinity();
+        break;
+      }
+      const Eigen::Vector3d foot = pivot.dot(turning.axis) * turning.axis;
+      reach += (pivot - foot).norm();
+      pivot = turning.origin * foot;
+    }
+    checked.pivot = pivot;
+    checked.reach = joint >= 0 ? reach : 0.0;
+    impl_->checked.push_back(checked);
   }
   impl_->robot = std::move(robot);
   impl_->self_collision = self_collision;
+  impl_->update_floors();
 }
 
 bool CollisionWorld::has_robot() const { return impl_->robot != nullptr; }
@@ -521,6 +560,8 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
   static const Eigen::Isometry3d kBase = Eigen::Isometry3d::Identity();
   if (cull_along) along->size_for(L);
   for (const Impl::CheckedLink& checked : w.checked) {
+    // Never within the cutoff (the golf arm's two links nearest the base): nothing to check.
+    if (checked.floor > cutoff) continue;
     const Eigen::Isometry3d& T = checked.joint >= 0 ? joint_frames[checked.joint] : kBase;
     Eigen::Vector3d& centre = s.centres[checked.link];
     centre.noalias() = T.linear() * checked.centre + T.translation();

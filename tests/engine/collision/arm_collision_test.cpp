@@ -349,6 +349,60 @@ TEST(ArmCollision, PathCullAnswersEveryPointAsThePointAlone) {
   EXPECT_GT(clear, 3 * near);
 }
 
+// A link whose sphere no turn of the joints can bring within the cutoff of any obstacle is
+// not checked at all; one that some turn can must be, wherever its centre is now: here an arm
+// swinging about z, its sphere off the axis, and an obstacle on the far side of the circle.
+TEST(ArmCollision, OnlyLinksTheJointsCanBringNearAreChecked) {
+  const std::string urdf = R"(<robot name="swing"><link name="base"/>
+    <link name="arm"><collision><origin xyz="0.5 0 0"/><geometry><sphere radius="0.05"/>
+      </geometry></collision></link>
+    <link name="hand"><collision><origin xyz="0.2 0 0" rpy="0 1.5708 0"/><geometry>
+      <cylinder radius="0.03" length="0.2"/></geometry></collision></link>
+    <joint name="turn" type="revolute"><parent link="base"/><child link="arm"/>
+      <origin xyz="0 0 0.3"/><axis xyz="0 0 1"/><limit lower="-4" upper="4" velocity="1" effort="1"/></joint>
+    <joint name="wrist" type="revolute"><parent link="arm"/><child link="hand"/>
+      <origin xyz="0.5 0 0"/><axis xyz="0 1 0"/><limit lower="-4" upper="4" velocity="1" effort="1"/></joint>
+    </robot>)";
+  const auto robot = std::make_shared<RobotModel>(RobotModel::from_urdf_string(urdf, "swing.urdf"));
+  const double cutoff = 0.05;
+  KinematicsWorkspace ws(*robot);
+  std::vector<CollisionWorld::LinkClearance> culled, exact;
+  auto at = [&](const CollisionWorld& world, double turn, double wrist) {
+    forward_kinematics(*robot, Eigen::Vector2d(turn, wrist), ws);
+    world.link_clearances(ws, cutoff, culled);
+    world.link_clearances(ws, std::numeric_limits<double>::infinity(), exact);
+  };
+  // Far below: the hand reaches 0.83 m from the shoulder, 1.03 m above the plane at most.
+  Obstacle floor;
+  floor.type = Obstacle::Type::kPlane;
+  floor.offset = -1.0;
+  CollisionWorld far;
+  far.add(floor);
+  far.set_robot(robot, /*capsules=*/true);
+  at(far, 0.3, 1.4);
+  for (size_t l = 1; l < culled.size(); ++l) {
+    EXPECT_EQ(culled[l].distance, std::numeric_limits<double>::infinity()) << "link " << l;
+    EXPECT_GT(exact[l].distance, cutoff) << "link " << l;
+  }
+  // Where the arm's sphere sits at turn = pi; at turn = 0 it is a metre away.
+  CollisionWorld near;
+  near.add(sphere_at({-0.5, 0, 0.3}, 0.1));
+  near.set_robot(robot, /*capsules=*/true);
+  int reached = 0;
+  for (int k = 0; k <= 64; ++k) {
+    const double turn = M_PI * k / 64.0;
+    at(near, turn, -1.0);
+    for (size_t l = 1; l < culled.size(); ++l) {
+      if (exact[l].distance < cutoff) {
+        ++reached;
+        EXPECT_EQ(culled[l].distance, exact[l].distance) << "link " << l << " turn " << turn;
+      }
+    }
+  }
+  EXPECT_GT(reached, 5);
+  EXPECT_LT(exact[1].distance, 0.0);  // at turn = pi, inside
+}
+
 TEST(ArmCollision, SelfCollisionOfNonAdjacentLinksIsOptional) {
   // Three bars of 0.5, 0.03 and 0.5 m: at q = (0, pi/2, pi/2) the third lies back along the
   // first, 3 cm away, and their 4 cm thick boxes overlap.
