@@ -282,12 +282,14 @@ struct CollisionWorld::Impl {
     int joint;
     Eigen::Vector3d centre;
     // Wherever the joints turn, the centre stays within `reach` of `pivot` (in the base): so
-    // the sphere is never nearer to any obstacle than `floor` (infinity: no obstacles).
+    // the sphere is never nearer to any obstacle than `floor` (infinity: no obstacles), nor
+    // to obstacle i than floors[link * obstacles + i].
     Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
     double reach = std::numeric_limits<double>::infinity();
     double floor = -std::numeric_limits<double>::infinity();
   };
   std::vector<CheckedLink> checked;
+  std::vector<double> floors;
   size_t link_shape_count = 0;
   bool self_collision = false;
   Convex point = sphere(0.0, Eigen::Isometry3d::Identity());
@@ -309,13 +311,18 @@ struct CollisionWorld::Impl {
   // Each checked link's floor, when the obstacles or the robot change. With self-collision
   // every link is placed at every step, for its pairs.
   void update_floors() {
+    const size_t O = obstacles.size();
+    floors.assign(links.size() * O, -std::numeric_limits<double>::infinity());
     for (CheckedLink& c : checked) {
-      c.floor = std::numeric_limits<double>::infinity();
-      for (size_t i = 0; i < obstacles.size(); ++i)
-        c.floor = std::min(c.floor, point_bound(i, c.pivot) - c.reach - links[c.link].radius);
-      c.floor -= kSlackRounding;
-      if (self_collision || !std::isfinite(c.reach))
-        c.floor = -std::numeric_limits<double>::infinity();
+      const bool bounded = !self_collision && std::isfinite(c.reach);
+      c.floor = bounded ? std::numeric_limits<double>::infinity()
+                        : -std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < O && bounded; ++i) {
+        const double floor =
+            point_bound(i, c.pivot) - c.reach - links[c.link].radius - kSlackRounding;
+        floors[c.link * O + i] = floor;
+        c.floor = std::min(c.floor, floor);
+      }
     }
   }
 
@@ -584,7 +591,12 @@ void CollisionWorld::clearances_at(const Eigen::Isometry3d* joint_frames, double
       double* near = s.near.data() + l * O;
       const double reach = g.radius + cutoff + kMargin;
       double culled_gap_sq = std::numeric_limits<double>::infinity();
+      const double* floor = w.floors.data() + l * O;
       for (size_t i = 0; i < O; ++i) {
+        if (floor[i] > cutoff) {  // never within the cutoff of this one (the head, for the arm)
+          near[i] = std::numeric_limits<double>::infinity();
+          continue;
+        }
         // A link sphere clear of the obstacle's world box by more than the cutoff is never
         // checked against it: known from a squared distance, without the exact bound's
         // rotation and square root (most links at most steps, in arm mode's hot path).
