@@ -56,9 +56,9 @@ class CollisionWorld {
   // For each link of the robot (ChainLink order) at the kinematics in ws, its clearance to
   // the obstacles (and other links with self-collision). Exact below `cutoff`; above it a
   // link may report infinity (its bounding sphere or its shapes' boxes farther than
-  // `cutoff`, or no turn of the joints able to bring it that near) or an exact distance. The first penetration found (shapes in URDF order,
-  // obstacles in scene order) ends a link's search. Links fixed to the base (which no motion
-  // can move) are not checked.
+  // `cutoff`, or no turn of the joints able to bring it that near) or an exact distance. The first
+  // penetration found (shapes in URDF order, obstacles in scene order) ends a link's search. Links
+  // fixed to the base (which no motion can move) are not checked.
   void link_clearances(const KinematicsWorkspace& ws, double cutoff,
                        std::vector<LinkClearance>& out) const;
   // The same from the joints' frames alone (joint_frames[i]: joint i's frame in the base, as
