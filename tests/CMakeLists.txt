@@ -114,7 +114,8 @@ target_link_libraries(editor_test PRIVATE libisoemp_editor_model)
 # The editor driven frame by frame on OSMesa, with a scripted mouse and keyboard.
 isoemp_test(editor_interaction_test app/editor/editor_interaction_test.cpp
   app/editor/dynamics_playback_test.cpp app/editor/editor_capture_test.cpp
-  app/editor/editor_resize_save_test.cpp)
+  app/editor/editor_resize_save_test.cpp app/editor/editor_click_test.cpp
+  engine/demonstration/c3d_writer.cpp)
 target_link_libraries(editor_interaction_test PRIVATE libisoemp_editor)
 # The editor in a real window, under a virtual X server.
 add_executable(editor_window_test app/editor/editor_window_test.cpp)

@@ -46,6 +46,8 @@ add_library(libisoemp_editor STATIC
   editor_host.cpp
   editor_loop.cpp
   editor_script.cpp
+  click_targets.cpp
+  widget_click.cpp
 )
 target_include_directories(libisoemp_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_editor

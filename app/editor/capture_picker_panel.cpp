@@ -8,6 +8,7 @@
 #include <imgui_stdlib.h>
 
 #include "capture_picker.h"
+#include "click_targets.h"
 
 namespace isoemp::editor {
 
@@ -26,8 +27,9 @@ bool draw_capture_picker(CapturePicker& picker, bool& open, float x, float y) {
     ImGui::Text("%zu %s, %d frames at %.4g Hz, %s", info.points.size(),
                 joints ? "joints" : "markers", info.frames, info.rate, info.units.c_str());
     ImGui::SetNextItemWidth(-1);
-    ImGui::InputTextWithHint("##filter", "filter: type part of a label or description",
-                             &picker.filter);
+    clickable(ImGui::InputTextWithHint("##filter", "filter: type part of a label or description",
+                                       &picker.filter),
+              "filter");
     const float footer = ImGui::GetFrameHeightWithSpacing() * 2.3f;
     ImGui::BeginChild("entries", ImVec2(0, -footer), true);
     const std::vector<int> shown = picker.visible();
@@ -44,7 +46,8 @@ bool draw_capture_picker(CapturePicker& picker, bool& open, float x, float y) {
         if (picker.chosen(i)) flags |= ImGuiTreeNodeFlags_Selected;
         if (filtering) ImGui::SetNextItemOpen(true);
         const bool expanded = ImGui::TreeNodeEx(info.points[i].c_str(), flags);
-        if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) picker.toggle(i);
+        if (clickable(ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen(), info.points[i]))
+          picker.toggle(i);
         if (expanded) {
           for (int c : below) {
             if (visible[c]) node(c);
@@ -66,7 +69,8 @@ bool draw_capture_picker(CapturePicker& picker, bool& open, float x, float y) {
         ImGui::TableNextColumn();
         bool on = picker.chosen(i);
         ImGui::PushID(i);
-        if (ImGui::Checkbox(info.points[i].c_str(), &on)) picker.toggle(i);
+        if (clickable(ImGui::Checkbox(info.points[i].c_str(), &on), info.points[i]))
+          picker.toggle(i);
         ImGui::PopID();
         ImGui::TableNextColumn();
         if (i < static_cast<int>(info.valid_fraction.size()))
@@ -89,13 +93,14 @@ bool draw_capture_picker(CapturePicker& picker, bool& open, float x, float y) {
     char use[64];
     std::snprintf(use, sizeof use, joints ? "Use" : n > 1 ? "Use (mean of %zu)" : "Use", n);
     ImGui::BeginDisabled(n == 0);
-    if (ImGui::Button((std::string(use) + "###use").c_str(), ImVec2(140, 0))) used = true;
+    if (clickable(ImGui::Button((std::string(use) + "###use").c_str(), ImVec2(140, 0)), "Use", use))
+      used = true;
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(90, 0))) keep = false;
+    if (clickable(ImGui::Button("Cancel", ImVec2(90, 0)), "Cancel")) keep = false;
   }
   ImGui::End();
-  if (used || !keep) open = false;
+  if (!keep) open = false;
   return used;
 }
 

@@ -9,6 +9,7 @@
 
 #include "camera_control.h"
 #include "capture_picker_panel.h"
+#include "click_targets.h"
 #include "common/error.h"
 #include "demonstration/demonstration_loader.h"
 #include "placement.h"
@@ -160,150 +161,6 @@ void EditorApp::guard_unsaved(std::function<void()> then) {
   } else {
     then();
   }
-}
-
-std::vector<std::string> EditorApp::click_labels() {
-  return {"Run",
-          "Continue",
-          "Pause",
-          "Step",
-          "Reset",
-          "Results...",
-          "Screenshot...",
-          "Frames...",
-          "Pick...",
-          "Use",
-          "Cancel",
-          "Place near the robot",
-          "+ sphere",
-          "+ box",
-          "+ capsule",
-          "Delete obstacle",
-          "Delete via-point",
-          "+ via-point",
-          "Save",
-          "Save as...",
-          "Discard",
-          "Open",
-          "OK",
-          "File/Open scene...",
-          "File/Save",
-          "File/Save as...",
-          "File/Import demonstration...",
-          "File/Export results...",
-          "File/Export screenshot...",
-          "File/Export frames...",
-          "File/Quit",
-          "Edit/Undo",
-          "Edit/Redo",
-          "Edit/Place near the robot",
-          "Edit/Select frame D",
-          "Edit/Delete selection",
-          "View/Frame all",
-          "View/Top",
-          "View/Front",
-          "View/Side",
-          "Search/Run",
-          "Search/Pause",
-          "Search/Step one update",
-          "Search/Reset"};
-}
-
-bool EditorApp::click(const std::string& label) {
-  const bool scene = document_.has_scene();
-  // Dialogs first: their buttons are what the user sees on top.
-  if (asking_unsaved() &&
-      (label == "Save" || label == "Save as..." || label == "Discard" || label == "Cancel")) {
-    answer_unsaved(label == "Save"         ? "save"
-                   : label == "Save as..." ? "save as"
-                   : label == "Discard"    ? "discard"
-                                           : "cancel");
-    return true;
-  }
-  if (file_dialog_.is_open() && (label == "Open" || label == "Save" || label == "Cancel")) {
-    if (label == "Cancel") {
-      file_dialog_.close();
-    } else if (auto chosen = file_dialog_.submit(file_dialog_.name())) {
-      if (options_.interactive) files_.add_recent_folder(fs::path(*chosen).parent_path().string());
-      file_dialog_.close();
-      use_path(file_dialog_.purpose(), *chosen);
-    }
-    return true;
-  }
-  if (picker_open_ && (label == "Use" || label == "Cancel")) {
-    if (label == "Use")
-      use_picker();
-    else
-      picker_open_ = false;
-    return true;
-  }
-  if (label == "OK" && !error_.empty()) {
-    error_.clear();
-    return true;
-  }
-  const bool ready = view_ && view_->problem;
-  const bool result = view_ && view_->latest();
-  RunRequests run;
-  if (label == "Run" || label == "Continue" || label == "Search/Run") {
-    if (ready) session_.run();
-  } else if (label == "Pause" || label == "Search/Pause") {
-    session_.pause();
-  } else if (label == "Step" || label == "Search/Step one update") {
-    if (ready) session_.step();
-  } else if (label == "Reset" || label == "Search/Reset") {
-    if (ready) session_.reset();
-  } else if (label == "Results..." || label == "File/Export results...") {
-    run.export_results = result;
-  } else if (label == "Screenshot..." || label == "File/Export screenshot...") {
-    run.export_screenshot = result;
-  } else if (label == "Frames..." || label == "File/Export frames...") {
-    run.export_frames = result;
-  } else if (label == "Pick...") {
-    open_picker();
-  } else if (label == "Place near the robot" || label == "Edit/Place near the robot") {
-    place_near_robot();
-  } else if (label == "+ sphere" || label == "+ box" || label == "+ capsule") {
-    const Obstacle::Type type = label == "+ sphere" ? Obstacle::Type::kSphere
-                                : label == "+ box"  ? Obstacle::Type::kBox
-                                                    : Obstacle::Type::kCapsule;
-    document_.add_obstacle(type, document_.scene().location.xyz + Eigen::Vector3d(0, 0, 0.3));
-  } else if (label == "Delete obstacle" || label == "Delete via-point" ||
-             label == "Edit/Delete selection") {
-    document_.delete_selected();
-  } else if (label == "+ via-point") {
-    Eigen::Vector3d at = document_.scene().location.xyz;
-    if (view_ && view_->latest()) at = view_->latest()->X_W.row(0).transpose();
-    document_.add_via_point(0.0, at);
-  } else if (label == "Save" || label == "File/Save") {
-    save(false);
-  } else if (label == "Save as..." || label == "File/Save as...") {
-    save(true);
-  } else if (label == "File/Open scene...") {
-    file_dialog_.open("Open scene", "open", {".json"}, document_.path(), false);
-  } else if (label == "File/Import demonstration...") {
-    if (scene)
-      file_dialog_.open("Import demonstration", "demonstration", kDemonstrationExtensions,
-                        document_.scene().resolve(document_.scene().demonstration.file), false);
-  } else if (label == "File/Quit") {
-    request_quit();
-  } else if (label == "Edit/Undo") {
-    document_.undo();
-  } else if (label == "Edit/Redo") {
-    document_.redo();
-  } else if (label == "Edit/Select frame D") {
-    if (scene) document_.selection = {Selection::Kind::kFrameD, -1};
-  } else if (label == "View/Frame all") {
-    if (scene && view_) scene_view_.frame_all(document_, *view_, view_rect_);
-  } else if (label == "View/Top" || label == "View/Front" || label == "View/Side") {
-    scene_view_.camera =
-        preset_view(scene_view_.camera, label == "View/Top"     ? ViewPreset::kTop
-                                        : label == "View/Front" ? ViewPreset::kFront
-                                                                : ViewPreset::kSide);
-  } else {
-    return false;
-  }
-  choose_export(run);
-  return true;
 }
 
 std::string EditorApp::status_text() const {
@@ -462,70 +319,86 @@ void EditorApp::shortcuts() {
 void EditorApp::menu_bar() {
   if (!ImGui::BeginMainMenuBar()) return;
   const bool scene = document_.has_scene();
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open scene...", "Ctrl+O"))
+  if (clickable_menu("File", "File/")) {
+    if (clickable(ImGui::MenuItem("Open scene...", "Ctrl+O"), "File/Open scene..."))
       file_dialog_.open("Open scene", "open", {".json"}, document_.path(), false);
-    if (ImGui::BeginMenu("Open recent")) {
+    if (clickable_menu("Open recent", "File/Open recent/")) {
       if (recent_.empty()) ImGui::TextDisabled("(none yet)");
       for (const std::string& p : recent_) {
-        if (ImGui::MenuItem(p.c_str())) guard_unsaved([this, p] { open_scene(p); });
+        if (clickable(ImGui::MenuItem(p.c_str()), "File/Open recent/" + p))
+          guard_unsaved([this, p] { open_scene(p); });
       }
       ImGui::EndMenu();
     }
-    if (ImGui::MenuItem("Save", "Ctrl+S", false, scene)) save(false);
-    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S", false, scene)) save(true);
+    if (clickable(ImGui::MenuItem("Save", "Ctrl+S", false, scene), "File/Save")) save(false);
+    if (clickable(ImGui::MenuItem("Save as...", "Ctrl+Shift+S", false, scene), "File/Save as..."))
+      save(true);
     ImGui::Separator();
-    if (ImGui::MenuItem("Import demonstration...", nullptr, false, scene))
+    if (clickable(ImGui::MenuItem("Import demonstration...", nullptr, false, scene),
+                  "File/Import demonstration..."))
       file_dialog_.open("Import demonstration", "demonstration", kDemonstrationExtensions,
                         document_.scene().resolve(document_.scene().demonstration.file), false);
     ImGui::Separator();
     const bool result = view_ && view_->latest();
     RunRequests run;
-    run.export_results = ImGui::MenuItem("Export results...", nullptr, false, result);
-    run.export_screenshot = ImGui::MenuItem("Export screenshot...", nullptr, false, result);
-    run.export_frames = ImGui::MenuItem("Export frames...", nullptr, false, result);
+    run.export_results = clickable(ImGui::MenuItem("Export results...", nullptr, false, result),
+                                   "File/Export results...");
+    run.export_screenshot =
+        clickable(ImGui::MenuItem("Export screenshot...", nullptr, false, result),
+                  "File/Export screenshot...");
+    run.export_frames = clickable(ImGui::MenuItem("Export frames...", nullptr, false, result),
+                                  "File/Export frames...");
     choose_export(run);
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit();
+    if (clickable(ImGui::MenuItem("Quit", "Ctrl+Q"), "File/Quit")) request_quit();
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
+  if (clickable_menu("Edit", "Edit/")) {
     const auto& h = document_.history();
-    if (ImGui::MenuItem(("Undo " + h.undo_label()).c_str(), "Ctrl+Z", false, h.can_undo()))
+    const std::string undo = "Undo " + h.undo_label(), redo = "Redo " + h.redo_label();
+    if (clickable(ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, h.can_undo()), "Edit/Undo",
+                  "Edit/" + undo))
       document_.undo();
-    if (ImGui::MenuItem(("Redo " + h.redo_label()).c_str(), "Ctrl+Y", false, h.can_redo()))
+    if (clickable(ImGui::MenuItem(redo.c_str(), "Ctrl+Y", false, h.can_redo()), "Edit/Redo",
+                  "Edit/" + redo))
       document_.redo();
     ImGui::Separator();
-    if (ImGui::MenuItem("Place near the robot", nullptr, false, scene)) place_near_robot();
-    if (ImGui::MenuItem("Select frame D", nullptr, false, scene))
+    if (clickable(ImGui::MenuItem("Place near the robot", nullptr, false, scene),
+                  "Edit/Place near the robot"))
+      place_near_robot();
+    if (clickable(ImGui::MenuItem("Select frame D", nullptr, false, scene), "Edit/Select frame D"))
       document_.selection = {Selection::Kind::kFrameD, -1};
-    if (ImGui::MenuItem("Delete selection", "Del", false,
-                        document_.selection.kind == Selection::Kind::kObstacle ||
-                            document_.selection.kind == Selection::Kind::kViaPoint))
+    if (clickable(ImGui::MenuItem("Delete selection", "Del", false,
+                                  document_.selection.kind == Selection::Kind::kObstacle ||
+                                      document_.selection.kind == Selection::Kind::kViaPoint),
+                  "Edit/Delete selection"))
       document_.delete_selected();
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Frame all", "F", false, scene))
+  if (clickable_menu("View", "View/")) {
+    if (clickable(ImGui::MenuItem("Frame all", "F", false, scene), "View/Frame all"))
       scene_view_.frame_all(document_, *view_, view_rect_);
-    if (ImGui::MenuItem("Top", "1"))
+    if (clickable(ImGui::MenuItem("Top", "1"), "View/Top"))
       scene_view_.camera = preset_view(scene_view_.camera, ViewPreset::kTop);
-    if (ImGui::MenuItem("Front", "2"))
+    if (clickable(ImGui::MenuItem("Front", "2"), "View/Front"))
       scene_view_.camera = preset_view(scene_view_.camera, ViewPreset::kFront);
-    if (ImGui::MenuItem("Side", "3"))
+    if (clickable(ImGui::MenuItem("Side", "3"), "View/Side"))
       scene_view_.camera = preset_view(scene_view_.camera, ViewPreset::kSide);
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Search")) {
+  if (clickable_menu("Search", "Search/")) {
     const bool ready = view_ && view_->problem;
-    if (ImGui::MenuItem(view_ && view_->running ? "Pause" : "Run", "Space", false, ready)) {
+    const std::string run = view_ && view_->running ? "Pause" : "Run";
+    if (clickable(ImGui::MenuItem(run.c_str(), "Space", false, ready), "Search/" + run)) {
       if (view_->running)
         session_.pause();
       else
         session_.run();
     }
-    if (ImGui::MenuItem("Step one update", "N", false, ready)) session_.step();
-    if (ImGui::MenuItem("Reset", nullptr, false, ready)) session_.reset();
+    if (clickable(ImGui::MenuItem("Step one update", "N", false, ready), "Search/Step one update"))
+      session_.step();
+    if (clickable(ImGui::MenuItem("Reset", nullptr, false, ready), "Search/Reset"))
+      session_.reset();
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();
@@ -554,11 +427,12 @@ void EditorApp::welcome(const ViewRect& rect) {
   ImGui::Separator();
   if (!recent_.empty()) ImGui::TextDisabled("Recent");
   for (const std::string& p : recent_) {
-    if (ImGui::Selectable(p.c_str())) open_scene(p);
+    if (clickable(ImGui::Selectable(p.c_str()), p)) open_scene(p);
   }
   if (!shipped_.empty()) ImGui::TextDisabled("Shipped scenes");
   for (const std::string& p : shipped_) {
-    if (ImGui::Selectable(fs::path(p).filename().string().c_str())) open_scene(p);
+    const std::string name = fs::path(p).filename().string();
+    if (clickable(ImGui::Selectable(name.c_str()), name)) open_scene(p);
   }
   ImGui::End();
 }
@@ -609,13 +483,13 @@ void EditorApp::modals() {
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("Save the changes to %s first?", document_.title().c_str());
     std::string choice;
-    if (ImGui::Button("Save", ImVec2(90, 0))) choice = "save";
+    if (clickable(ImGui::Button("Save", ImVec2(90, 0)), "Save")) choice = "save";
     ImGui::SameLine();
-    if (ImGui::Button("Save as...", ImVec2(90, 0))) choice = "save as";
+    if (clickable(ImGui::Button("Save as...", ImVec2(90, 0)), "Save as...")) choice = "save as";
     ImGui::SameLine();
-    if (ImGui::Button("Discard", ImVec2(90, 0))) choice = "discard";
+    if (clickable(ImGui::Button("Discard", ImVec2(90, 0)), "Discard")) choice = "discard";
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(90, 0))) choice = "cancel";
+    if (clickable(ImGui::Button("Cancel", ImVec2(90, 0)), "Cancel")) choice = "cancel";
     if (!choice.empty()) answer_unsaved(choice);
     if (!after_confirm_) ImGui::CloseCurrentPopup();  // answered (here or by a script)
     ImGui::EndPopup();
@@ -630,14 +504,14 @@ void EditorApp::modals() {
     ImGui::Text("The editor stopped with unsaved changes to %s (autosaved %s).",
                 recovery_->original_path.empty() ? "a new scene" : recovery_->original_path.c_str(),
                 recovery_->saved_at.c_str());
-    if (ImGui::Button("Recover", ImVec2(110, 0))) {
+    if (clickable(ImGui::Button("Recover", ImVec2(110, 0)), "Recover")) {
       document_.adopt_recovered(recovery_->scene, recovery_->original_path);
       framed_for_revision_ = -1;
       status_ = "recovered the autosave: save it to keep it";
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Discard it", ImVec2(110, 0))) {
+    if (clickable(ImGui::Button("Discard it", ImVec2(110, 0)), "Discard it")) {
       files_.clear_recovery();
       ImGui::CloseCurrentPopup();
     }
@@ -652,7 +526,9 @@ void EditorApp::modals() {
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
     ImGui::TextUnformatted(error_.c_str());
     ImGui::PopTextWrapPos();
-    if (ImGui::Button("OK", ImVec2(90, 0))) error_.clear();
+    if (clickable(ImGui::Button("OK", ImVec2(90, 0)), "OK") ||
+        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false))
+      error_.clear();
     if (error_.empty()) ImGui::CloseCurrentPopup();  // answered (here or by a script)
     ImGui::EndPopup();
   }
@@ -672,6 +548,7 @@ void EditorApp::autosave() {
 }
 
 void EditorApp::build_ui(double frame_seconds) {
+  begin_click_frame();
   since_autosave_ += frame_seconds;
   if (document_.has_scene() && document_.revision() != posted_revision_) {
     session_.set_scene(document_.scene(), document_.revision());
@@ -773,6 +650,7 @@ void EditorApp::build_ui(double frame_seconds) {
   status_bar(io.DisplaySize.y - status_height, status_height, frame_seconds);
   modals();
   autosave();
+  end_click_frame();
 }
 
 void EditorApp::draw_view(Renderer& renderer, int framebuffer_width, int framebuffer_height) {

@@ -48,12 +48,6 @@ class EditorApp {
   // "discard" or "cancel" (the next frame draws the dialog it leads to).
   void answer_unsaved(const std::string& choice);
   bool asking_unsaved() const { return static_cast<bool>(after_confirm_); }
-  // What pressing the button or menu item shown with this label does ("Run", "Step",
-  // "File/Export results...", "Edit/Undo", "Use" in the picker, "Discard" when asked about
-  // unsaved changes ...), for scripts; false for a label the editor does not show.
-  bool click(const std::string& label);
-  // The labels click() knows, for messages.
-  static std::vector<std::string> click_labels();
   // The status bar's text and any banner or error message shown, for scripts.
   std::string status_text() const;
   bool quit() const { return quit_; }

@@ -17,6 +17,7 @@
 #include "editor_host.h"
 #include "headless_platform.h"
 #include "render/png_image.h"
+#include "widget_click.h"
 
 namespace isoemp::editor {
 namespace {
@@ -172,7 +173,7 @@ struct Runner {
   void pick(const std::string& path, const std::string& text) {
     if (path != "demonstration.markers" && path != "demonstration.joint")
       throw ScriptFailure{where + "pick: expected demonstration.markers or demonstration.joint"};
-    if (!app().picker_open()) app().open_picker();
+    if (!app().picker_open()) click("Pick...");
     if (!app().picker_open())
       throw ScriptFailure{where +
                           "pick: the demonstration cannot be listed: " + app().status_text()};
@@ -187,7 +188,16 @@ struct Runner {
       throw ScriptFailure{where + "pick: " + e.what()};
     }
     frame();  // the preview is drawn
-    app().use_picker();
+    click("Use");
+  }
+
+  // The widget pressed with the mouse, through ImGui (widget_click.h).
+  void click(const std::string& label) {
+    try {
+      click_widget(label, [this](const std::function<void()>& input) { frame(input); });
+    } catch (const Error& e) {
+      throw ScriptFailure{where + "click: " + e.what()};
+    }
   }
 
   void key(const std::string& chord) {
@@ -268,14 +278,7 @@ struct Runner {
       pick(w[1], w[2]);
     } else if (c == "click") {
       if (w.size() < 2) throw ScriptFailure{where + "expected: click LABEL"};
-      const std::string label = joined(w, 1);
-      if (!app().click(label)) {
-        std::string known;
-        for (const std::string& l : EditorApp::click_labels())
-          known += (known.empty() ? "" : ", ") + l;
-        throw ScriptFailure{where + "click: no button or menu item '" + w[1] +
-                            "' (known: " + known + ")"};
-      }
+      click(joined(w, 1));
     } else if (c == "key") {
       args(1, "key CHORD");
       key(w[1]);

@@ -11,6 +11,9 @@ class EditorHost;
 //   open PATH | drop PATH... | set JSONPATH VALUE | pick JSONPATH VALUE | click LABEL |
 //   key CHORD | type TEXT | run N | wait SECONDS | screenshot PATH | export results DIR |
 //   expect JSONPATH VALUE | expect-status TEXT
+// `click LABEL` presses the widget drawn with that label with the mouse, through ImGui's input,
+// as a person does (a menu item as "Edit/Undo", a menu as "Edit/", a tab, a picker's marker);
+// `pick` ticks the labels in the capture picker and presses its Use the same way.
 // '#' starts a comment (to the line's end); arguments with spaces go in double quotes. Returns at
 // the end; a bad line, an unknown label or a failed expect throws ScriptFailure "FILE:LINE: ...".
 struct ScriptFailure {

@@ -6,6 +6,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "click_targets.h"
 #include "typed_path.h"
 
 namespace isoemp::editor {
@@ -99,7 +100,7 @@ std::optional<std::string> FileDialog::draw() {
       ImGui::EndPopup();
       return std::nullopt;
     }
-    if (ImGui::Button("Up")) list(fs::path(folder_).parent_path().string());
+    if (clickable(ImGui::Button("Up"), "Up")) list(fs::path(folder_).parent_path().string());
     ImGui::SameLine();
     std::string typed = folder_;
     ImGui::SetNextItemWidth(-1);
@@ -126,12 +127,15 @@ std::optional<std::string> FileDialog::draw() {
     ImGui::BeginChild("entries", ImVec2(0, -footer), true);
     std::string enter;
     for (const std::string& f : folders_) {
-      if (ImGui::Selectable((f + "/").c_str(), false, ImGuiSelectableFlags_AllowDoubleClick) &&
+      if (clickable(
+              ImGui::Selectable((f + "/").c_str(), false, ImGuiSelectableFlags_AllowDoubleClick),
+              f + "/") &&
           ImGui::IsMouseDoubleClicked(0))
         enter = f;
     }
     for (const std::string& f : files_) {
-      if (ImGui::Selectable(f.c_str(), name_ == f, ImGuiSelectableFlags_AllowDoubleClick)) {
+      if (clickable(ImGui::Selectable(f.c_str(), name_ == f, ImGuiSelectableFlags_AllowDoubleClick),
+                    f)) {
         name_ = f;
         if (ImGui::IsMouseDoubleClicked(0)) chosen = submit(f);
       }
@@ -151,10 +155,11 @@ std::optional<std::string> FileDialog::draw() {
     const bool typed_enter = ImGui::InputText(
         "##name", &name_, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
     ImGui::SameLine();
-    if ((ImGui::Button(saving_ ? "Save" : "Open", ImVec2(70, 0)) || typed_enter) && !chosen)
+    const char* verb = saving_ ? "Save" : "Open";
+    if ((clickable(ImGui::Button(verb, ImVec2(70, 0)), verb) || typed_enter) && !chosen)
       chosen = submit(name_);
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(70, 0))) open_ = false;
+    if (clickable(ImGui::Button("Cancel", ImVec2(70, 0)), "Cancel")) open_ = false;
     if (chosen) open_ = false;
     if (!open_) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();

@@ -63,6 +63,8 @@ struct OptimizationSession::Worker {
   ProblemInputs inputs;  // the robot and demonstration read, reused while they stay the same
   int revision = -1;
   std::string key, error, message;
+  std::shared_ptr<const RobotModel> standing;  // the robot while the scene cannot be searched
+  Eigen::VectorXd standing_q;
   std::deque<std::chrono::steady_clock::time_point> recent_updates;
 };
 
@@ -80,6 +82,7 @@ void OptimizationSession::Worker::apply(const Scene& next, int next_revision) {
   try {
     problem = build_problem(next, inputs);
     error.clear();
+    standing.reset();
     if (optimizer && next_key == key) {
       try {
         optimizer->set_problem(problem);
@@ -104,6 +107,14 @@ void OptimizationSession::Worker::apply(const Scene& next, int next_revision) {
     problem.reset();
     key.clear();
     error = e.what();
+    // build_problem reads the robot before the demonstration and drops it when it fails.
+    standing = inputs.model;
+    if (standing) {
+      standing_q = next.ik.q0 && next.ik.q0->size() == standing->dof()
+                       ? *next.ik.q0
+                       : Eigen::VectorXd::Zero(standing->dof());
+      standing->clamp(standing_q);
+    }
     std::lock_guard<std::mutex> lock(mutex);
     want_run = false;
   }
@@ -116,6 +127,8 @@ void OptimizationSession::Worker::publish() {
   v->scene_revision = revision;
   v->error = error;
   v->message = message;
+  v->robot = standing;
+  v->robot_q = standing_q;
   if (optimizer) {
     v->history = optimizer->history();
     v->result = optimizer->result();

@@ -21,8 +21,12 @@ struct SessionView {
   std::shared_ptr<const Problem> problem;
   std::vector<std::shared_ptr<const Snapshot>> history;  // clean roll-out per update
   std::shared_ptr<const Snapshot> result;  // what the search delivers (its best, by default)
-  int scene_revision = -1;                               // the document revision it reflects
-  std::string error;    // the scene cannot be searched (a bad file or field)
+  int scene_revision = -1;                 // the document revision it reflects
+  std::string error;                       // the scene cannot be searched (a bad file or field)
+  // With an error but a robot that loads (a capture waiting for its markers): the robot,
+  // standing at ik.q0 (zeros clamped to the limits when absent), for the view to draw.
+  std::shared_ptr<const RobotModel> robot;
+  Eigen::VectorXd robot_q;
   std::string message;  // the last thing that happened, for the status bar
   bool running = false;
   bool done = false;

@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include "click_targets.h"
 #include "dynamics/joint_rates.h"
 #include "dynamics/limits_verdict.h"
 #include "line_plot.h"
@@ -54,11 +55,12 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
   const bool ready = view.problem != nullptr;
   ImGui::BeginDisabled(!ready);
   if (view.running) {
-    if (ImGui::Button("Pause", ImVec2(70, 0))) session.pause();
+    if (clickable(ImGui::Button("Pause", ImVec2(70, 0)), "Pause")) session.pause();
   } else {
     const bool success = latest && latest->success;
     ImGui::BeginDisabled(success);
-    if (ImGui::Button(view.done ? "Continue" : "Run", ImVec2(70, 0))) session.run();
+    const char* run = view.done ? "Continue" : "Run";
+    if (clickable(ImGui::Button(run, ImVec2(70, 0)), run)) session.run();
     ImGui::EndDisabled();
   }
   help_tooltip(
@@ -66,11 +68,11 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
       "continues from the current parameters for another optimizer.updates.");
   ImGui::SameLine();
   ImGui::BeginDisabled(view.done);
-  if (ImGui::Button("Step")) session.step();
+  if (clickable(ImGui::Button("Step"), "Step")) session.step();
   ImGui::EndDisabled();
   help_tooltip("One update: the clean roll-out, the noisy roll-outs and the new parameters (N).");
   ImGui::SameLine();
-  if (ImGui::Button("Reset")) session.reset();
+  if (clickable(ImGui::Button("Reset"), "Reset")) session.reset();
   help_tooltip("Back to the initial guess (update 0).");
   ImGui::EndDisabled();
 
@@ -200,13 +202,14 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
   }
   if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(!latest);
-    if (ImGui::Button("Results...")) requests.export_results = true;
+    if (clickable(ImGui::Button("Results..."), "Results...")) requests.export_results = true;
     help_tooltip("The same folder as `isoemp run`: summary.json, joints.csv, trajectory.csv, ...");
     ImGui::SameLine();
-    if (ImGui::Button("Screenshot...")) requests.export_screenshot = true;
+    if (clickable(ImGui::Button("Screenshot..."), "Screenshot..."))
+      requests.export_screenshot = true;
     help_tooltip("A PNG of the 3D view.");
     ImGui::SameLine();
-    if (ImGui::Button("Frames...")) requests.export_frames = true;
+    if (clickable(ImGui::Button("Frames..."), "Frames...")) requests.export_frames = true;
     help_tooltip("PNG frames of the robot executing the result (frame_0000.png ...).");
     ImGui::EndDisabled();
   }

@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include "click_targets.h"
 #include "editor_document.h"
 #include "optimization_session.h"
 #include "policy/location_transform.h"
@@ -60,7 +61,7 @@ void scene_tab(PropertyEditor& p, SceneRequests& requests) {
   if (ImGui::CollapsingHeader("Robot", ImGuiTreeNodeFlags_DefaultOpen)) {
     p.text("URDF", s.robot.urdf, "The robot's URDF, relative to the scene file.");
     ImGui::SameLine();
-    if (ImGui::SmallButton("...##urdf")) requests.browse_urdf = true;
+    if (clickable(ImGui::SmallButton("...##urdf"), "URDF ...")) requests.browse_urdf = true;
     p.text("base link", s.robot.base_link, "Where the chain starts; empty: the URDF's root.");
     p.text("tip link", s.robot.tip_link,
            "Where the chain ends; empty: the leaf with the longest movable chain.");
@@ -72,7 +73,8 @@ void scene_tab(PropertyEditor& p, SceneRequests& requests) {
     p.text("file", s.demonstration.file,
            "CSV, TRC, C3D or BVH; drop a file on the window to replace it.");
     ImGui::SameLine();
-    if (ImGui::SmallButton("...##demo")) requests.browse_demonstration = true;
+    if (clickable(ImGui::SmallButton("...##demo"), "file ..."))
+      requests.browse_demonstration = true;
     static const char* formats[] = {"auto", "csv", "trc", "c3d", "bvh"};
     int format = index_of(formats, 5, d.format.empty() ? "auto" : d.format);
     if (p.choice("format", format, formats, 5, "auto: from the file's extension."))
@@ -86,12 +88,13 @@ void scene_tab(PropertyEditor& p, SceneRequests& requests) {
                "C3D/TRC: the marker to follow, or several separated by commas for their mean."))
       d.markers = split(markers);
     ImGui::SameLine();
-    if (ImGui::SmallButton("Pick...##markers")) requests.pick_points = true;
+    if (clickable(ImGui::SmallButton("Pick...##markers"), "Pick...")) requests.pick_points = true;
     help_tooltip("Lists the file's markers (label, valid %, description) or joints (a tree).");
     ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - pick_width);
     p.text("joint", d.joint, "BVH: the joint to follow.");
     ImGui::SameLine();
-    if (ImGui::SmallButton("Pick...##joint")) requests.pick_points = true;
+    if (clickable(ImGui::SmallButton("Pick...##joint"), "Pick...##joint"))
+      requests.pick_points = true;
     static const char* axes[] = {"x", "y", "z"};
     int up = index_of(axes, 3, d.up_axis);
     if (p.choice("up axis", up, axes, 3, "The file's up axis, turned onto +z."))
@@ -112,7 +115,8 @@ void scene_tab(PropertyEditor& p, SceneRequests& requests) {
               "The initial guess of where the demonstration's frame D sits in W. Drag the "
               "handles in the view, or type. Changing it restarts the search.");
     p.angles3("rpy", s.location.rpy, "Roll, pitch, yaw of D in W (the initial guess).");
-    if (ImGui::Button("Place near the robot")) requests.place_near_robot = true;
+    if (clickable(ImGui::Button("Place near the robot"), "Place near the robot"))
+      requests.place_near_robot = true;
     help_tooltip(
         "Moves D so that the demonstration's bounding box is centred in the robot's reachable "
         "workspace (sampled by forward kinematics). One undo step.");
@@ -184,7 +188,7 @@ void obstacle_fields(PropertyEditor& p, Obstacle& o, SceneRequests& requests) {
     case Obstacle::Type::kMesh:
       p.text("mesh", o.mesh, "STL, OBJ or DAE; collides as its convex hull.");
       ImGui::SameLine();
-      if (ImGui::SmallButton("...##mesh")) requests.browse_mesh = true;
+      if (clickable(ImGui::SmallButton("...##mesh"), "mesh ...")) requests.browse_mesh = true;
       p.vector3("scale", o.scale, 0.01, "%.3f", "");
       break;
     default:
@@ -197,18 +201,18 @@ void objects_tab(PropertyEditor& p, EditorDocument& document, double duration,
   Scene& s = p.scene();
   Selection& sel = document.selection;
   ImGui::TextUnformatted("Obstacles");
-  if (ImGui::Button("+ sphere")) add_obstacle = 0;
+  if (clickable(ImGui::Button("+ sphere"), "+ sphere")) add_obstacle = 0;
   ImGui::SameLine();
-  if (ImGui::Button("+ box")) add_obstacle = 1;
+  if (clickable(ImGui::Button("+ box"), "+ box")) add_obstacle = 1;
   ImGui::SameLine();
-  if (ImGui::Button("+ capsule")) add_obstacle = 2;
+  if (clickable(ImGui::Button("+ capsule"), "+ capsule")) add_obstacle = 2;
   help_tooltip("Adds an obstacle in front of the robot; then drag it in the view.");
   if (ImGui::BeginListBox("##obstacles", ImVec2(-1, 5 * ImGui::GetTextLineHeightWithSpacing()))) {
     for (int i = 0; i < static_cast<int>(s.obstacles.size()); ++i) {
       const std::string name =
           s.obstacles[i].name.empty() ? "obstacle " + std::to_string(i + 1) : s.obstacles[i].name;
       const bool selected = sel.kind == Selection::Kind::kObstacle && sel.index == i;
-      if (ImGui::Selectable((name + "##o" + std::to_string(i)).c_str(), selected))
+      if (clickable(ImGui::Selectable((name + "##o" + std::to_string(i)).c_str(), selected), name))
         sel = {Selection::Kind::kObstacle, i};
     }
     ImGui::EndListBox();
@@ -216,7 +220,7 @@ void objects_tab(PropertyEditor& p, EditorDocument& document, double duration,
   if (sel.kind == Selection::Kind::kObstacle && sel.index < static_cast<int>(s.obstacles.size())) {
     ImGui::PushID("obstacle");
     obstacle_fields(p, s.obstacles[sel.index], requests);
-    if (ImGui::Button("Delete obstacle")) remove = true;
+    if (clickable(ImGui::Button("Delete obstacle"), "Delete obstacle")) remove = true;
     ImGui::PopID();
   }
 
@@ -229,7 +233,7 @@ void objects_tab(PropertyEditor& p, EditorDocument& document, double duration,
   ImGui::SliderScalar("##time", ImGuiDataType_Double, &pick, &zero, &duration, "t = %.3f s");
   help_tooltip("Where on the demonstration the new via-point goes (its time).");
   ImGui::SameLine();
-  if (ImGui::Button("+ via-point")) {
+  if (clickable(ImGui::Button("+ via-point"), "+ via-point")) {
     requests.add_via_point = true;
     requests.via_time = pick;
   }
@@ -238,7 +242,8 @@ void objects_tab(PropertyEditor& p, EditorDocument& document, double duration,
       char name[64];
       std::snprintf(name, sizeof name, "via %d at t = %.3f s##v%d", i + 1, s.via_points[i].time, i);
       const bool selected = sel.kind == Selection::Kind::kViaPoint && sel.index == i;
-      if (ImGui::Selectable(name, selected)) sel = {Selection::Kind::kViaPoint, i};
+      if (clickable(ImGui::Selectable(name, selected), "via " + std::to_string(i + 1)))
+        sel = {Selection::Kind::kViaPoint, i};
     }
     ImGui::EndListBox();
   }
@@ -266,7 +271,7 @@ void objects_tab(PropertyEditor& p, EditorDocument& document, double duration,
       if (p.angles3("rpy", rpy, "The end frame's roll, pitch, yaw in W."))
         v.orientation = rotation_from_rpy(rpy);
     }
-    if (ImGui::Button("Delete via-point")) remove = true;
+    if (clickable(ImGui::Button("Delete via-point"), "Delete via-point")) remove = true;
     ImGui::PopID();
   }
 }
@@ -359,15 +364,15 @@ void draw_scene_panel(EditorDocument& document, const SessionView& view, SceneRe
   {
     PropertyEditor p(document);
     if (ImGui::BeginTabBar("scene tabs")) {
-      if (ImGui::BeginTabItem("Scene")) {
+      if (clickable(ImGui::BeginTabItem("Scene"), "Scene")) {
         scene_tab(p, requests);
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Objects")) {
+      if (clickable(ImGui::BeginTabItem("Objects"), "Objects")) {
         objects_tab(p, document, duration, requests, add_obstacle, remove);
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Search")) {
+      if (clickable(ImGui::BeginTabItem("Search"), "Search")) {
         search_tab(p);
         ImGui::EndTabItem();
       }

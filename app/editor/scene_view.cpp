@@ -259,6 +259,9 @@ RenderFrame SceneView::frame(const EditorDocument& document, const SessionView& 
       executed.colors = {Eigen::Vector4f(0.3f, 0.95f, 0.9f, 1.0f)};
       frame.lines.push_back(executed);
     }
+  } else if (view.robot) {  // the scene cannot be searched yet: the robot stands at q0
+    frame.robot = view.robot;
+    frame.poses = {{view.robot_q}};
   }
   if (!document.has_scene()) return frame;
   const Scene& scene = document.scene();
