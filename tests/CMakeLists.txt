@@ -115,10 +115,11 @@ target_link_libraries(editor_test PRIVATE libisoemp_editor_model)
 isoemp_test(editor_interaction_test app/editor/editor_interaction_test.cpp
   app/editor/dynamics_playback_test.cpp app/editor/editor_capture_test.cpp
   app/editor/editor_resize_save_test.cpp app/editor/editor_click_test.cpp
-  engine/demonstration/c3d_writer.cpp)
+  app/editor/capture_files.cpp engine/demonstration/c3d_writer.cpp)
 target_link_libraries(editor_interaction_test PRIVATE libisoemp_editor)
 # The editor in a real window, under a virtual X server.
-add_executable(editor_window_test app/editor/editor_window_test.cpp)
+add_executable(editor_window_test app/editor/editor_window_test.cpp
+  app/editor/capture_files.cpp engine/demonstration/c3d_writer.cpp)
 target_link_libraries(editor_window_test PRIVATE isoemp_test_support GTest::gtest_main
                                                  libisoemp_editor)
 add_test(NAME EditorWindow.UnderXvfb COMMAND ${XVFB_RUN} -a $<TARGET_FILE:editor_window_test>)

@@ -151,6 +151,15 @@ struct Runner {
   void settle() {
     for (int i = 0; i < 3; ++i) frame();
   }
+  // Until the view reflects the document's last edit (the search read it), at most 10 s.
+  void catch_up() {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (app().document().has_scene() && !app().caught_up() &&
+           std::chrono::steady_clock::now() < end) {
+      frame();
+      if (!headless) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
 
   json scene_json() { return json::parse(scene_to_json(app().document().scene())); }
 
@@ -333,6 +342,7 @@ struct Runner {
     } else if (c == "expect-status") {
       if (w.size() < 2) throw ScriptFailure{where + "expected: expect-status TEXT"};
       const std::string want = joined(w, 1);
+      catch_up();
       const std::string status = app().status_text();
       if (status.find(want) == std::string::npos)
         throw ScriptFailure{where + "expected the status or a banner to say '" + want +

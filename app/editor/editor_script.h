@@ -14,6 +14,7 @@ class EditorHost;
 // `click LABEL` presses the widget drawn with that label with the mouse, through ImGui's input,
 // as a person does (a menu item as "Edit/Undo", a menu as "Edit/", a tab, a picker's marker);
 // `pick` ticks the labels in the capture picker and presses its Use the same way.
+// `expect-status` first waits (up to 10 s) for the search to have read the last edit.
 // '#' starts a comment (to the line's end); arguments with spaces go in double quotes. Returns at
 // the end; a bad line, an unknown label or a failed expect throws ScriptFailure "FILE:LINE: ...".
 struct ScriptFailure {

@@ -261,7 +261,9 @@ RenderFrame SceneView::frame(const EditorDocument& document, const SessionView& 
     }
   } else if (view.robot) {  // the scene cannot be searched yet: the robot stands at q0
     frame.robot = view.robot;
-    frame.poses = {{view.robot_q}};
+    RenderFrame::RobotPose standing;
+    standing.q = view.robot_q;
+    frame.poses = {standing};
   }
   if (!document.has_scene()) return frame;
   const Scene& scene = document.scene();

@@ -8,10 +8,11 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include "capture_files.h"
 #include "click_targets.h"
 #include "common/error.h"
 #include "editor_host.h"
-#include "engine/demonstration/c3d_writer.h"
+#include "editor_script.h"
 #include "headless_platform.h"
 #include "optimization_session.h"
 #include "render/render_frame.h"
@@ -25,56 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kBvh = R"(HIERARCHY
-ROOT Hips
-{
-  OFFSET 0 0 0
-  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-  JOINT RightHand
-  {
-    OFFSET 20 0 0
-    CHANNELS 3 Zrotation Xrotation Yrotation
-    End Site
-    {
-      OFFSET 5 0 0
-    }
-  }
-}
-MOTION
-Frames: 30
-Frame Time: 0.02
-)";
-
-std::string bvh_file() {
-  std::string text = kBvh;
-  for (int f = 0; f < 30; ++f)
-    text += std::to_string(0.5 * f) + " 0 " + std::to_string(0.2 * f) + " 0 0 0 0 0 0\n";
-  return test::write_temp_file("click_swing.bvh", text);
-}
-
-// A lab capture's layout: 38 markers, two of them on the wrists (as the golf captures name
-// them), moving along an arc in mm.
-std::string c3d_file() {
-  const std::string path = test::temp_path("click_38_markers.c3d");
-  if (fs::exists(path)) return path;
-  test::C3dSpec spec;
-  spec.labels = {"LWristTop", "RWristTop", "LWristBot", "RWristBot"};
-  for (int i = static_cast<int>(spec.labels.size()); i < 38; ++i) {
-    char name[16];
-    std::snprintf(name, sizeof name, "M%02d", i + 1);
-    spec.labels.push_back(name);
-  }
-  for (int f = 0; f < 120; ++f) {
-    const double a = 0.02 * f;
-    std::vector<Eigen::Vector3d> frame;
-    for (int m = 0; m < 38; ++m)
-      frame.emplace_back(100.0 * std::cos(a) + 5.0 * m, 100.0 * std::sin(a) + (m % 2) * 20.0,
-                         1000.0 + 2.0 * m);
-    spec.points.push_back(frame);
-  }
-  test::write_c3d(path, spec);
-  return path;
-}
+using test::right_hand_bvh;
+using test::wrist_markers_c3d;
 
 std::string scene_path() { return test::asset("scenes/letter_a_planar3r.json"); }
 
@@ -92,6 +45,7 @@ class Editor {
     settle();
   }
   EditorApp& app() { return host_->app(); }
+  EditorHost& host() { return *host_; }
 
   // A frame; then, unless a search is meant to run on, the search finishes what was queued.
   void frame(const std::function<void()>& input = nullptr) {
@@ -229,7 +183,7 @@ void asking_to_quit(Editor& e) {
   e.settle();
 }
 void dropped_c3d(Editor& e) {
-  e.app().drop_files({c3d_file()});
+  e.app().drop_files({wrist_markers_c3d()});
   e.settle();
   ASSERT_TRUE(e.app().picker_open());
 }
@@ -370,7 +324,7 @@ std::vector<ClickCase> cases() {
       {"PickerJoint",
        {"RightHand"},
        [](Editor& e) {
-         e.app().drop_files({bvh_file()});
+         e.app().drop_files({right_hand_bvh()});
          e.settle();
        },
        [](Editor& e) { e.app().picker().toggle(marker(e, "RightHand")); }},
@@ -558,7 +512,7 @@ TEST(EditorClick, ClickingWhatIsNotThereOrDisabledSaysSo) {
 TEST(EditorClick, TheCapturePickersUseAppliesTheMeanOfTwoWristMarkers) {
   Editor e;
   EditorApp& app = e.app();
-  app.drop_files({c3d_file()});
+  app.drop_files({wrist_markers_c3d()});
   e.settle();
   ASSERT_TRUE(app.picker_open());
   EXPECT_EQ(app.picker().info().points.size(), 38u);
@@ -591,6 +545,24 @@ TEST(EditorClick, TheCapturePickersUseAppliesTheMeanOfTwoWristMarkers) {
   e.click("Edit/");
   e.settle();
   ASSERT_NE(find_click_target("Edit/Undo pick markers LWristTop, RWristTop"), nullptr);
+}
+
+}  // namespace
+}  // namespace isoemp::editor
+
+namespace isoemp::editor {
+namespace {
+
+// The same session as a script, headless: `click` there is the mouse through ImGui too.
+TEST(EditorClick, AScriptPicksTwoMarkersWithTheMouseAndUndoesThePick) {
+  Editor e;
+  const std::string script = test::wrist_pick_script("click_picker.isoemp");
+  try {
+    run_editor_script(e.host(), script, true);
+  } catch (const ScriptFailure& f) {
+    FAIL() << f.message;
+  }
+  EXPECT_TRUE(e.app().document().scene().demonstration.options.markers.empty());
 }
 
 }  // namespace

@@ -1,10 +1,13 @@
 // The editor in a real GLFW window (ctest runs it under xvfb-run): it opens a scene, runs a
-// few updates live on the worker thread, and saves a screenshot of the window.
+// few updates live on the worker thread, and saves a screenshot of the window; a script picks
+// two markers of a dropped capture with the mouse, through ImGui, and presses the picker's Use.
 #include <cstdlib>
 
 #include <gtest/gtest.h>
 
+#include "capture_files.h"
 #include "editor_loop.h"
+#include "editor_script.h"
 #include "render/png_image.h"
 #include "support/test_paths.h"
 
@@ -30,6 +33,22 @@ TEST(EditorWindow, RunsUpdatesLiveAndSavesAScreenshot) {
   EXPECT_LT(pixel(20, 300)[0], 80);
   EXPECT_LT(pixel(880, 500)[0], 80);
   EXPECT_GT(pixel(450, 590 - 40)[0], 180);
+}
+
+TEST(EditorWindow, AScriptPressesThePickersUseWithTheMouse) {
+  setenv("ISOEMP_CONFIG_DIR", test::temp_path("editor_window_config").c_str(), 1);
+  EditorLaunch launch;
+  launch.options.scene = test::asset("scenes/letter_a_planar3r.json");
+  launch.options.interactive = false;
+  launch.options.threads = 1;
+  launch.width = 1000;
+  launch.height = 640;
+  launch.script = test::wrist_pick_script("window_picker.isoemp");
+  try {
+    run_editor(launch);
+  } catch (const ScriptFailure& f) {
+    FAIL() << f.message;
+  }
 }
 
 }  // namespace
