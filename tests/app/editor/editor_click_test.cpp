@@ -467,23 +467,33 @@ INSTANTIATE_TEST_SUITE_P(EditorClick, EveryClick, ::testing::ValuesIn(cases()),
                            return info.param.name;
                          });
 
-TEST(EditorClick, EveryMenuItemHasACase) {
+// What the panels and menus draw (menus and tabs lead to the rest) has a case above.
+TEST(EditorClick, EveryButtonAndMenuItemHasACase) {
   Editor e;
   std::vector<std::string> tested;
   for (const ClickCase& c : cases()) tested.insert(tested.end(), c.clicks.begin(), c.clicks.end());
   int items = 0;
-  for (const char* menu : {"File/", "Edit/", "View/", "Search/"}) {
-    e.click(menu);
-    e.settle();
+  const auto check = [&](const std::string& prefix) {
     for (const ClickTarget& t : last_click_targets()) {
-      if (t.label.rfind(menu, 0) != 0 || t.label == menu || t.label.back() == '/') continue;
+      if (t.label.rfind(prefix, 0) != 0 || t.label.back() == '/' || t.label == "Scene" ||
+          t.label == "Objects" || t.label == "Search")
+        continue;
       ++items;
       EXPECT_NE(std::find(tested.begin(), tested.end(), t.label), tested.end())
           << t.label << " has no case in EveryClick";
     }
+  };
+  check("");  // the Scene tab and the Search panel
+  e.click("Objects");
+  e.settle();
+  check("");
+  for (const char* menu : {"File/", "Edit/", "View/", "Search/"}) {
+    e.click(menu);
+    e.settle();
+    check(menu);
     e.click_nowhere();
   }
-  EXPECT_GE(items, 20);
+  EXPECT_GE(items, 40);
 }
 
 TEST(EditorClick, ClickingWhatIsNotThereOrDisabledSaysSo) {
