@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include "capture_files.h"
 #include "editor_host.h"
 #include "headless_platform.h"
 #include "render/render_frame.h"
@@ -22,29 +23,6 @@ namespace fs = std::filesystem;
 std::string real_c3d() {
   return test::asset("../../shared/data/mocap/gears_tour_average_iron.c3d");
 }
-
-const char* kBvh = R"(HIERARCHY
-ROOT Hips
-{
-  OFFSET 0 0 0
-  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-  JOINT RightHand
-  {
-    OFFSET 20 0 0
-    CHANNELS 3 Zrotation Xrotation Yrotation
-    End Site
-    {
-      OFFSET 5 0 0
-    }
-  }
-}
-MOTION
-Frames: 3
-Frame Time: 0.01
-0 0 0 0 0 0 0 0 0
-1 0 0 0 0 0 0 0 0
-2 0 0 0 0 0 0 0 0
-)";
 
 class EditorCapture : public ::testing::Test {
  protected:
@@ -134,7 +112,7 @@ TEST_F(EditorCapture, ADroppedC3dOpensThePickerShowsThePreviewAndTwoMarkersAreOn
 
 TEST_F(EditorCapture, ADroppedBvhOpensTheJointTreeAndAJointIsPicked) {
   EditorApp& app = host->app();
-  app.drop_files({test::write_temp_file("editor_capture.bvh", kBvh)});
+  app.drop_files({test::right_hand_bvh()});
   ASSERT_TRUE(app.picker_open());
   ASSERT_TRUE(app.picker().joints());
   settle();
@@ -145,7 +123,7 @@ TEST_F(EditorCapture, ADroppedBvhOpensTheJointTreeAndAJointIsPicked) {
 
 TEST_F(EditorCapture, TheFileDialogTakesAPastedAbsolutePathAndItsNameFieldEditsWithKeys) {
   EditorApp& app = host->app();
-  const std::string bvh = test::write_temp_file("dialog_capture.bvh", kBvh);
+  const std::string bvh = test::right_hand_bvh();
   FileDialog& dialog = app.file_dialog();
   dialog.open("Import demonstration", "demonstration", {".csv", ".trc", ".c3d", ".bvh"},
               test::asset("scenes/golf_lwr4.json"), false);

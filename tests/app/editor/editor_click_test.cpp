@@ -210,9 +210,12 @@ void demonstration_dialog(Editor& e) {
                              {".csv", ".trc", ".c3d", ".bvh"}, s.resolve(s.demonstration.file),
                              false);
 }
-void add_sphere(Editor& e) {
-  e.app().document().add_obstacle(Obstacle::Type::kSphere, e.app().document().scene().location.xyz +
-                                                               Eigen::Vector3d(0, 0, 0.3));
+// What the Objects tab's "+ sphere", "+ box" and "+ capsule" stand for: 0.3 m above frame D.
+std::function<void(Editor&)> add(Obstacle::Type type) {
+  return [type](Editor& e) {
+    e.app().document().add_obstacle(
+        type, e.app().document().scene().location.xyz + Eigen::Vector3d(0, 0, 0.3));
+  };
 }
 
 std::vector<ClickCase> cases() {
@@ -220,6 +223,20 @@ std::vector<ClickCase> cases() {
     return [=](Editor& e) { e.key(code, ctrl, shift); };
   };
   const std::string name = "letter_a_planar3r";
+  const auto results_dialog = [=](Editor& e) {
+    export_dialog(e, "Export results (a folder)", "results", "results/" + name);
+  };
+  const auto screenshot_dialog = [=](Editor& e) {
+    export_dialog(e, "Export screenshot", "screenshot", name + ".png");
+  };
+  const auto frames_dialog = [=](Editor& e) {
+    export_dialog(e, "Export frames (a folder)", "frames", "frames/" + name);
+  };
+  const auto two_updates = [](Editor& e) {
+    e.app().session().step(2);
+    e.settle();
+  };
+  const auto reset = [](Editor& e) { e.app().session().reset(); };
   std::vector<ClickCase> c = {
       // The Search panel.
       {"Run", {"Run"}, run_short, key(' ')},
@@ -233,29 +250,10 @@ std::vector<ClickCase> cases() {
        key(' ')},
       {"Pause", {"Pause"}, run_long, key(' '), true},
       {"Step", {"Step"}, nothing, key('N')},
-      {"Reset",
-       {"Reset"},
-       [](Editor& e) {
-         e.app().session().step(2);
-         e.settle();
-       },
-       [](Editor& e) { e.app().session().reset(); }},
-      {"Results",
-       {"Results..."},
-       nothing,
-       [=](Editor& e) {
-         export_dialog(e, "Export results (a folder)", "results", "results/" + name);
-       }},
-      {"Screenshot",
-       {"Screenshot..."},
-       nothing,
-       [=](Editor& e) { export_dialog(e, "Export screenshot", "screenshot", name + ".png"); }},
-      {"Frames",
-       {"Frames..."},
-       nothing,
-       [=](Editor& e) {
-         export_dialog(e, "Export frames (a folder)", "frames", "frames/" + name);
-       }},
+      {"Reset", {"Reset"}, two_updates, reset},
+      {"Results", {"Results..."}, nothing, results_dialog},
+      {"Screenshot", {"Screenshot..."}, nothing, screenshot_dialog},
+      {"Frames", {"Frames..."}, nothing, frames_dialog},
       // The Scene panel.
       {"BrowseUrdf",
        {"URDF ..."},
@@ -272,23 +270,9 @@ std::vector<ClickCase> cases() {
        {"Place near the robot"},
        nothing,
        [](Editor& e) { e.app().place_near_robot(); }},
-      {"AddSphere", {"Objects", "+ sphere"}, nothing, add_sphere},
-      {"AddBox",
-       {"Objects", "+ box"},
-       nothing,
-       [](Editor& e) {
-         e.app().document().add_obstacle(
-             Obstacle::Type::kBox,
-             e.app().document().scene().location.xyz + Eigen::Vector3d(0, 0, 0.3));
-       }},
-      {"AddCapsule",
-       {"Objects", "+ capsule"},
-       nothing,
-       [](Editor& e) {
-         e.app().document().add_obstacle(
-             Obstacle::Type::kCapsule,
-             e.app().document().scene().location.xyz + Eigen::Vector3d(0, 0, 0.3));
-       }},
+      {"AddSphere", {"Objects", "+ sphere"}, nothing, add(Obstacle::Type::kSphere)},
+      {"AddBox", {"Objects", "+ box"}, nothing, add(Obstacle::Type::kBox)},
+      {"AddCapsule", {"Objects", "+ capsule"}, nothing, add(Obstacle::Type::kCapsule)},
       {"SelectObstacle", {"Objects", "forbidden area"}, nothing, select_obstacle},
       {"DeleteObstacle", {"Objects", "Delete obstacle"}, select_obstacle, key(kKeyDelete)},
       {"AddViaPoint",
@@ -376,22 +360,9 @@ std::vector<ClickCase> cases() {
        key('S', true)},
       {"FileSaveAs", {"File/Save as..."}, nothing, key('S', true, true)},
       {"FileImportDemonstration", {"File/Import demonstration..."}, nothing, demonstration_dialog},
-      {"FileExportResults",
-       {"File/Export results..."},
-       nothing,
-       [=](Editor& e) {
-         export_dialog(e, "Export results (a folder)", "results", "results/" + name);
-       }},
-      {"FileExportScreenshot",
-       {"File/Export screenshot..."},
-       nothing,
-       [=](Editor& e) { export_dialog(e, "Export screenshot", "screenshot", name + ".png"); }},
-      {"FileExportFrames",
-       {"File/Export frames..."},
-       nothing,
-       [=](Editor& e) {
-         export_dialog(e, "Export frames (a folder)", "frames", "frames/" + name);
-       }},
+      {"FileExportResults", {"File/Export results..."}, nothing, results_dialog},
+      {"FileExportScreenshot", {"File/Export screenshot..."}, nothing, screenshot_dialog},
+      {"FileExportFrames", {"File/Export frames..."}, nothing, frames_dialog},
       {"FileQuit", {"File/Quit"}, nothing, key('Q', true)},
       {"EditUndo", {"Edit/Undo"}, dirty, key('Z', true)},
       {"EditRedo",
@@ -419,13 +390,7 @@ std::vector<ClickCase> cases() {
       {"SearchRun", {"Search/Run"}, run_short, key(' ')},
       {"SearchPause", {"Search/Pause"}, run_long, key(' '), true},
       {"SearchStep", {"Search/Step one update"}, nothing, key('N')},
-      {"SearchReset",
-       {"Search/Reset"},
-       [](Editor& e) {
-         e.app().session().step(2);
-         e.settle();
-       },
-       [](Editor& e) { e.app().session().reset(); }},
+      {"SearchReset", {"Search/Reset"}, two_updates, reset},
   };
   // The welcome screen's shipped scenes.
   ClickCase welcome{"WelcomeShippedScene", {"letter_a_planar3r.json"}, nothing, [](Editor& e) {
