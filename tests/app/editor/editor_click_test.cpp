@@ -120,7 +120,8 @@ class Editor {
     if (with_updates)
       s += " update " + std::to_string(v->latest() ? v->latest()->update : -1) + " done " +
            std::to_string(v->done);
-    s += "\nstatus " + a.status_text() + "\n";
+    // The status names how far the robot misses, which moves with the updates too.
+    if (with_updates) s += "\nstatus " + a.status_text() + "\n";
     return s;
   }
 
