@@ -166,6 +166,26 @@ void pause_then_settle(Editor& e) {
   e.wait = true;
 }
 void select_obstacle(Editor& e) { e.app().document().selection = {Selection::Kind::kObstacle, 0}; }
+// The scene's obstacle as a mesh (a tetrahedron the test writes), selected.
+void mesh_obstacle(Editor& e) {
+  const std::string stl = test::write_temp_file(
+      "click_tetrahedron.stl",
+      "solid t\n"
+      "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0.1 0 0\nvertex 0 0.1 0\n"
+      "endloop\nendfacet\n"
+      "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 0 0 0.1\nvertex 0.1 0 0\n"
+      "endloop\nendfacet\n"
+      "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0.1 0\nvertex 0 0 0.1\n"
+      "endloop\nendfacet\n"
+      "facet normal 1 1 1\nouter loop\nvertex 0.1 0 0\nvertex 0 0 0.1\nvertex 0 0.1 0\n"
+      "endloop\nendfacet\n"
+      "endsolid t\n");
+  e.edit([&](Scene& s) {
+    s.obstacles[0].type = Obstacle::Type::kMesh;
+    s.obstacles[0].mesh = stl;
+  });
+  select_obstacle(e);
+}
 void with_via_point(Editor& e) {
   e.app().document().add_via_point(0.5, e.app().document().scene().location.xyz);
   e.app().document().selection = {Selection::Kind::kViaPoint, 0};
@@ -275,6 +295,12 @@ std::vector<ClickCase> cases() {
       {"AddBox", {"Objects", "+ box"}, nothing, add(Obstacle::Type::kBox)},
       {"AddCapsule", {"Objects", "+ capsule"}, nothing, add(Obstacle::Type::kCapsule)},
       {"SelectObstacle", {"Objects", "forbidden area"}, nothing, select_obstacle},
+      {"BrowseMesh",
+       {"Objects", "mesh ..."},
+       mesh_obstacle,
+       [](Editor& e) {
+         e.app().file_dialog().open("Choose a mesh", "mesh", {".stl", ".obj", ".dae"}, "", false);
+       }},
       {"DeleteObstacle", {"Objects", "Delete obstacle"}, select_obstacle, key(kKeyDelete)},
       {"AddViaPoint",
        {"Objects", "+ via-point"},
