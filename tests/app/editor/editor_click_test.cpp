@@ -258,6 +258,7 @@ std::vector<ClickCase> cases() {
     e.settle();
   };
   const auto reset = [](Editor& e) { e.app().session().reset(); };
+  const auto open_picker = [](Editor& e) { e.app().open_picker(); };
   std::vector<ClickCase> c = {
       // The Search panel.
       {"Run", {"Run"}, run_short, key(' ')},
@@ -285,8 +286,8 @@ std::vector<ClickCase> cases() {
                                     s.resolve(s.robot.urdf), false);
        }},
       {"BrowseDemonstration", {"file ..."}, nothing, demonstration_dialog},
-      {"PickMarkers", {"Pick..."}, picker_closed, [](Editor& e) { e.app().open_picker(); }, false},
-      {"PickJoint", {"Pick...##joint"}, picker_closed, [](Editor& e) { e.app().open_picker(); }},
+      {"PickMarkers", {"Pick..."}, picker_closed, open_picker},
+      {"PickJoint", {"Pick...##joint"}, picker_closed, open_picker},
       {"PlaceNearTheRobot",
        {"Place near the robot"},
        nothing,
