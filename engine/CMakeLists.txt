@@ -27,6 +27,11 @@ add_library(libisoemp
   dynamics/limits_verdict.cpp
   dynamics/cubic_hermite.cpp
   dynamics/dynamics_replay.cpp
+  timing/joint_path_spline.cpp
+  timing/path_constraints.cpp
+  timing/reachability.cpp
+  timing/time_parameterization.cpp
+  timing/retiming.cpp
   cost/cost_model.cpp
   demonstration/csv_demonstration_reader.cpp
   demonstration/text_table.cpp
@@ -43,6 +48,8 @@ add_library(libisoemp
   scene/scene.cpp
   scene/problem_builder.cpp
   report/atomic_file.cpp
+  report/delivered_trajectory.cpp
+  report/joint_path_csv.cpp
   report/result_writer.cpp
   report/result_reader.cpp
   report/dynamics_check.cpp

@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(c3d trc bvh csv scene urdf mesh batch)
+[ ${#targets[@]} -eq 0 ] && targets=(c3d trc bvh csv scene urdf mesh batch joints)
 build="${ISOEMP_FUZZ_BUILD:-build-fuzz}"
 jobs="${ISOEMP_FUZZ_JOBS:-$(nproc)}"
 
@@ -35,7 +35,7 @@ mkdir -p "$build/seeds/c3d"
 
 dict_of() {
   case "$1" in
-    scene|batch) echo json ;; urdf) echo urdf ;; csv) echo csv ;; trc) echo trc ;;
+    scene|batch) echo json ;; urdf) echo urdf ;; csv|joints) echo csv ;; trc) echo trc ;;
     bvh) echo bvh ;; mesh) echo mesh ;; *) echo "" ;;
   esac
 }

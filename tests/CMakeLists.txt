@@ -45,6 +45,10 @@ isoemp_test(collision_test engine/collision/collision_world_test.cpp engine/coll
   engine/collision/collada_collision_test.cpp)
 isoemp_test(geometry_test engine/geometry/triangle_mesh_test.cpp
   engine/geometry/collada_mesh_test.cpp)
+isoemp_test(timing_test
+  engine/timing/joint_path_spline_test.cpp
+  engine/timing/reachability_test.cpp
+  engine/timing/retiming_test.cpp)
 isoemp_test(cost_test engine/cost/cost_model_test.cpp)
 isoemp_test(dynamics_test
   engine/dynamics/joint_rates_test.cpp
@@ -137,7 +141,7 @@ endif()
 
 foreach(name cli_test run_test import_test experiment_test edit_test batch_command_test check_test
              robot_gallery_test bad_input_test concurrent_run_test degenerate_input_test
-             export_test)
+             export_test retime_test)
   isoemp_test(${name} app/cli/${name}.cpp support/cli_runner.cpp)
   target_compile_definitions(${name} PRIVATE ISOEMP_CLI="$<TARGET_FILE:isoemp>")
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
@@ -156,7 +160,7 @@ target_compile_definitions(edit_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_
 
 # Every fuzz target's regression inputs (inputs that once crashed, minimized) and seeds,
 # replayed without libFuzzer (tests/fuzz/replay_main.cpp).
-foreach(target c3d trc bvh csv scene urdf mesh batch)
+foreach(target c3d trc bvh csv scene urdf mesh batch joints)
   add_executable(fuzz_replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
   target_link_libraries(fuzz_replay_${target} PRIVATE libisoemp libisoemp_batch)
   target_compile_definitions(fuzz_replay_${target} PRIVATE ISOEMP_ASSETS_DIR="${ISOEMP_ASSETS_DIR}"

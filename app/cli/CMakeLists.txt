@@ -14,6 +14,8 @@ add_executable(isoemp
   edit_command.cpp
   check_command.cpp
   export_command.cpp
+  retime_command.cpp
+  bench_retime_command.cpp
   shipped_assets.cpp
   help_text.cpp
   bench_edit_command.cpp

@@ -10,6 +10,7 @@ void add_bench_command(CLI::App& app) {
   add_bench_edit_command(*bench);
   add_bench_batch_command(*bench);
   add_bench_scaling_command(*bench);
+  add_bench_retime_command(*bench);
 }
 
 }  // namespace isoemp::cli

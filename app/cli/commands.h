@@ -18,6 +18,7 @@ void add_edit_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_export_command(CLI::App& app);
+void add_retime_command(CLI::App& app);
 // The check command's work: replay RESULT_DIR in Bullet, print the dynamics line.
 void check_dynamics_of(const std::string& dir, double rate, const std::string& out);
 // Subcommands of `bench`.
@@ -26,5 +27,6 @@ void add_bench_run_command(CLI::App& bench);
 void add_bench_edit_command(CLI::App& bench);
 void add_bench_batch_command(CLI::App& bench);
 void add_bench_scaling_command(CLI::App& bench);
+void add_bench_retime_command(CLI::App& bench);
 
 }  // namespace isoemp::cli

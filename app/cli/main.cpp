@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   isoemp::cli::add_edit_command(app);
   isoemp::cli::add_check_command(app);
   isoemp::cli::add_export_command(app);
+  isoemp::cli::add_retime_command(app);
   isoemp::cli::add_import_command(app);
   isoemp::cli::add_experiment_command(app);
   isoemp::cli::add_batch_command(app);

@@ -3,6 +3,7 @@
 #include "headless_pictures.h"
 #include "number_list.h"
 #include "optim/rollout.h"
+#include "report/delivered_trajectory.h"
 #include "report/output_folder.h"
 #include "report/result_reader.h"
 #include "scene/problem_builder.h"
@@ -24,7 +25,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--result", opt->result,
                   "results folder of isoemp run to draw (default: the scene's initial guess, one "
                   "clean roll-out)");
-  cmd->add_option("--time", opt->time, "pose the robot at this time [s] (default: the end)")
+  cmd->add_option("--time", opt->time,
+                  "pose the robot at this time [s] (with --result: of its delivered timing; "
+                  "default: the end)")
       ->check(finite_number());
   cmd->add_option("--size", opt->size, "image size WIDTHxHEIGHT (default 1280x960)");
   cmd->add_option("--camera", opt->camera,
@@ -42,8 +45,11 @@ void add_render_command(CLI::App& app) {
     options.frame.time = opt->time;
     options.frame.ghosts = opt->ghosts;
     Snapshot snapshot;
+    DeliveredTrajectory delivered;
     if (!opt->result.empty()) {
       snapshot = read_results(opt->result, *problem);
+      delivered = deliver(*problem, snapshot);  // the same timing as the folder's
+      options.frame.clock = &delivered.timing.clock;
     } else {
       RolloutWorkspace workspace(*problem);
       Rollout clean;

@@ -125,11 +125,18 @@ void add_run_command(CLI::App& app) {
                                        : ("update " + std::to_string(result.update)).c_str(),
           last.update, seconds, run_result.threads, result.e.mean(), out.c_str());
     }
-    // The verdict of the snapshot the files were written from.
     const Problem& problem = *run_result.problem;
+    const DeliveredTrajectory& delivered = run_result.delivered;
+    if (!opt->quiet) std::printf("%s: %s\n", scene.name.c_str(), timing_line(delivered).c_str());
+    if (!delivered.infeasible.empty()) {
+      std::fprintf(stderr, "%s: warning: %s; the path's own clock is delivered\n",
+                   scene.name.c_str(), delivered.infeasible.c_str());
+    }
+    // The verdict of the timing the files were written with.
     const JointLimits& limits = problem.cost.joint_limits();
     if (!limits.empty()) {
-      const LimitsVerdict verdict = limits_verdict(*problem.model, limits, result.q, problem.dt);
+      const LimitsVerdict verdict =
+          limits_verdict(*problem.model, limits, delivered.timing.q, delivered.timing.dt);
       if (!verdict.executable) {
         std::fprintf(stderr, "%s: warning: the result %s (see summary.json \"limits\")\n",
                      scene.name.c_str(), verdict_text(*problem.model, verdict).c_str());

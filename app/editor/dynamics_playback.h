@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "timing/retiming.h"
+
 namespace isoemp {
 struct Problem;
 struct Snapshot;
@@ -22,8 +24,10 @@ struct DynamicsPlayback {
   std::string summary;  // the dynamics line, or why there is none
 };
 
-// Recomputes when `latest` is not the source any more; cheap otherwise.
+// Recomputes when `latest` is not the source any more; cheap otherwise. The replay runs on the
+// delivered timing (`timing`: latest's path retimed), and each path sample of the simulated
+// snapshot is Bullet's pose at that sample's delivered time.
 void update_dynamics_playback(const Problem& problem, const std::shared_ptr<const Snapshot>& latest,
-                              DynamicsPlayback& playback);
+                              const Retiming& timing, DynamicsPlayback& playback);
 
 }  // namespace isoemp::editor

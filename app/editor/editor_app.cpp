@@ -689,8 +689,9 @@ void EditorApp::build_ui(double frame_seconds) {
     framed_for_revision_ = document_.revision();
   }
   if (view.problem) {
-    const double duration =
-        view.problem->dt * std::max<Eigen::Index>(view.problem->X_H.rows() - 1, 1);
+    // Playback runs on the delivered timing of the result (what export writes).
+    const double duration = std::max(
+        playback_.timing.of(view.problem, view.result).timing.duration, view.problem->dt);
     if (playback_.follow_end) {
       playback_.time = duration;
     } else if (playback_.playing) {
@@ -804,7 +805,11 @@ void EditorApp::draw_view(Renderer& renderer, int framebuffer_width, int framebu
   const bool smooth = !options_.fast_motion || !changed;
   RenderFrame frame;
   if (changed || (smooth && !view_smooth_) || pending_screenshot_ || pending_frames_) {
-    frame = scene_view_.frame(document_, *view_, playback_.time, simulated);
+    const double path_time =
+        view_->result ? playback_.timing.of(view_->problem, view_->result).timing.clock.path_time(
+                            playback_.time)
+                      : playback_.time;
+    frame = scene_view_.frame(document_, *view_, path_time, simulated);
     if (picker_open_ && !picker_.preview().points.empty()) {
       // The chosen path before any search: thin teal where the file has it, magenta where
       // preparation filled a lost sample.

@@ -25,13 +25,15 @@ constexpr unsigned kJointColors[] = {IM_COL32(90, 160, 255, 255),  IM_COL32(110,
                                      IM_COL32(200, 120, 230, 255), IM_COL32(80, 220, 220, 255),
                                      IM_COL32(240, 240, 140, 255), IM_COL32(255, 140, 200, 255)};
 
-// The verdict of one snapshot, computed once (inverse dynamics along the whole path).
-const LimitsVerdict& verdict_of(const Problem& problem, const Snapshot& s) {
-  static const Snapshot* of = nullptr;
+// The verdict of a delivered timing, computed once (inverse dynamics along the whole path).
+const LimitsVerdict& verdict_of(const Problem& problem, const DeliveredTrajectory& d) {
+  static const DeliveredTrajectory* of = nullptr;
+  static Eigen::MatrixXd q;
   static LimitsVerdict verdict;
-  if (of != &s) {
-    verdict = limits_verdict(*problem.model, problem.cost.joint_limits(), s.q, problem.dt);
-    of = &s;
+  if (of != &d || !(q.rows() == d.timing.q.rows() && q == d.timing.q)) {
+    verdict = limits_verdict(*problem.model, problem.cost.joint_limits(), d.timing.q, d.timing.dt);
+    of = &d;
+    q = d.timing.q;
   }
   return verdict;
 }
@@ -105,8 +107,20 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
     if (latest->converged && !latest->success) {
       ImGui::TextDisabled("converged at update %d", latest->update);
     }
+    const DeliveredTrajectory& delivered =
+        playback.timing.of(view.problem, view.result ? view.result : view.history.back());
+    const Retiming& timing = delivered.timing;
+    ImGui::Text("timing %s: %.3g s, %.3gx the demonstrated %.3g s", timing_mode_name(timing.mode),
+                timing.duration, timing.slowdown(), timing.demonstrated_duration);
+    help_tooltip(
+        "The result's delivered timing (timing.mode): follow keeps the demonstrated pace and "
+        "slows only where a limit binds, fastest is time-optimal, fixed keeps the clock. The "
+        "duration over the demonstrated one is the slowdown.");
+    if (!delivered.infeasible.empty()) {
+      ImGui::TextColored(ImVec4(0.95f, 0.45f, 0.3f, 1.0f), "%s", delivered.infeasible.c_str());
+    }
     if (!view.problem->cost.joint_limits().empty()) {
-      const LimitsVerdict& v = verdict_of(*view.problem, result);
+      const LimitsVerdict& v = verdict_of(*view.problem, delivered);
       const std::string text = verdict_text(*view.problem->model, v);
       const ImVec4 color =
           v.executable ? ImVec4(0.35f, 0.85f, 0.4f, 1.0f) : ImVec4(0.95f, 0.45f, 0.3f, 1.0f);
@@ -117,7 +131,8 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
       ImGui::PopStyleColor(3);
       help_tooltip(
           "Peak joint velocity, acceleration and torque (inverse dynamics) over their limits; "
-          "executable when every ratio is <= 1.01. The limits term v4 pushes the search there.");
+          "on the delivered timing; executable when every ratio is <= 1.01. In follow and fastest "
+          "the timing keeps the limits; in fixed the limits term v4 pushes the search there.");
     }
   }
 
@@ -140,6 +155,24 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
                                 }),
                  series.end());
     line_plot("cost", series, 150.0f, true, "update");
+  }
+  if (ImGui::CollapsingHeader("Pace: delivered / demonstrated", ImGuiTreeNodeFlags_DefaultOpen)) {
+    // ds/dt over the delivered time: 1 is the demonstrated pace, below it the timing slows.
+    std::vector<PlotSeries> series = {{"delivered", kVia, {}, {}},
+                                      {"demonstrated", IM_COL32(255, 255, 255, 160), {}, {}}};
+    if (latest && view.problem) {
+      const Retiming& r =
+          playback.timing.of(view.problem, view.result ? view.result : view.history.back()).timing;
+      const int points = 200;
+      for (int k = 0; k <= points; ++k) {
+        const double t = r.duration * k / points;
+        series[0].x.push_back(t);
+        series[0].y.push_back(r.mode == TimingMode::kFixed ? 1.0 : r.clock.pace(t));
+      }
+      series[1].x = {0.0, r.duration};
+      series[1].y = {1.0, 1.0};
+    }
+    line_plot("pace", series, 100.0f, false, "t [s]");
   }
   if (ImGui::CollapsingHeader("IK residual over time", ImGuiTreeNodeFlags_DefaultOpen)) {
     std::vector<PlotSeries> series = {{"e_t [m]", kIk, {}, {}}};
@@ -173,10 +206,12 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
     line_plot("joint_velocity", series, 120.0f, false, "t [s]");
   }
   if (ImGui::CollapsingHeader("Playback", ImGuiTreeNodeFlags_DefaultOpen) && view.problem) {
-    const double duration =
-        view.problem->dt * std::max<Eigen::Index>(view.problem->X_H.rows() - 1, 1);
+    const std::shared_ptr<const Snapshot> played =
+        view.result ? view.result : (view.history.empty() ? nullptr : view.history.back());
+    const DeliveredTrajectory& delivered = playback.timing.of(view.problem, played);
+    const double duration = std::max(delivered.timing.duration, view.problem->dt);
     ImGui::Checkbox("play", &playback.playing);
-    help_tooltip("The robot plays the current solution, looping.");
+    help_tooltip("The robot plays the result on its delivered timing, looping.");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
     const double zero = 0.0;
@@ -192,9 +227,8 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
         "Play the solution replayed with the robot's dynamics in Bullet (computed-torque "
         "control at 1 kHz, torques saturated at the efforts, as isoemp check) and draw the "
         "executed end-effector path. Recomputed while the search is paused.");
-    if (playback.simulate && (!view.running || !playback.dynamics.simulated) &&
-        !view.history.empty()) {
-      update_dynamics_playback(*view.problem, view.history.back(), playback.dynamics);
+    if (playback.simulate && (!view.running || !playback.dynamics.simulated) && played) {
+      update_dynamics_playback(*view.problem, played, delivered.timing, playback.dynamics);
     }
     if (playback.simulate) ImGui::TextWrapped("%s", playback.dynamics.summary.c_str());
   }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "delivered_timing.h"
 #include "dynamics_playback.h"
 
 namespace isoemp::editor {
@@ -10,11 +11,12 @@ struct SessionView;
 // The robot playing the current solution in the view.
 struct Playback {
   bool playing = true;
-  double time = 0.0;        // [s] into the motion
+  double time = 0.0;        // [s] into the motion, on the delivered timing
   double speed = 1.0;       // x real time
   bool follow_end = false;  // show the last sample (screenshots)
   bool simulate = false;    // play the Bullet replay instead of the kinematic path
   DynamicsPlayback dynamics;
+  DeliveredTiming timing;  // of the view's result
 };
 
 struct RunRequests {

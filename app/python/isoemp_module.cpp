@@ -6,6 +6,8 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 
 #include "common/error.h"
 #include "demonstration/demonstration_loader.h"
@@ -14,6 +16,7 @@
 #include "kinematics/robot_model.h"
 #include "optim/isoemp_optimizer.h"
 #include "report/atomic_file.h"
+#include "report/joint_path_csv.h"
 #include "report/result_writer.h"
 #include "scene/problem_builder.h"
 #include "scene/scene.h"
@@ -173,6 +176,53 @@ py::dict ik(const std::string& urdf, const Eigen::Vector3d& position,
   return d;
 }
 
+py::tuple retime_path(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, const std::string& urdf,
+                      const std::string& mode, const std::string& base, const std::string& tip,
+                      double rate, int grid, bool torque, double velocity_scale,
+                      std::optional<double> acceleration) {
+  const RobotModel model = robot(urdf, base, tip);
+  if (q.cols() != model.dof()) {
+    throw Error("retime: q: expected " + std::to_string(model.dof()) +
+                " columns (the chain's joints), got " + std::to_string(q.cols()));
+  }
+  if (t.size() != q.rows() || t.size() < 2) {
+    throw Error("retime: t: expected one time per row of q (at least 2), got " +
+                std::to_string(t.size()) + " for " + std::to_string(q.rows()) + " rows");
+  }
+  for (Eigen::Index k = 0; k < t.size(); ++k) {
+    if (!std::isfinite(t[k]) || !q.row(k).allFinite())
+      throw Error("retime: row " + std::to_string(k) + ": expected finite numbers");
+    if (k > 0 && !(t[k] > t[k - 1]))
+      throw Error("retime: t[" + std::to_string(k) + "]: expected increasing times");
+  }
+  LimitSettings limits;
+  limits.velocity_scale = velocity_scale;
+  if (acceleration) {
+    if (*acceleration <= 0.0)
+      limits.acceleration_none = true;
+    else
+      limits.acceleration = {*acceleration};
+  }
+  TimingSettings s;
+  if (mode == "follow")
+    s.mode = TimingMode::kFollow;
+  else if (mode == "fastest")
+    s.mode = TimingMode::kFastest;
+  else if (mode == "fixed")
+    s.mode = TimingMode::kFixed;
+  else
+    throw Error("retime: mode: expected follow, fastest or fixed, got '" + mode + "'");
+  s.rate = rate;
+  s.grid = grid;
+  s.torque = torque;
+  double dt = 0.0;
+  const Eigen::MatrixXd even = TimedJointPath{t, q}.uniform(dt);
+  const Retiming r = retime(even, dt, model, joint_limits(model, limits, "retime"), s);
+  const Eigen::VectorXd times =
+      Eigen::VectorXd::LinSpaced(r.q.rows(), 0.0, r.dt * (r.q.rows() - 1));
+  return py::make_tuple(times, r.q);
+}
+
 template <class T>
 T option(const py::handle& value, const std::string& key) {
   try {
@@ -245,4 +295,5 @@ PYBIND11_MODULE(_isoemp, m) {
   m.def("fk", &fk);
   m.def("ik", &ik);
   m.def("load_demonstration", &load_demo);
+  m.def("retime", &retime_path);
 }

@@ -26,14 +26,19 @@ SceneRunResult run_scene(const Scene& scene, const std::string& out,
   result.history = optimizer.history();
   result.result = optimizer.result();
   result.threads = optimizer.threads();
-  write_results(out, {scene, *problem, result.history, *result.result, result.seconds});
+  result.delivered = deliver(*problem, *result.result);
+  write_results(
+      out, {scene, *problem, result.history, *result.result, result.seconds, &result.delivered});
   if (options.png || options.frames > 0) {
     // One OpenGL context at a time: batch jobs running side by side take turns to draw.
     static std::mutex drawing;
     const std::lock_guard<std::mutex> lock(drawing);
     if (options.png) write_picture(*problem, *result.result, options.pictures, out + "/final.png");
-    if (options.frames > 0)
-      write_frames(*problem, *result.result, options.pictures, options.frames, out);
+    if (options.frames > 0) {
+      PictureOptions pictures = options.pictures;
+      pictures.frame.clock = &result.delivered.timing.clock;  // evenly over the delivered time
+      write_frames(*problem, *result.result, pictures, options.frames, out);
+    }
   }
   return result;
 }

@@ -7,6 +7,7 @@
 #include "optim/problem.h"
 #include "optim/snapshot.h"
 #include "render/headless_picture.h"
+#include "report/delivered_trajectory.h"
 #include "scene/scene.h"
 
 namespace isoemp {
@@ -24,7 +25,8 @@ struct SceneRunResult {
   std::shared_ptr<const Problem> problem;
   std::vector<std::shared_ptr<const Snapshot>> history;  // clean roll-out per update
   std::shared_ptr<const Snapshot> result;  // what the search delivered (the files hold it)
-  double seconds = 0.0;  // the search's wall time, as summary.json states it
+  DeliveredTrajectory delivered;           // the result on its delivered timing
+  double seconds = 0.0;                    // the search's wall time, as summary.json states it
   int threads = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "dynamics/joint_limits.h"
 
 #include <cmath>
+#include <limits>
 
 #include "common/error.h"
 
@@ -16,6 +17,19 @@ JointLimits joint_limits(const RobotModel& model, const LimitSettings& s,
     throw Error(where + ".acceleration: expected one number or " + std::to_string(n) +
                 " (one per joint), got " + std::to_string(s.acceleration.size()));
   }
+  if (!s.jerk.empty() && static_cast<int>(s.jerk.size()) != 1 &&
+      static_cast<int>(s.jerk.size()) != n) {
+    throw Error(where + ".jerk: expected one number or " + std::to_string(n) +
+                " (one per joint), got " + std::to_string(s.jerk.size()));
+  }
+  if (!s.jerk.empty()) {
+    limits.jerk.resize(n);
+    for (int i = 0; i < n; ++i) {
+      limits.jerk[i] = s.jerk.size() == 1 ? s.jerk[0] : s.jerk[i];
+      if (!(limits.jerk[i] > 0.0) || !std::isfinite(limits.jerk[i]))
+        throw Error(where + ".jerk: expected numbers > 0");
+    }
+  }
   limits.velocity.resize(n);
   limits.acceleration.resize(n);
   limits.effort.resize(n);
@@ -28,6 +42,10 @@ JointLimits joint_limits(const RobotModel& model, const LimitSettings& s,
       throw Error(joint + "effort>: expected > 0 (or set limits.enabled false)");
     limits.velocity[i] = s.velocity_scale * j.velocity;
     limits.effort[i] = s.effort_scale * j.effort;
+    if (s.acceleration_none) {
+      limits.acceleration[i] = std::numeric_limits<double>::infinity();
+      continue;
+    }
     if (s.acceleration.empty()) {
       limits.acceleration[i] = j.acceleration;
     } else {

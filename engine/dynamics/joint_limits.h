@@ -14,6 +14,10 @@ struct LimitSettings {
   bool enabled = true;
   double velocity_scale = 1.0;       // a safety fraction of the URDF velocity
   std::vector<double> acceleration;  // empty: the robot's rule; one value, or one per joint
+  // "acceleration": "none": no acceleration limit (the 5 x velocity rule is ours, not a
+  // manufacturer's); velocity and torque still hold.
+  bool acceleration_none = false;
+  std::vector<double> jerk;  // empty: none; one value, or one per joint [rad/s^3 or m/s^3]
   double effort_scale = 1.0;
   // The v4 cost term charges a joint rate from this fraction of its limit on: the search then
   // aims just inside the limit that the verdict checks, rather than pressing against it.
@@ -24,8 +28,9 @@ struct LimitSettings {
 // joints]. Empty vectors when the limits are disabled.
 struct JointLimits {
   Eigen::VectorXd velocity;
-  Eigen::VectorXd acceleration;
+  Eigen::VectorXd acceleration;  // +inf where none is kept
   Eigen::VectorXd effort;
+  Eigen::VectorXd jerk;  // empty: no jerk limit
   bool empty() const { return velocity.size() == 0; }
 };
 

@@ -1,5 +1,6 @@
 #include "dynamics/joint_rates.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -106,6 +107,16 @@ Eigen::MatrixXd joint_accelerations(const Eigen::MatrixXd& q, double dt) {
   Eigen::MatrixXd qdd;
   joint_accelerations(q, dt, qdd);
   return qdd;
+}
+
+Eigen::MatrixXd joint_jerks(const Eigen::MatrixXd& q, double dt) {
+  const Eigen::Index T = q.rows();
+  Eigen::MatrixXd j(T, q.cols());
+  const auto at = [&](Eigen::Index t) { return q.row(std::clamp<Eigen::Index>(t, 0, T - 1)); };
+  const double inv = 1.0 / (dt * dt * dt);
+  for (Eigen::Index t = 0; t < T; ++t)
+    j.row(t) = (at(t + 2) - 3.0 * at(t + 1) + 3.0 * at(t) - at(t - 1)) * inv;
+  return j;
 }
 
 }  // namespace isoemp

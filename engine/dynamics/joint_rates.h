@@ -10,6 +10,10 @@ namespace isoemp {
 Eigen::MatrixXd joint_velocities(const Eigen::MatrixXd& q, double dt);
 Eigen::MatrixXd joint_accelerations(const Eigen::MatrixXd& q, double dt);
 
+// Joint jerk by third differences, (q_t+2 - 3 q_t+1 + 3 q_t - q_t-1) / dt^3, from the rest
+// before the first sample and after the last (the samples are held there): T x dof.
+Eigen::MatrixXd joint_jerks(const Eigen::MatrixXd& q, double dt);
+
 // The same into a given matrix: once it has the size, nothing allocates (the cost's hot path).
 void joint_velocities(const Eigen::MatrixXd& q, double dt, Eigen::MatrixXd& qd);
 void joint_accelerations(const Eigen::MatrixXd& q, double dt, Eigen::MatrixXd& qdd);

@@ -36,6 +36,11 @@ LimitsVerdict limits_verdict(const RobotModel& model, const JointLimits& limits,
       }
     }
   };
+  if (limits.jerk.size() == q.cols()) {
+    v.jerk_ratio =
+        joint_jerks(q, dt).cwiseAbs().colwise().maxCoeff().transpose().cwiseQuotient(limits.jerk);
+    consider(v.jerk_ratio, "jerk");
+  }
   consider(v.velocity_ratio, "velocity");
   consider(v.acceleration_ratio, "acceleration");
   if (inertials) consider(v.torque_ratio, "torque");

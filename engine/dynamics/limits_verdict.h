@@ -18,8 +18,10 @@ struct LimitsVerdict {
   Eigen::VectorXd velocity_ratio;
   Eigen::VectorXd acceleration_ratio;
   Eigen::VectorXd torque_ratio;  // empty without inertials
+  Eigen::VectorXd jerk_ratio;    // empty without a jerk limit (third differences)
   bool executable = true;
-  // The largest ratio, its joint and what it limits ("velocity", "acceleration", "torque").
+  // The largest ratio, its joint and what it limits ("velocity", "acceleration", "torque",
+  // "jerk").
   double worst_ratio = 0.0;
   int worst_joint = -1;
   std::string worst_kind;

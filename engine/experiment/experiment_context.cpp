@@ -45,6 +45,15 @@ void kinematic_study(Scene& s) {
 
 Scene ExperimentContext::scene(const std::string& file) const {
   Scene s = load_scene(options.assets + "/scenes/" + file);
+  // The experiments keep the timing they were measured with: the demonstrated clock, slowed
+  // uniformly as the golf scenes were before their timing became "follow", and the v4 term.
+  s.timing.mode = TimingMode::kFixed;
+  for (const auto& [scene, scale] : {std::pair{"golf_lwr4.json", 8.0},
+                                     {"golf_lwr4_arm.json", 8.0},
+                                     {"golf_irb140.json", 2.5},
+                                     {"golf_scara.json", 10.0}}) {
+    if (file == scene) s.demonstration.time_scale = scale;
+  }
   s.optimizer.seed = options.seed;
   paper_search(s.optimizer);
   return s;

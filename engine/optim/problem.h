@@ -11,6 +11,7 @@
 #include "optim/exploration_noise.h"
 #include "policy/gaussian_basis.h"
 #include "policy/policy_parameters.h"
+#include "timing/retiming.h"
 
 namespace isoemp {
 
@@ -66,6 +67,7 @@ struct Problem {
   Eigen::VectorXd q0;            // the robot's configuration before the motion
   Eigen::Matrix3d orientation_D = Eigen::Matrix3d::Identity();  // pose mode: end frame in D
   OptimizerSettings optimizer;
+  TimingSettings timing;  // how the delivered path is timed (timing/retiming.h)
 };
 
 }  // namespace isoemp

@@ -36,7 +36,8 @@ void write_frames(const Problem& problem, const Snapshot& snapshot, const Pictur
 void write_frames(Renderer& renderer, const Problem& problem, const Snapshot& snapshot,
                   const OrbitCamera& camera, int width, int height, const FrameOptions& options,
                   int count, const std::string& dir) {
-  const double duration = problem.dt * (snapshot.X_W.rows() - 1);
+  const double duration =
+      options.clock ? options.clock->duration() : problem.dt * (snapshot.X_W.rows() - 1);
   for (int k = 0; k < count; ++k) {
     FrameOptions frame = options;
     frame.time = count == 1 ? duration : duration * k / (count - 1);

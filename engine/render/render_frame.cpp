@@ -122,10 +122,11 @@ RenderFrame make_render_frame(const Problem& problem, const Snapshot& s,
   }
   frame.lines = {demo, adapted, reached};
 
-  const int at =
-      options.time < 0
-          ? T - 1
-          : std::clamp(static_cast<int>(std::lround(options.time / problem.dt)), 0, T - 1);
+  const double path_time =
+      options.clock && options.time >= 0 ? options.clock->path_time(options.time) : options.time;
+  const int at = path_time < 0
+                     ? T - 1
+                     : std::clamp(static_cast<int>(std::lround(path_time / problem.dt)), 0, T - 1);
   frame.poses.push_back({s.q.row(at).transpose(), 1.0f, {}});
   const CollisionWorld& world = problem.cost.world();
   if (world.has_robot()) {  // arm mode: links in collision are drawn red

@@ -9,6 +9,7 @@
 
 #include "collision/obstacle.h"
 #include "kinematics/robot_model.h"
+#include "timing/time_parameterization.h"
 
 namespace isoemp {
 
@@ -58,7 +59,9 @@ Eigen::Vector4f residual_color(double e, double red_at = 0.05);
 
 struct FrameOptions {
   double time = -1.0;  // pose the robot at this time [s]; < 0: the last sample
-  int ghosts = 0;      // semi-transparent robot poses spread over the motion
+  // The delivered timing: when set, `time` is on its clock (and mapped to the path's).
+  const TimeParameterization* clock = nullptr;
+  int ghosts = 0;  // semi-transparent robot poses spread over the motion
   double residual_red_at = 0.05;
 };
 

@@ -85,6 +85,25 @@ Snapshot read_results(const std::string& dir, const Problem& problem) {
       throw Error(path + ": not a summary written by isoemp run (" + e.what() + ")");
     }
   }
+  s.q.resize(T, n);
+  s.X_W.resize(T, 3);
+  s.e.resize(T);
+  if (std::ifstream(base + "path.csv")) {
+    // The search's path on the demonstration's clock (joints.csv holds it retimed).
+    const auto path = read_table(base + "path.csv", n + 5);
+    if (static_cast<int>(path.size()) != T) {
+      throw Error(base + "path.csv: expected " + std::to_string(T) +
+                  " samples for this scene, got " + std::to_string(path.size()));
+    }
+    for (int t = 0; t < T; ++t) {
+      for (int i = 0; i < n; ++i) s.q(t, i) = path[t][i + 1];
+      for (int k = 0; k < 3; ++k) s.X_W(t, k) = path[t][n + 1 + k];
+      s.e[t] = path[t][n + 4];
+    }
+    s.X_D = (s.X_W.rowwise() - s.T_WD.translation().transpose()) * s.T_WD.linear();
+    return s;
+  }
+  // A folder from before the timing: joints.csv and trajectory.csv on the search's clock.
   const auto joints = read_table(base + "joints.csv", n + 1);
   const auto trajectory = read_table(base + "trajectory.csv", 13, 11);
   for (const auto& [name, rows] :
@@ -94,9 +113,6 @@ Snapshot read_results(const std::string& dir, const Problem& problem) {
                   " samples for this scene, got " + std::to_string(rows));
     }
   }
-  s.q.resize(T, n);
-  s.X_W.resize(T, 3);
-  s.e.resize(T);
   for (int t = 0; t < T; ++t) {
     for (int i = 0; i < n; ++i) s.q(t, i) = joints[t][i + 1];
     for (int k = 0; k < 3; ++k) s.X_W(t, k) = trajectory[t][4 + k];

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "common/error.h"
 #include "dynamics/limits_verdict.h"
 #include "kinematics/forward_kinematics.h"
 #include "report/atomic_file.h"
@@ -45,9 +47,59 @@ std::string number(double v) {
   return buffer;
 }
 
-}  // namespace
+// The delivered trajectory of a record: its own, or computed once here.
+struct Delivered {
+  std::optional<DeliveredTrajectory> own;
+  const DeliveredTrajectory& d;
+  explicit Delivered(const RunRecord& run)
+      : own(run.delivered ? std::nullopt
+                          : std::optional<DeliveredTrajectory>(deliver(run.problem, run.result))),
+        d(run.delivered ? *run.delivered : *own) {}
+};
 
-std::string summary_json(const RunRecord& run) {
+json timing_json(const RobotModel& model, const DeliveredTrajectory& d) {
+  const Retiming& r = d.timing;
+  json binding = json::object();
+  for (int j = 0; j < model.dof(); ++j) binding[model.joints()[j].name] = r.binding[j];
+  binding["pace"] = r.pace_binding;
+  json t = {{"mode", timing_mode_name(r.mode)},
+            {"duration_s", r.duration},
+            {"demonstrated_duration_s", r.demonstrated_duration},
+            {"slowdown", r.slowdown()},
+            {"time_optimal_s", r.time_optimal_duration},
+            {"grid", r.grid},
+            {"solve_seconds", r.solve_seconds},
+            {"rate", 1.0 / r.dt},
+            {"samples", d.samples()},
+            {"unchanged", r.unchanged},
+            {"binding", binding}};
+  t["infeasible"] = d.infeasible.empty() ? json(nullptr) : json(d.infeasible);
+  return t;
+}
+
+// summary.json's keys of the delivered timing: samples, dt, the search's own, timing, limits.
+void set_delivery(json& j, const Problem& problem, const DeliveredTrajectory& delivered) {
+  j["samples"] = delivered.samples();  // joints.csv's; the search's own are path.csv's
+  j["dt"] = delivered.timing.dt;
+  j["path_samples"] = problem.X_H.rows();
+  j["path_dt"] = problem.dt;
+  j["timing"] = timing_json(*problem.model, delivered);
+  // Whether the delivered joint path keeps the robot's limits (docs "Limits and timing").
+  const JointLimits& limits = problem.cost.joint_limits();
+  if (limits.empty()) {
+    j["limits"] = nullptr;
+  } else {
+    const LimitsVerdict v =
+        limits_verdict(*problem.model, limits, delivered.timing.q, delivered.timing.dt);
+    j["limits"] = {{"velocity_ratio", std_vector(v.velocity_ratio)},
+                   {"acceleration_ratio", std_vector(v.acceleration_ratio)},
+                   {"torque_ratio", std_vector(v.torque_ratio)},
+                   {"executable", v.executable},
+                   {"verdict", verdict_text(*problem.model, v)}};
+  }
+}
+
+std::string summary_text(const RunRecord& run, const DeliveredTrajectory& delivered) {
   const Snapshot& first = *run.history.front();
   const Snapshot& last = *run.history.back();
   const Snapshot& result = run.result;
@@ -79,51 +131,69 @@ std::string summary_json(const RunRecord& run) {
   j["max_ik_error_m"] = result.e.maxCoeff();
   j["mean_deviation_m"] = (run.problem.X_H - result.X_D).rowwise().norm().mean();
   j["seed"] = o.seed;
-  j["samples"] = result.X_W.rows();
-  j["dt"] = run.problem.dt;
-  // Whether the delivered joint path keeps the robot's limits (README "Limits").
-  const JointLimits& limits = run.problem.cost.joint_limits();
-  if (limits.empty()) {
-    j["limits"] = nullptr;
-  } else {
-    const LimitsVerdict v = limits_verdict(*run.problem.model, limits, result.q, run.problem.dt);
-    j["limits"] = {{"velocity_ratio", std_vector(v.velocity_ratio)},
-                   {"acceleration_ratio", std_vector(v.acceleration_ratio)},
-                   {"torque_ratio", std_vector(v.torque_ratio)},
-                   {"executable", v.executable},
-                   {"verdict", verdict_text(*run.problem.model, v)}};
-  }
+  set_delivery(j, run.problem, delivered);
   return j.dump(2) + "\n";
 }
 
-void write_results(const std::string& dir, const RunRecord& run) {
-  const Snapshot& last = run.result;
-  const Problem& p = run.problem;
-  const int T = static_cast<int>(last.X_W.rows());
-  const int n = p.model->dof();
-
-  std::ostringstream joints;
-  joints << "t";
-  for (const Joint& j : p.model->joints()) joints << "," << j.name;
-  joints << "\n";
-  for (int t = 0; t < T; ++t) {
-    joints << number(t * p.dt);
-    for (int i = 0; i < n; ++i) joints << "," << number(last.q(t, i));
-    joints << "\n";
+// `t` (or `s`) and one column per joint.
+std::string joints_text(const RobotModel& model, const char* clock, const Eigen::MatrixXd& q,
+                        double dt) {
+  std::ostringstream out;
+  out << clock;
+  for (const Joint& j : model.joints()) out << "," << j.name;
+  out << "\n";
+  for (Eigen::Index t = 0; t < q.rows(); ++t) {
+    out << number(t * dt);
+    for (Eigen::Index i = 0; i < q.cols(); ++i) out << "," << number(q(t, i));
+    out << "\n";
   }
+  return out.str();
+}
 
+}  // namespace
+
+std::string summary_json(const RunRecord& run) {
+  const Delivered delivered(run);
+  return summary_text(run, delivered.d);
+}
+
+namespace {
+
+std::string folder(const std::string& dir) {
+  return dir.empty() || dir.back() == '/' ? dir : dir + "/";
+}
+
+// The search's path on the demonstration's clock, with X_W and e: what `isoemp retime` and
+// `isoemp render --result` read back.
+std::string path_text(const Problem& p, const Snapshot& result) {
+  std::ostringstream path;
+  path << "s";
+  for (const Joint& j : p.model->joints()) path << "," << j.name;
+  path << ",x,y,z,e\n";
+  for (Eigen::Index t = 0; t < result.q.rows(); ++t) {
+    path << number(t * p.dt);
+    for (Eigen::Index i = 0; i < result.q.cols(); ++i) path << "," << number(result.q(t, i));
+    path << "," << number(result.X_W(t, 0)) << "," << number(result.X_W(t, 1)) << ","
+         << number(result.X_W(t, 2)) << "," << number(result.e[t]) << "\n";
+  }
+  return path.str();
+}
+
+// Per delivered sample: times, the demonstration in W, X_W, the FK path, e and the clearance.
+std::string trajectory_text(const Problem& p, const Snapshot& result,
+                            const DeliveredTrajectory& d) {
   std::ostringstream trajectory;
   // Clearance per step: of the end-effector path, or in arm mode of the nearest link (named).
   const CollisionWorld& world = p.cost.world();
   const bool arm = p.cost.collision().mode == CollisionSettings::Mode::kArm;
-  trajectory << "t,demo_x,demo_y,demo_z,x,y,z,fk_x,fk_y,fk_z,e,clearance,closest\n";
+  trajectory << "t,s,demo_x,demo_y,demo_z,x,y,z,fk_x,fk_y,fk_z,e,clearance,closest\n";
   std::vector<CollisionWorld::LinkClearance> clearances;
   KinematicsWorkspace ws(*p.model);
-  for (int t = 0; t < T; ++t) {
-    const Eigen::Vector3d demo_W = last.T_WD * Eigen::Vector3d(p.X_H.row(t).transpose());
-    forward_kinematics(*p.model, last.q.row(t).transpose(), ws);
-    trajectory << number(t * p.dt);
-    for (const Eigen::Vector3d& v : {demo_W, Eigen::Vector3d(last.X_W.row(t).transpose()),
+  for (int t = 0; t < d.samples(); ++t) {
+    const Eigen::Vector3d demo_W = result.T_WD * Eigen::Vector3d(d.X_H.row(t).transpose());
+    forward_kinematics(*p.model, d.timing.q.row(t).transpose(), ws);
+    trajectory << number(t * d.timing.dt) << "," << number(d.timing.s[t]);
+    for (const Eigen::Vector3d& v : {demo_W, Eigen::Vector3d(d.X_W.row(t).transpose()),
                                      Eigen::Vector3d(ws.end.translation())}) {
       trajectory << "," << number(v.x()) << "," << number(v.y()) << "," << number(v.z());
     }
@@ -138,14 +208,46 @@ void write_results(const std::string& dir, const RunRecord& run) {
         }
       }
     } else {
-      clearance = world.point_distance(last.X_W.row(t).transpose()).distance;
+      clearance = world.point_distance(d.X_W.row(t).transpose()).distance;
       closest = "path";
     }
-    trajectory << "," << number(last.e[t]) << ","
+    trajectory << "," << number(d.e[t]) << ","
                << (std::isinf(clearance) ? "inf" : number(clearance)) << ","
                << (std::isinf(clearance) ? "" : closest) << "\n";
   }
+  return trajectory.str();
+}
 
+// joints.csv, trajectory.csv and joint_trajectory.yaml: the delivered samples.
+void write_delivered_files(const std::string& base, const Problem& p, const Snapshot& result,
+                           const DeliveredTrajectory& d) {
+  write_file_atomically(base + "joints.csv", joints_text(*p.model, "t", d.timing.q, d.timing.dt));
+  write_file_atomically(base + "trajectory.csv", trajectory_text(p, result, d));
+  // The same joint path with its rates as ROS takes it (docs/ros-export.md).
+  write_file_atomically(
+      base + "joint_trajectory.yaml",
+      ros_joint_trajectory_yaml(result_joint_trajectory(*p.model, d.timing.q, d.timing.dt)));
+}
+
+// The inputs used, with file paths made absolute so that the copy works from there.
+std::string used_scene_text(const Scene& scene) {
+  Scene used = scene;
+  used.robot.urdf = std::filesystem::absolute(scene.resolve(scene.robot.urdf)).string();
+  used.demonstration.file =
+      std::filesystem::absolute(scene.resolve(scene.demonstration.file)).string();
+  for (Obstacle& o : used.obstacles) {
+    if (o.type == Obstacle::Type::kMesh)
+      o.mesh = std::filesystem::absolute(scene.resolve(o.mesh)).string();
+  }
+  used.path.clear();
+  return scene_to_json(used);
+}
+
+}  // namespace
+
+void write_results(const std::string& dir, const RunRecord& run) {
+  const Problem& p = run.problem;
+  const Delivered delivered(run);
   std::ostringstream costs;
   costs << "update,total,ik,dissimilarity,collision,via_point,joint_acceleration,limits,seconds\n";
   for (const auto& s : run.history) {
@@ -155,26 +257,30 @@ void write_results(const std::string& dir, const RunRecord& run) {
           << "," << number(c.joint_acceleration) << "," << number(c.limits) << ","
           << number(s->seconds) << "\n";
   }
-
-  const std::string base = dir.empty() || dir.back() == '/' ? dir : dir + "/";
-  write_file_atomically(base + "joints.csv", joints.str());
-  write_file_atomically(base + "trajectory.csv", trajectory.str());
+  const std::string base = folder(dir);
+  write_delivered_files(base, p, run.result, delivered.d);
+  write_file_atomically(base + "path.csv", path_text(p, run.result));
   write_file_atomically(base + "costs.csv", costs.str());
-  // The same joint path with its rates as ROS takes it (README "ROS").
-  write_file_atomically(base + "joint_trajectory.yaml",
-                        ros_joint_trajectory_yaml(result_joint_trajectory(*p.model, last.q, p.dt)));
-  // The inputs used, with file paths made absolute so that the copy works from here.
-  Scene used = run.scene;
-  used.robot.urdf = std::filesystem::absolute(run.scene.resolve(run.scene.robot.urdf)).string();
-  used.demonstration.file =
-      std::filesystem::absolute(run.scene.resolve(run.scene.demonstration.file)).string();
-  for (Obstacle& o : used.obstacles) {
-    if (o.type == Obstacle::Type::kMesh)
-      o.mesh = std::filesystem::absolute(run.scene.resolve(o.mesh)).string();
+  write_file_atomically(base + "scene.json", used_scene_text(run.scene));
+  write_file_atomically(base + "summary.json", summary_text(run, delivered.d));  // last
+}
+
+void write_retimed_results(const std::string& dir, const std::string& summary_in,
+                           const Scene& scene, const Problem& problem, const Snapshot& result,
+                           const DeliveredTrajectory& delivered) {
+  json j;
+  try {
+    j = json::parse(summary_in);
+  } catch (const json::exception& e) {
+    throw Error("summary.json: not a summary written by isoemp run (" + std::string(e.what()) +
+                ")");
   }
-  used.path.clear();
-  write_file_atomically(base + "scene.json", scene_to_json(used));
-  write_file_atomically(base + "summary.json", summary_json(run));  // last: marks a complete set
+  set_delivery(j, problem, delivered);
+  const std::string base = folder(dir);
+  write_delivered_files(base, problem, result, delivered);
+  write_file_atomically(base + "path.csv", path_text(problem, result));
+  write_file_atomically(base + "scene.json", used_scene_text(scene));
+  write_file_atomically(base + "summary.json", j.dump(2) + "\n");  // last
 }
 
 }  // namespace isoemp

@@ -126,7 +126,11 @@ std::shared_ptr<Problem> assemble(const Scene& scene, std::shared_ptr<const Robo
                   " s demonstration");
     }
   }
-  CostModel cost(scene.weights, world, collision, via_points, dt, model);
+  // In "follow" and "fastest" the timing keeps the limits: the v4 term charges them in the
+  // search only when the scene asks for it.
+  CostWeights weights = scene.weights;
+  if (!scene.v4_given && scene.timing.mode != TimingMode::kFixed) weights.v4 = 0.0;
+  CostModel cost(weights, world, collision, via_points, dt, model);
   cost.set_joint_limits(joint_limits(*model, scene.limits, where + ": limits"),
                         scene.limits.charge_from);
 
@@ -162,6 +166,7 @@ std::shared_ptr<Problem> assemble(const Scene& scene, std::shared_ptr<const Robo
   orientation.tail<3>() = scene.ik.orientation_rpy;
   problem->orientation_D = location_to_transform(orientation).linear();
   problem->optimizer = scene.optimizer;
+  problem->timing = scene.timing;
   // KDL NR_JL refuses position mode: say so with the scene's field.
   if (scene.ik.method == IkMethod::kKdlNrJl && scene.ik.mode != IkMode::kPose) {
     throw Error(where + ": ik.method: \"kdl-nrjl\" needs ik.mode \"pose\"");

@@ -382,12 +382,28 @@ Scene parse_scene(const std::string& content, const std::string& path, const std
 
 namespace {
 
+// One number > 0, or a non-empty array of them (a limit for every joint, or one per joint).
+std::vector<double> positive_numbers(const Node& a, const char* what) {
+  if (a.value().is_number()) {
+    if (!(a.value().get<double>() > 0.0)) a.fail(what);
+    return {a.number(0.0)};
+  }
+  if (!a.value().is_array() || a.value().empty()) a.fail(what);
+  std::vector<double> values;
+  for (size_t i = 0; i < a.array_size(); ++i) {
+    const Node e = a.at(i);
+    if (!e.value().is_number() || !(e.value().get<double>() > 0.0)) e.fail("a number > 0");
+    values.push_back(e.number(0.0));
+  }
+  return values;
+}
+
 Scene scene_from_json(const json& root, const std::string& path, const std::string& file) {
   Scene s;
   s.path = path;
   const Node top(root, "", file);
   top.expect_object({"name", "robot", "demonstration", "location", "shape", "ik", "weights",
-                     "collision", "obstacles", "via_points", "optimizer", "limits"});
+                     "collision", "obstacles", "via_points", "optimizer", "limits", "timing"});
   s.name = top.string("name", std::filesystem::path(path).stem().string());
 
   {
@@ -519,6 +535,7 @@ Scene scene_from_json(const json& root, const std::string& path, const std::stri
   if (top.has("weights")) {
     const Node n = top.at("weights");
     n.expect_object({"w", "v1", "v2", "v3", "v4", "joint_acceleration"});
+    s.v4_given = n.has("v4");
     s.weights.v4 = n.number("v4", s.weights.v4, 0.0);
     s.weights.w = n.number("w", s.weights.w, 0.0);
     s.weights.v1 = n.number("v1", s.weights.v1, 0.0);
@@ -529,7 +546,8 @@ Scene scene_from_json(const json& root, const std::string& path, const std::stri
   }
   if (top.has("limits")) {
     const Node n = top.at("limits");
-    n.expect_object({"enabled", "velocity_scale", "acceleration", "effort_scale", "charge_from"});
+    n.expect_object(
+        {"enabled", "velocity_scale", "acceleration", "effort_scale", "charge_from", "jerk"});
     LimitSettings& l = s.limits;
     l.enabled = n.boolean("enabled", l.enabled);
     l.velocity_scale = n.number("velocity_scale", l.velocity_scale, 1e-6);
@@ -537,20 +555,34 @@ Scene scene_from_json(const json& root, const std::string& path, const std::stri
     l.charge_from = n.number("charge_from", l.charge_from, 0.5, 1.0);
     if (n.has("acceleration")) {
       const Node a = n.at("acceleration");
-      const char* what = "a number > 0 [rad/s^2 or m/s^2], or an array of one per joint";
-      if (a.value().is_number()) {
-        if (!(a.value().get<double>() > 0.0)) a.fail(what);
-        l.acceleration = {a.number(0.0)};
-      } else if (a.value().is_array() && !a.value().empty()) {
-        for (size_t i = 0; i < a.array_size(); ++i) {
-          const Node e = a.at(i);
-          if (!e.value().is_number() || !(e.value().get<double>() > 0.0)) e.fail("a number > 0");
-          l.acceleration.push_back(e.number(0.0));
-        }
+      if (a.value().is_string() && a.value().get<std::string>() == "none") {
+        l.acceleration_none = true;
       } else {
-        a.fail(what);
+        l.acceleration = positive_numbers(
+            a, "a number > 0 [rad/s^2 or m/s^2], an array of one per joint, or \"none\"");
       }
     }
+    if (n.has("jerk")) {
+      l.jerk = positive_numbers(n.at("jerk"),
+                                "a number > 0 [rad/s^3 or m/s^3], or an array of one per joint");
+    }
+  }
+  if (top.has("timing")) {
+    const Node n = top.at("timing");
+    n.expect_object({"mode", "rate", "grid", "torque"});
+    const std::string mode = n.string("mode", "follow");
+    if (mode == "follow") {
+      s.timing.mode = TimingMode::kFollow;
+    } else if (mode == "fastest") {
+      s.timing.mode = TimingMode::kFastest;
+    } else if (mode == "fixed") {
+      s.timing.mode = TimingMode::kFixed;
+    } else {
+      n.at("mode").fail("\"follow\", \"fastest\" or \"fixed\"");
+    }
+    if (n.has("rate")) s.timing.rate = n.at("rate").number(1e-3, 1e6);
+    s.timing.grid = n.integer("grid", s.timing.grid, 10, 1000000);
+    s.timing.torque = n.boolean("torque", s.timing.torque);
   }
   if (top.has("collision")) {
     const Node n = top.at("collision");
@@ -700,15 +732,24 @@ std::string scene_to_json(const Scene& s) {
              {"restarts", s.ik.restarts},
              {"orientation_rpy", vec(s.ik.orientation_rpy)}};
   if (s.ik.q0) j["ik"]["q0"] = vec(*s.ik.q0);
-  j["weights"] = {{"w", s.weights.w},   {"v1", s.weights.v1},
-                  {"v2", s.weights.v2}, {"v3", s.weights.v3},
-                  {"v4", s.weights.v4}, {"joint_acceleration", s.weights.joint_acceleration}};
+  j["weights"] = {{"w", s.weights.w},
+                  {"v1", s.weights.v1},
+                  {"v2", s.weights.v2},
+                  {"v3", s.weights.v3},
+                  {"joint_acceleration", s.weights.joint_acceleration}};
+  if (s.v4_given) j["weights"]["v4"] = s.weights.v4;
   j["limits"] = {{"enabled", s.limits.enabled},
                  {"velocity_scale", s.limits.velocity_scale},
                  {"effort_scale", s.limits.effort_scale},
                  {"charge_from", s.limits.charge_from}};
   if (s.limits.acceleration.size() == 1) j["limits"]["acceleration"] = s.limits.acceleration[0];
   if (s.limits.acceleration.size() > 1) j["limits"]["acceleration"] = s.limits.acceleration;
+  if (s.limits.acceleration_none) j["limits"]["acceleration"] = "none";
+  if (s.limits.jerk.size() == 1) j["limits"]["jerk"] = s.limits.jerk[0];
+  if (s.limits.jerk.size() > 1) j["limits"]["jerk"] = s.limits.jerk;
+  j["timing"] = {{"mode", timing_mode_name(s.timing.mode)}, {"torque", s.timing.torque}};
+  if (s.timing.rate > 0.0) j["timing"]["rate"] = s.timing.rate;
+  if (s.timing.grid > 0) j["timing"]["grid"] = s.timing.grid;
   j["collision"] = {{"mode", s.collision.mode == Scene::Collision::Mode::kArm ? "arm" : "path"},
                     {"margin", s.collision.margin},
                     {"link_shapes", s.collision.capsules ? "capsules" : "urdf"},

@@ -71,6 +71,9 @@ struct Scene {
   } ik;
 
   CostWeights weights;
+  // Whether the file sets weights.v4; if not, v4 is 100 in "fixed" timing and 0 in "follow"
+  // and "fastest", where the timing keeps the limits.
+  bool v4_given = false;
   LimitSettings limits;  // "limits": which robot limits the v4 term and the verdict use
 
   struct Collision {
@@ -84,6 +87,7 @@ struct Scene {
   std::vector<Obstacle> obstacles;
   std::vector<ViaPoint> via_points;
   OptimizerSettings optimizer;
+  TimingSettings timing;  // "timing": follow (default), fastest or fixed
 
   // A path from the scene file made usable from the current directory.
   std::string resolve(const std::string& relative) const;

@@ -4,7 +4,7 @@
 #
 # Every target links the engine library (the batch target the batch library too).
 set(fuzz_lib_batch libisoemp_batch)
-foreach(target c3d trc bvh csv scene urdf mesh batch)
+foreach(target c3d trc bvh csv scene urdf mesh batch joints)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE libisoemp ${fuzz_lib_${target}})
   target_compile_options(fuzz_${target} PRIVATE ${ISOEMP_FUZZ_COVERAGE})

@@ -19,7 +19,7 @@ import numpy as np
 from . import _isoemp
 from ._isoemp import Error
 
-__all__ = ["Error", "Scene", "Result", "run", "fk", "ik", "load_demonstration", "assets_dir"]
+__all__ = ["Error", "Scene", "Result", "run", "fk", "ik", "load_demonstration", "retime", "assets_dir"]
 
 
 def assets_dir():
@@ -186,3 +186,23 @@ def load_demonstration(path, **options):
     markers, joint, up_axis, units, rate, trim=(start, end), resample_samples,
     resample_rate, max_gap, smooth, origin."""
     return _isoemp.load_demonstration(os.fspath(_shipped_or_given(path)), options)
+
+
+def retime(t, q, urdf, mode="follow", tip=None, base=None, rate=0.0, grid=0, torque=True,
+           velocity_scale=1.0, acceleration=None):
+    """A joint path timed within the robot's limits, like `isoemp retime --joints`: t (T,)
+    seconds, q (T, n) in the chain's joint order; returns (t, q) sampled evenly at `rate` Hz
+    (0: the path's own). mode: "follow" (its own pace, slowed where a limit binds),
+    "fastest" (time-optimal) or "fixed". acceleration: a limit for every joint [rad/s^2],
+    "none", or None for the 5 x velocity rule."""
+    t = np.asarray(t, dtype=float).reshape(-1)
+    q = np.asarray(q, dtype=float)
+    if q.ndim != 2:
+        raise Error(f"retime: q: expected an array (T, n), got shape {q.shape}")
+    if isinstance(acceleration, str):
+        if acceleration != "none":
+            raise Error(f"retime: acceleration: expected a number, 'none' or None, got {acceleration!r}")
+        acceleration = 0.0
+    return _isoemp.retime(t, q, os.fspath(_shipped_or_given(urdf)), mode, base or "", tip or "",
+                          float(rate), int(grid), bool(torque), float(velocity_scale),
+                          None if acceleration is None else float(acceleration))

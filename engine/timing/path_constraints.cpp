@@ -1,0 +1,178 @@
+#include "timing/path_constraints.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace isoemp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void add_x_bound(const Eigen::VectorXd& bound, const PathConstraints::Row& info,
+                 PathConstraints& c) {
+  const Eigen::Index k = c.x_bounds.cols();
+  c.x_bounds.conservativeResize(c.points(), k + 1);
+  c.x_bounds.col(k) = bound;
+  c.x_bound_info.push_back(info);
+  c.x_max = c.x_max.cwiseMin(bound);
+}
+
+Eigen::Index add_rows(PathConstraints& c, int count) {
+  const Eigen::Index k = c.a.cols();
+  for (Eigen::MatrixXd* m : {&c.a, &c.b, &c.lo, &c.hi})
+    m->conservativeResize(c.points(), k + count);
+  return k;
+}
+
+}  // namespace
+
+const char* limit_kind_name(LimitKind kind) {
+  switch (kind) {
+    case LimitKind::kVelocity:
+      return "velocity";
+    case LimitKind::kAcceleration:
+      return "acceleration";
+    case LimitKind::kTorque:
+      return "torque";
+    case LimitKind::kPace:
+      return "pace";
+    case LimitKind::kRest:
+      return "rest";
+  }
+  return "?";
+}
+
+PathGrid path_grid(const JointPathSpline& path, double begin, double end, int N,
+                   const Eigen::VectorXd& w, int refine) {
+  PathGrid g;
+  // The metric's running integral on a fine grid (trapezoids), inverted piecewise linearly.
+  const int fine = 8 * N;
+  const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(fine + 1, begin, end);
+  Eigen::VectorXd speed(fine + 1), measure(fine + 1);
+  {
+    Eigen::VectorXd q(path.dof()), dq(path.dof()), ddq(path.dof());
+    for (int k = 0; k <= fine; ++k) {
+      path.evaluate(u[k], q, dq, ddq);
+      speed[k] = dq.cwiseAbs().dot(w);
+    }
+  }
+  const double floor = 0.05 * std::max(speed.mean(), 1e-300);
+  measure[0] = 0.0;
+  for (int k = 1; k <= fine; ++k)
+    measure[k] = measure[k - 1] + 0.5 * (speed[k - 1] + speed[k] + 2.0 * floor) * (u[k] - u[k - 1]);
+  g.s.resize(N + 1);
+  int k = 0;
+  for (int i = 0; i <= N; ++i) {
+    const double target = measure[fine] * i / N;
+    while (k + 1 < fine && measure[k + 1] < target) ++k;
+    const double span = measure[k + 1] - measure[k];
+    const double f = span > 0.0 ? std::clamp((target - measure[k]) / span, 0.0, 1.0) : 0.0;
+    g.s[i] = u[k] + f * (u[k + 1] - u[k]);
+  }
+  g.s[0] = begin;
+  g.s[N] = end;
+  // Where the motion leaves and comes back to rest are grid points (add_rest_constraint).
+  for (const double knot : {path.motion_begin(), path.motion_end()}) {
+    if (knot <= begin || knot >= end) continue;
+    Eigen::Index nearest = 0;
+    (g.s.array() - knot).abs().minCoeff(&nearest);
+    if (nearest > 0 && nearest < N) g.s[nearest] = knot;
+  }
+  if (refine > 0 && N >= 2) {
+    std::vector<double> s(g.s.data(), g.s.data() + N + 1), head, tail;
+    for (int k = refine; k >= 1; --k) head.push_back(s[0] + (s[1] - s[0]) * std::ldexp(1.0, -k));
+    for (int k = 1; k <= refine; ++k)
+      tail.push_back(s[N] - (s[N] - s[N - 1]) * std::ldexp(1.0, -k));
+    s.insert(s.begin() + 1, head.begin(), head.end());
+    s.insert(s.end() - 1, tail.begin(), tail.end());
+    g.s = Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size()));
+    N = static_cast<int>(s.size()) - 1;
+  }
+  g.q.resize(N + 1, path.dof());
+  g.dq.resize(N + 1, path.dof());
+  g.ddq.resize(N + 1, path.dof());
+  Eigen::VectorXd q(path.dof()), dq(path.dof()), ddq(path.dof());
+  for (int i = 0; i <= N; ++i) {
+    path.evaluate(g.s[i], q, dq, ddq);
+    g.q.row(i) = q.transpose();
+    g.dq.row(i) = dq.transpose();
+    g.ddq.row(i) = ddq.transpose();
+  }
+  return g;
+}
+
+PathConstraints::PathConstraints(int points)
+    : x_max(Eigen::VectorXd::Constant(points, kInf)),
+      x_bounds(points, 0),
+      a(points, 0),
+      b(points, 0),
+      lo(points, 0),
+      hi(points, 0) {}
+
+void add_velocity_constraint(const PathGrid& grid, const Eigen::VectorXd& velocity,
+                             PathConstraints& c) {
+  for (Eigen::Index j = 0; j < velocity.size(); ++j) {
+    if (!std::isfinite(velocity[j])) continue;
+    Eigen::VectorXd bound(c.points());
+    for (int i = 0; i < c.points(); ++i) {
+      const double d = std::abs(grid.dq(i, j));
+      bound[i] = d > 0.0 ? (velocity[j] / d) * (velocity[j] / d) : kInf;
+    }
+    add_x_bound(bound, {static_cast<int>(j), LimitKind::kVelocity, velocity[j]}, c);
+  }
+}
+
+void add_acceleration_constraint(const PathGrid& grid, const Eigen::VectorXd& acceleration,
+                                 PathConstraints& c) {
+  for (Eigen::Index j = 0; j < acceleration.size(); ++j) {
+    if (!std::isfinite(acceleration[j])) continue;
+    const Eigen::Index r = add_rows(c, 1);
+    c.a.col(r) = grid.dq.col(j);
+    c.b.col(r) = grid.ddq.col(j);
+    c.lo.col(r).setConstant(-acceleration[j]);
+    c.hi.col(r).setConstant(acceleration[j]);
+    c.rows.push_back({static_cast<int>(j), LimitKind::kAcceleration, acceleration[j]});
+  }
+}
+
+void add_torque_constraint(const PathGrid& grid, const InverseDynamics& dynamics,
+                           const Eigen::VectorXd& effort, PathConstraints& c) {
+  const int n = static_cast<int>(effort.size());
+  const Eigen::Index r0 = add_rows(c, n);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd q(n), dq(n), ddq(n);
+  for (int i = 0; i < c.points(); ++i) {
+    q = grid.q.row(i).transpose();
+    dq = grid.dq.row(i).transpose();
+    ddq = grid.ddq.row(i).transpose();
+    const Eigen::VectorXd g = dynamics.torques(q, zero, zero);
+    const Eigen::VectorXd m = dynamics.torques(q, zero, dq) - g;
+    const Eigen::VectorXd cx = dynamics.torques(q, dq, ddq) - g;
+    for (int j = 0; j < n; ++j) {
+      c.a(i, r0 + j) = m[j];
+      c.b(i, r0 + j) = cx[j];
+      c.lo(i, r0 + j) = -effort[j] - g[j];
+      c.hi(i, r0 + j) = effort[j] - g[j];
+    }
+  }
+  for (int j = 0; j < n; ++j) c.rows.push_back({j, LimitKind::kTorque, effort[j]});
+}
+
+void add_rest_constraint(const PathGrid& grid, const JointPathSpline& path, PathConstraints& c) {
+  Eigen::VectorXd bound = Eigen::VectorXd::Constant(c.points(), kInf);
+  for (int i = 0; i < c.points(); ++i) {
+    if (grid.s[i] == path.motion_begin() && path.begin_slope().cwiseAbs().maxCoeff() > 0.0)
+      bound[i] = 0.0;
+    if (grid.s[i] == path.motion_end() && path.end_slope().cwiseAbs().maxCoeff() > 0.0)
+      bound[i] = 0.0;
+  }
+  add_x_bound(bound, {-1, LimitKind::kRest, 0.0}, c);
+}
+
+void add_pace_constraint(const Eigen::VectorXd& pace, PathConstraints& c) {
+  add_x_bound(pace.cwiseProduct(pace), {-1, LimitKind::kPace, 0.0}, c);
+}
+
+}  // namespace isoemp
