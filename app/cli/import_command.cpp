@@ -165,6 +165,10 @@ void add_import_command(CLI::App& app) {
     o.smooth = opt->smooth;
     o.origin = opt->origin;
     const CaptureTrack track = read_capture_track(opt->file, o);
+    // What --list prints as notes: the data read is not what the file claims.
+    for (const std::string& w : track.warnings) {
+      std::fprintf(stderr, "%s: warning: %s\n", opt->file.c_str(), w.c_str());
+    }
     const Demonstration d = prepare_demonstration(track, o);
     check_output_file(opt->out, "--out");
     write_file_atomically(opt->out, demonstration_csv(d));

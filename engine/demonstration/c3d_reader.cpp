@@ -125,6 +125,7 @@ std::string upper(std::string s) {
 // One way the file states its frame count, and what it says.
 struct FrameCount {
   std::string what;      // "the header (frames 1..1149)", "POINT:FRAMES", ...
+  std::string name;      // "header", "POINT:FRAMES", ...: what claims, in one word
   long frames = 0;       // 0: no usable count
   bool clipped = false;  // at the 16-bit limit: more frames may follow
 };
@@ -304,14 +305,14 @@ long frame_count(double v) {
 std::vector<FrameCount> frame_counts(const Parameters& ps, int first, int last) {
   std::vector<FrameCount> counts;
   const std::string range = std::to_string(first) + ".." + std::to_string(last);
-  counts.push_back({"the header (frames " + range + ")", last >= first ? last - first + 1 : 0,
-                    last == kClipped});
+  counts.push_back({"the header (frames " + range + ")", "header",
+                    last >= first ? last - first + 1 : 0, last == kClipped});
   if (const Parameter* p = ps.find("POINT:FRAMES")) {
     const long n = frame_count(ps.count(*p));
-    counts.push_back({"POINT:FRAMES", n, p->type != 4 && n == kClipped});
+    counts.push_back({"POINT:FRAMES", "POINT:FRAMES", n, p->type != 4 && n == kClipped});
   }
   if (const Parameter* p = ps.find("POINT:LONG_FRAMES")) {
-    counts.push_back({"POINT:LONG_FRAMES", frame_count(ps.count(*p)), false});
+    counts.push_back({"POINT:LONG_FRAMES", "POINT:LONG_FRAMES", frame_count(ps.count(*p)), false});
   }
   // Two 16-bit words each, least significant first (Vicon).
   const Parameter* s = ps.find("TRIAL:ACTUAL_START_FIELD");
@@ -329,7 +330,7 @@ std::vector<FrameCount> frame_counts(const Parameters& ps, int first, int last) 
     };
     counts.push_back(
         {"TRIAL:ACTUAL_START_FIELD..ACTUAL_END_FIELD (frames " + shown(a) + ".." + shown(b) + ")",
-         n, false});
+         "TRIAL:ACTUAL_START_FIELD..ACTUAL_END_FIELD", n, false});
   }
   return counts;
 }
@@ -425,26 +426,35 @@ void decide_frames(const Bytes& b, const Parameters& ps, int first, int last, in
     }
     return;
   }
-  std::set<long> stated;
-  for (const FrameCount& k : counts) {
-    if (k.frames > 0) stated.insert(k.frames);
-  }
-  if (stated.size() == 1 && *stated.begin() > whole) {
-    // Every count agrees and the bytes are short: the file lost its end.
-    b.need(c.data, static_cast<size_t>(*stated.begin()) * frame_bytes,
-           "point data: " + std::to_string(*stated.begin()) + " frames of " +
-               std::to_string(frame_bytes) + " bytes from byte " + std::to_string(c.data) + " (" +
-               counts_said(counts) + ")");
-  }
-  // The counts disagree and none fits, or they stop at 65535: the whole frames present, less
-  // trailing all-zero frames inside the last block, which are its padding.
+  // None fits: the whole frames present, less trailing all-zero frames inside the last block,
+  // which are its padding. Counts that agree on more frames than the file holds are a file
+  // that lost its end, or a writer that stated the frames it meant to record (Optotrak):
+  // either way the whole frames are the data, as ezc3d reads them.
   long n = whole;
   while (n > 0 && c.at(n - 1, 0) + 512 > b.size() && b.zero(c.at(n - 1, 0), frame_bytes)) --n;
   if (n == 0) {
-    b.fail(c.data, "no whole frame of " + std::to_string(frame_bytes) + " bytes from byte " +
-                       std::to_string(c.data) + " (" + counts_said(counts) + ")");
+    b.fail(c.data, "truncated point data: no whole frame of " + std::to_string(frame_bytes) +
+                       " bytes from byte " + std::to_string(c.data) + " (the file has " +
+                       std::to_string(b.size()) + " bytes; " + counts_said(counts) + ")");
   }
   c.frames = n;
+  std::set<long> stated;
+  std::vector<std::string> claim;
+  for (const FrameCount& k : counts) {
+    if (k.frames == 0) continue;
+    stated.insert(k.frames);
+    claim.push_back(k.name);
+  }
+  if (stated.size() == 1 && *stated.begin() > n) {
+    // Bytes after the last whole frame that are not zero padding: a frame cut short.
+    const size_t rest = b.size() - c.at(n, 0);
+    const bool cut = rest > 0 && !b.zero(c.at(n, 0), rest);
+    c.warnings.push_back(join(claim, " and ") + (claim.size() > 1 ? " claim " : " claims ") +
+                         std::to_string(*stated.begin()) + " frames, the file holds " +
+                         std::to_string(n) +
+                         (cut ? " (and " + std::to_string(rest) + " bytes of a cut frame)" : ""));
+    return;
+  }
   c.warnings.push_back("frames: " + counts_said(counts) + "; the file holds " + std::to_string(n) +
                        " whole frames: those are read");
 }
@@ -613,6 +623,7 @@ CaptureTrack read_c3d_track(const std::string& path, const std::vector<std::stri
   const int T = static_cast<int>(c.frames);
   CaptureTrack track = CaptureTrack::uniform(path, "c3d", c.units, c.rate, T);
   for (int m : chosen) track.points.push_back(c.labels[m]);
+  track.warnings = c.warnings;
   for (int f = 0; f < T; ++f) {
     for (int m : chosen) {
       Eigen::Vector3d p;

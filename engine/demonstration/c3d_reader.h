@@ -17,7 +17,9 @@ namespace isoemp {
 // start from the header or POINT:DATA_START, labels from POINT:LABELS, LABELS2.., blank and
 // repeated labels renamed. A negative residual, or a zero point with a zero residual, marks
 // an invalid sample. Every size is checked against the file: a truncated or corrupted file
-// throws Error "FILE: byte N: ..." naming what disagreed.
+// throws Error "FILE: byte N: ..." naming what disagreed, except point data that ends early
+// (counts claiming more frames than the file holds, or a file cut inside a frame): its whole
+// frames are read, as ezc3d does, with a warning; no whole frame at all is an error.
 CaptureInfo read_c3d_info(const std::string& path);
 
 // The track of one marker, or the mean of several (valid where all of them are); `markers`

@@ -19,7 +19,8 @@ struct CaptureTrack {
   Eigen::MatrixXd position;                     // T x 3 in `units`
   std::vector<bool> valid;                      // T; false where the capture lost the point
   std::vector<Eigen::Quaterniond> orientation;  // empty, or T
-  std::vector<std::string> points;  // the markers whose mean this is, or the joint, as labelled
+  std::vector<std::string> points;    // the markers whose mean this is, or the joint, as labelled
+  std::vector<std::string> warnings;  // where the file disagreed with itself, and what was read
 
   // T frames at a fixed rate, all valid, positions zero: what the readers fill in.
   static CaptureTrack uniform(const std::string& source, const std::string& format,

@@ -1,6 +1,6 @@
 // Writes the binary seed corpus of the C3D fuzz target into the folder given: the variants
 // the reader supports (Intel, DEC and SGI processors; float and scaled-integer data; a lost
-// sample; analog words).
+// sample; analog words), and counts that claim more frames than the file holds (Optotrak).
 #include <cstdio>
 #include <string>
 
@@ -26,6 +26,12 @@ int main(int argc, char** argv) {
       }
       spec.analog_words = processor == 84 && floats ? 2 : 0;
       isoemp::test::write_c3d(std::string(argv[1]) + "/seed_" + std::to_string(n++) + ".c3d", spec);
+      if (processor == 84 && !floats) {  // the header and POINT:FRAMES claim 1149 frames
+        spec.header_last = 1149;
+        spec.frames = 1149;
+        isoemp::test::write_c3d(std::string(argv[1]) + "/seed_" + std::to_string(n++) + ".c3d",
+                                spec);
+      }
     }
   }
   return 0;

@@ -87,11 +87,15 @@ TEST(ImportCommand, BadInputIsOneLineAndStatus2) {
       isoemp::test::run_isoemp("import " + c3d + " --marker Pen --max-gap 0.01 --out " + csv, &err),
       2);
   EXPECT_NE(err.find("longer than max_gap"), std::string::npos) << err;
+  // Cut inside the first frame (header word 9: the data's block): nothing to read.
   const std::string bytes = isoemp::test::read_text_file(c3d);
-  std::ofstream(c3d, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  const size_t data = (static_cast<unsigned char>(bytes[16]) - 1) * 512;
+  std::ofstream(c3d, std::ios::binary) << bytes.substr(0, data + 20);
   EXPECT_EQ(isoemp::test::run_isoemp("import " + c3d + " --marker Pen --out " + csv, &err), 2);
-  EXPECT_NE(err.find(": byte "), std::string::npos) << err;
-  EXPECT_NE(err.find("truncated point data"), std::string::npos) << err;
+  EXPECT_NE(err.find(": byte " + std::to_string(data) +
+                     ": truncated point data: no whole frame of 32 bytes"),
+            std::string::npos)
+      << err;
   // All the counts agree on more than the file holds: they are named.
   EXPECT_NE(err.find("the header (frames 1..240) says 240, POINT:FRAMES says 240"),
             std::string::npos)
@@ -100,6 +104,34 @@ TEST(ImportCommand, BadInputIsOneLineAndStatus2) {
       isoemp::test::run_isoemp("import " + c3d + " --marker Pen --joint Hand --out " + csv, &err),
       2);
   EXPECT_FALSE(std::filesystem::exists(csv));
+}
+
+// The Optotrak layout: the header and POINT:FRAMES both claim 1149 frames, the file holds 29.
+// The 29 are converted, with one warning line; --list says the same.
+TEST(ImportCommand, CountsClaimingMoreFramesThanTheFileHoldsReadWhatItHolds) {
+  test::C3dSpec s = letter_capture();
+  s.points.resize(29);
+  s.valid.resize(29);
+  s.header_last = 1149;
+  s.frames = 1149;
+  const std::string c3d = test::temp_path("optotrak.c3d");
+  test::write_c3d(c3d, s);
+  const std::string warning = "header and POINT:FRAMES claim 1149 frames, the file holds 29";
+  std::string out, err;
+  ASSERT_EQ(isoemp::test::run_isoemp("import " + c3d + " --list", &err, &out), 0) << err;
+  EXPECT_NE(out.find("frames: 29\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("\nnote: " + warning + "\n"), std::string::npos) << out;
+  const std::string csv = test::temp_path("optotrak.csv");
+  ASSERT_EQ(
+      isoemp::test::run_isoemp("import " + c3d + " --marker Pen --up y --out " + csv, &err, &out),
+      0)
+      << err;
+  EXPECT_EQ(err, c3d + ": warning: " + warning + "\n");
+  EXPECT_NE(out.find("29 samples over 0.233333 s"), std::string::npos) << out;
+  const Demonstration d = read_csv_demonstration(csv);
+  const Demonstration letter = read_csv_demonstration(test::asset("demos/letter_a.csv"));
+  ASSERT_EQ(d.samples(), 29);
+  EXPECT_NEAR(d.position(28, 0), letter.position(28, 0), 1e-6);
 }
 
 // A vendor's export: the header overstates the frames, a label repeats, Vicon's subject

@@ -138,21 +138,52 @@ std::string error_of(const std::string& path) {
   return "";
 }
 
-TEST(C3dReader, EveryTruncationIsAClearError) {
-  const std::string bytes = test::c3d_bytes(spec(84, true));
+// A file cut before its first whole frame is a clear error; cut later, its whole frames are
+// read (as ezc3d does) and one warning says what the counts claimed.
+TEST(C3dReader, EveryTruncationIsAClearErrorOrItsWholeFrames) {
+  const test::C3dSpec s = spec(84, true);
+  const std::string bytes = test::c3d_bytes(s);
   const std::string path = test::temp_path("truncated.c3d");
   // The data (from header word 9's block) ends after 20 frames of (3 * 4 + 2) floats.
-  const size_t data_end = (static_cast<unsigned char>(bytes[16]) - 1) * 512 + 20 * 14 * 4;
-  for (size_t n = 0; n < bytes.size(); n += n < 1100 ? 1 : 37) {
+  const size_t frame = 14 * 4;
+  const size_t data = (static_cast<unsigned char>(bytes[16]) - 1) * 512;
+  const size_t data_end = data + 20 * frame;
+  for (size_t n = 0; n < bytes.size();
+       n += n < 1100 || (n > data && n < data + 2 * frame) ? 1 : 37) {
     std::ofstream(path, std::ios::binary) << bytes.substr(0, n);
     const std::string what = error_of(path);
     if (n >= data_end) {
       EXPECT_EQ(what, "") << n;  // the padding after the last sample may go
+      EXPECT_TRUE(read_c3d_info(path).warnings.empty()) << n;
       continue;
     }
-    ASSERT_FALSE(what.empty()) << "no error at length " << n;
-    EXPECT_EQ(what.rfind(path + ": byte ", 0), 0u) << what;
-    EXPECT_NE(what.find("truncated"), std::string::npos) << n << ": " << what;
+    if (n < data + frame) {
+      ASSERT_FALSE(what.empty()) << "no error at length " << n;
+      EXPECT_EQ(what.rfind(path + ": byte ", 0), 0u) << what;
+      EXPECT_NE(what.find("truncated"), std::string::npos) << n << ": " << what;
+      if (n >= data) {
+        EXPECT_NE(what.find("truncated point data: no whole frame of 56 bytes from byte " +
+                            std::to_string(data)),
+                  std::string::npos)
+            << n << ": " << what;
+      }
+      continue;
+    }
+    ASSERT_EQ(what, "") << n;
+    const long whole = static_cast<long>((n - data) / frame);
+    const CaptureInfo info = read_c3d_info(path);
+    EXPECT_EQ(info.frames, whole) << n;
+    // A cut frame is said unless its bytes are zero (then they may be a block's padding).
+    const size_t rest = (n - data) % frame;
+    const bool cut = bytes.substr(n - rest, rest).find_first_not_of('\0') != std::string::npos;
+    ASSERT_EQ(info.warnings.size(), 1u) << n;
+    EXPECT_EQ(info.warnings[0],
+              "header and POINT:FRAMES claim 20 frames, the file holds " + std::to_string(whole) +
+                  (cut ? " (and " + std::to_string(rest) + " bytes of a cut frame)" : ""));
+    const CaptureTrack t = read_c3d_track(path, {"RWristTop"});
+    ASSERT_EQ(t.position.rows(), whole);
+    EXPECT_EQ(t.warnings, info.warnings);
+    EXPECT_DOUBLE_EQ(t.position(whole - 1, 0), -10.0 * (whole - 1));
   }
 }
 

@@ -1,6 +1,7 @@
 // C3D as vendors write it: counts that disagree with the data, long captures, miscounted
 // sections, label overflow, blank and repeated labels, "not seen" samples. Every file is
 // written here by test::c3d_bytes, in the byte orders where the variant depends on them.
+#include <fstream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -55,6 +56,12 @@ std::string all_warnings(const CaptureInfo& info) {
   std::string all;
   for (const std::string& w : info.warnings) all += w + "\n";
   return all;
+}
+
+// Header word 9: the point data's first block.
+int data_block(const std::string& bytes, int processor) {
+  const int hi = processor == 86 ? 16 : 17;
+  return static_cast<unsigned char>(bytes[hi]) << 8 | static_cast<unsigned char>(bytes[33 - hi]);
 }
 
 std::string error_of(const std::string& path) {
@@ -153,11 +160,7 @@ TEST_P(C3dVendorVariants, LongCapturesReadEveryFrame) {
 
 TEST_P(C3dVendorVariants, DataStartThatDisagreesWithTheHeader) {
   const test::C3dSpec good = spec(GetParam(), 20);
-  // Header word 9, the data's first block.
-  const std::string bytes = test::c3d_bytes(good);
-  const int hi = GetParam().processor == 86 ? 16 : 17;
-  const int real =
-      static_cast<unsigned char>(bytes[hi]) << 8 | static_cast<unsigned char>(bytes[33 - hi]);
+  const int real = data_block(test::c3d_bytes(good), GetParam().processor);
   auto read = [&](const test::C3dSpec& s) {
     const std::string path = write("data_start.c3d", s);
     const CaptureInfo info = read_c3d_info(path);
@@ -270,25 +273,76 @@ TEST_P(C3dVendorVariants, ZeroPointWithZeroResidualIsNotSeen) {
   EXPECT_DOUBLE_EQ(info.valid_fraction[1], 17.0 / 20.0);
 }
 
+// The Optotrak export as it is: 54 points, the header (frames 1..1149) and POINT:FRAMES both
+// claim 1149 frames, the file holds 29. The whole frames present are read, as ezc3d does,
+// with one warning.
+TEST_P(C3dVendorVariants, CountsThatAgreeOnMoreThanTheFileHoldsReadTheWholeFrames) {
+  test::C3dSpec s;
+  s.processor = GetParam().processor;
+  s.floats = GetParam().floats;
+  s.rate = 100.0f;
+  for (int m = 0; m < 54; ++m) s.labels.push_back("Marker_" + std::to_string(m + 1));
+  for (int f = 0; f < 29; ++f) {
+    std::vector<Eigen::Vector3d> row;
+    for (int m = 0; m < 54; ++m) row.push_back({10.0 * m + f, -2.0 * f, 1000.0 + m});
+    s.points.push_back(row);
+  }
+  s.header_last = 1149;
+  s.frames = 1149;
+  const std::string path = write("optotrak.c3d", s);
+  const std::string bytes = test::c3d_bytes(s);
+  const CaptureInfo info = read_c3d_info(path);
+  EXPECT_EQ(info.frames, 29);
+  EXPECT_EQ(info.warnings, std::vector<std::string>{
+                               "header and POINT:FRAMES claim 1149 frames, the file holds 29"});
+  const CaptureTrack t = read_c3d_track(path, {"Marker_54"});
+  EXPECT_EQ(t.warnings, info.warnings);
+  ASSERT_EQ(t.position.rows(), 29);
+  for (int f = 0; f < 29; ++f) {
+    ASSERT_TRUE(t.valid[f]) << f;
+    EXPECT_NEAR(t.position(f, 0), test::c3d_stored(s, 530.0 + f), 1e-9) << f;
+    EXPECT_NEAR(t.position(f, 1), test::c3d_stored(s, -2.0 * f), 1e-9) << f;
+  }
+  EXPECT_NEAR(t.t[28], 0.28, 1e-9);
+
+  // Cut inside frame 29: the 28 whole ones, and how much of the cut one there was.
+  const size_t frame = 54 * 4 * (s.floats ? 4 : 2);
+  const std::string cut_path = test::temp_path("optotrak_cut.c3d");
+  const size_t data = (static_cast<size_t>(data_block(bytes, s.processor)) - 1) * 512;
+  std::ofstream(cut_path, std::ios::binary) << bytes.substr(0, data + 28 * frame + frame / 2);
+  const CaptureInfo cut = read_c3d_info(cut_path);
+  EXPECT_EQ(cut.frames, 28);
+  EXPECT_EQ(cut.warnings,
+            std::vector<std::string>{"header and POINT:FRAMES claim 1149 frames, the "
+                                     "file holds 28 (and " +
+                                     std::to_string(frame / 2) + " bytes of a cut frame)"});
+
+  // The header alone, overstating: nothing says otherwise, and the frames present are read.
+  test::C3dSpec header_only = spec(GetParam(), 20);
+  header_only.header_last = 1149;
+  header_only.frames_type = test::C3dSpec::FramesParameter::kNone;
+  const CaptureInfo h = read_c3d_info(write("header_only.c3d", header_only));
+  EXPECT_EQ(h.frames, 20);
+  EXPECT_EQ(h.warnings, std::vector<std::string>{"header claims 1149 frames, the file holds 20"});
+
+  // No whole frame: refused, naming the counts.
+  const std::string none_path = test::temp_path("optotrak_none.c3d");
+  std::ofstream(none_path, std::ios::binary) << bytes.substr(0, data + frame - 1);
+  const std::string e = error_of(none_path);
+  EXPECT_NE(e.find("byte " + std::to_string(data) + ": truncated point data: no whole frame of " +
+                   std::to_string(frame) + " bytes"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("the header (frames 1..1149) says 1149, POINT:FRAMES says 1149"),
+            std::string::npos)
+      << e;
+}
+
 INSTANTIATE_TEST_SUITE_P(IntelDecSgi, C3dVendorVariants,
                          ::testing::Values(Variant{84, true}, Variant{84, false}, Variant{85, true},
                                            Variant{85, false}, Variant{86, true},
                                            Variant{86, false}),
                          name_of);
-
-TEST(C3dVendorVariants, CountsThatAgreeOnMoreThanTheFileHoldsAreATruncatedFile) {
-  test::C3dSpec s = spec({84, true}, 20);
-  s.frames = 30;
-  s.header_last = 30;
-  const std::string e = error_of(write("short.c3d", s));
-  EXPECT_NE(e.find("truncated point data: 30 frames of 56 bytes"), std::string::npos) << e;
-  EXPECT_NE(e.find("the header (frames 1..30) says 30, POINT:FRAMES says 30"), std::string::npos)
-      << e;
-  // The header alone, overstating: nothing says otherwise, so the file is short.
-  s.frames_type = test::C3dSpec::FramesParameter::kNone;
-  EXPECT_NE(error_of(write("short.c3d", s)).find("truncated point data: 30 frames"),
-            std::string::npos);
-}
 
 TEST(C3dVendorVariants, ManufacturerAndPointUsedThatDisagrees) {
   test::C3dSpec s = spec({86, false}, 10);
