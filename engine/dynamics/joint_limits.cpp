@@ -5,17 +5,28 @@
 #include "common/error.h"
 
 namespace isoemp {
+namespace {
+
+// A per-joint list of the scene: empty (the robot's rule), one value for every joint, or one
+// per joint.
+void check_per_joint(const std::vector<double>& values, int n, const std::string& field) {
+  const int given = static_cast<int>(values.size());
+  if (given != 0 && given != 1 && given != n) {
+    throw Error(field + ": expected one number or " + std::to_string(n) + " (one per joint), got " +
+                std::to_string(given));
+  }
+}
+
+}  // namespace
 
 JointLimits joint_limits(const RobotModel& model, const LimitSettings& s,
                          const std::string& where) {
+  const int n = model.dof();
+  // The scene's values are checked whether or not the block is enabled: a disabled block
+  // keeps them, to be enabled later.
+  check_per_joint(s.acceleration, n, where + ".acceleration");
   JointLimits limits;
   if (!s.enabled) return limits;
-  const int n = model.dof();
-  if (!s.acceleration.empty() && static_cast<int>(s.acceleration.size()) != 1 &&
-      static_cast<int>(s.acceleration.size()) != n) {
-    throw Error(where + ".acceleration: expected one number or " + std::to_string(n) +
-                " (one per joint), got " + std::to_string(s.acceleration.size()));
-  }
   limits.velocity.resize(n);
   limits.acceleration.resize(n);
   limits.effort.resize(n);

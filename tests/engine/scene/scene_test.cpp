@@ -1,6 +1,9 @@
 #include "scene/scene.h"
 
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -242,6 +245,49 @@ TEST(Scene, LimitsBlockAndTimeScale) {
             std::string::npos);
   EXPECT_NE(message("", ", \"time_scale\": 0").find("demonstration.time_scale: expected"),
             std::string::npos);
+}
+
+// A disabled block keeps its values, to be enabled later: each is checked as when enabled,
+// with the same message.
+TEST(Scene, ValuesInADisabledBlockAreCheckedAsWhenEnabled) {
+  const std::string robots = test::asset("robots/planar3r.urdf");
+  const std::string demo = test::asset("demos/letter_a.csv");
+  const auto message = [&](const std::string& block) {
+    try {
+      build_problem(load_scene(
+          test::write_temp_file("disabled.json", "{\"robot\": {\"urdf\": \"" + robots +
+                                                     "\"}, \"demonstration\": {\"file\": \"" +
+                                                     demo + "\"}, " + block + "}")));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // Every value of "limits" that can be wrong, and what the refusal says.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"\"acceleration\": [1, 2]",
+       "limits.acceleration: expected one number or 3 (one per joint), got 2"},
+      {"\"acceleration\": [1, 2, 3, 4]",
+       "limits.acceleration: expected one number or 3 (one per joint), got 4"},
+      {"\"acceleration\": -1", "limits.acceleration: expected a number > 0"},
+      {"\"acceleration\": []", "limits.acceleration: expected a number > 0"},
+      {"\"acceleration\": [1, -2, 3]", "limits.acceleration[1]: expected a number > 0"},
+      {"\"velocity_scale\": 0", "limits.velocity_scale: expected a number"},
+      {"\"effort_scale\": -1", "limits.effort_scale: expected a number"},
+      {"\"charge_from\": 1.5", "limits.charge_from: expected a number"},
+      {"\"speed\": 1", "limits.speed: unknown key"},
+  };
+  for (const auto& [value, expected] : bad) {
+    const std::string enabled = message("\"limits\": {" + value + "}");
+    EXPECT_NE(enabled.find(expected), std::string::npos) << value << ": " << enabled;
+    for (const char* flag : {"false", "true"}) {
+      EXPECT_EQ(message("\"limits\": {\"enabled\": " + std::string(flag) + ", " + value + "}"),
+                enabled)
+          << value << ", enabled " << flag;
+    }
+  }
+  // And a disabled block of good values is no limits at all.
+  EXPECT_EQ(message("\"limits\": {\"enabled\": false, \"acceleration\": [1, 2, 3]}"), "no error");
 }
 
 TEST(Scene, SearchSettingsAreReadAndBadOnesNamed) {
