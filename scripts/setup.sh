@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev liburdfdom-dev libtinyxml2-dev nlohmann-json3-dev libcli11-dev libgtest-dev
   liborocos-kdl-dev libkdl-parser-dev libbullet-dev
   libosmesa6-dev libgl-dev libglfw3-dev libimgui-dev libassimp-dev libstb-dev python3-glad xvfb xauth
-  gnuplot-nox parallel python3-yaml
+  gnuplot-nox parallel python3-yaml chromium
   pybind11-dev python3-dev python3-numpy python3-pytest help2man
   clang-14 libfuzzer-14-dev
 )

@@ -76,7 +76,8 @@ isoemp_test(optim_test
 target_compile_definitions(optim_test PRIVATE ${ISOEMP_TEST_SANITIZED})
 isoemp_test(scene_test engine/scene/scene_test.cpp engine/scene/problem_inputs_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp engine/report/joint_trajectory_test.cpp)
-isoemp_test(batch_test engine/batch/batch_manifest_test.cpp engine/batch/batch_runner_test.cpp)
+isoemp_test(batch_test engine/batch/batch_manifest_test.cpp engine/batch/batch_runner_test.cpp
+  engine/batch/batch_summary_test.cpp)
 target_link_libraries(batch_test PRIVATE libisoemp_batch)
 isoemp_test(render_test
   engine/render/render_frame_test.cpp
@@ -145,6 +146,11 @@ foreach(name cli_test run_test import_test experiment_test edit_test batch_comma
 endforeach()
 target_sources(import_test PRIVATE engine/demonstration/c3d_writer.cpp)
 target_compile_definitions(batch_command_test PRIVATE ISOEMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The batch's index.html in a real browser (Debian's chromium, headless).
+find_program(CHROMIUM chromium)
+target_compile_definitions(batch_command_test PRIVATE
+  ISOEMP_CHROMIUM="$<$<BOOL:${CHROMIUM}>:${CHROMIUM}>")
+target_link_libraries(batch_command_test PRIVATE libisoemp_render)
 target_compile_definitions(bad_input_test PRIVATE
   ISOEMP_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
 target_sources(edit_test PRIVATE support/golden_image.cpp app/cli/edit_script_test.cpp)

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -89,7 +91,8 @@ std::vector<std::string> header(const BatchManifest& m, const std::vector<std::s
   for (const std::string& k : m.keys) h.push_back(k);
   for (const char* c : {"status", "error", "initial_total", "result_total"}) h.push_back(c);
   for (const std::string& t : terms) h.push_back(t);
-  for (const char* c : {"mean_ik_error_m", "max_ik_error_m", "executable", "seconds", "folder"})
+  for (const char* c :
+       {"mean_ik_error_m", "max_ik_error_m", "executable", "duration_s", "seconds", "folder"})
     h.push_back(c);
   return h;
 }
@@ -107,9 +110,50 @@ std::vector<std::string> cells(const BatchRow& r, const std::vector<std::string>
     c.push_back(value);
   }
   for (const std::string* s :
-       {&r.mean_ik_error_m, &r.max_ik_error_m, &r.executable, &r.seconds, &r.folder})
+       {&r.mean_ik_error_m, &r.max_ik_error_m, &r.executable, &r.duration_s, &r.seconds, &r.folder})
     c.push_back(*s);
   return c;
+}
+
+// The page's columns, as indices into header(): what a reader looks for first (the verdict,
+// the cost, the duration) next to the picture, then the rest in the CSV's order, the error
+// (long text, of failed jobs only) last.
+std::vector<size_t> page_order(const std::vector<std::string>& head) {
+  const auto index = [&](const char* name) {
+    return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  std::vector<size_t> order;
+  for (const char* first : {"executable", "result_total", "duration_s"})
+    order.push_back(index(first));
+  for (size_t i = 0; i < head.size(); ++i) {
+    if (std::find(order.begin(), order.end(), i) == order.end() && i != index("error")) {
+      order.push_back(i);
+    }
+  }
+  order.push_back(index("error"));
+  return order;
+}
+
+// Whether a column holds measured numbers (shown rounded): not the job's inputs or names.
+bool measured(const std::string& column, const BatchManifest& m) {
+  for (const char* c : {"job", "status", "error", "executable", "folder"}) {
+    if (column == c) return false;
+  }
+  return std::find(m.keys.begin(), m.keys.end(), column) == m.keys.end();
+}
+
+// `text` as a number to 4 significant digits, for reading; "" when it is no number. Plain
+// digits up to 10^15 (12350, not 1.235e+04), exponents for the rest.
+std::string four_digits(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) return "";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  if (std::abs(v) >= 1e4 && std::abs(v) < 1e15) {
+    std::snprintf(buffer, sizeof buffer, "%.0f", std::strtod(buffer, nullptr));
+  }
+  return buffer;
 }
 
 }  // namespace
@@ -162,6 +206,9 @@ BatchRow job_row(const std::string& out, const BatchJob& job, const std::string&
       s["limits"]["executable"].is_boolean()) {
     r.executable = s["limits"]["executable"].get<bool>() ? "true" : "false";
   }
+  if (s.contains("timing") && s["timing"].is_object()) {
+    r.duration_s = number_text(s["timing"].value("duration_s", json()));
+  }
   std::error_code ec;
   r.picture = std::filesystem::is_regular_file(folder + "/final.png", ec);
   return r;
@@ -195,16 +242,19 @@ std::string index_html(const BatchManifest& m, const std::vector<BatchRow>& rows
     << html(title) << "</title>\n<style>\n"
     << "body{font-family:sans-serif;margin:1em}table{border-collapse:collapse}"
        "th,td{border:1px solid #ccc;padding:2px 6px;text-align:right;font-size:90%}"
-       "th{cursor:pointer;background:#eee;position:sticky;top:0}"
-       "td.text{text-align:left}tr.failed td,tr.missing td{background:#fdd}"
-       "img{display:block;width:160px}\n"
+       "th{cursor:pointer;background:#eee;position:sticky;top:0;z-index:1;text-align:center}"
+       "td.text{text-align:left}td.error{max-width:30em}td.verdict-false{color:#b00;"
+       "font-weight:bold}td.none{text-align:center;color:#888}"
+       "tr.failed td,tr.missing td{background:#fdd}img{display:block;width:160px}\n"
     << "</style>\n</head>\n<body>\n<h1>isoemp batch " << html(title) << "</h1>\n<p>" << rows.size()
     << " jobs: " << ok << " ok, " << failed << " failed, " << skipped << " skipped"
     << (missing ? ", " + std::to_string(missing) + " missing" : "")
-    << ". Click a column to sort; click a picture to open the job's folder.</p>\n"
+    << ". Numbers to 4 significant digits: hover one for its full value (summary.csv has them "
+       "all). Click a column to sort; click a picture to open the job's folder.</p>\n"
     << "<table id=\"jobs\">\n<thead>\n<tr><th>picture</th>";
   const std::vector<std::string> head = header(m, terms);
-  for (const std::string& c : head) h << "<th>" << html(c) << "</th>";
+  const std::vector<size_t> order = page_order(head);
+  for (const size_t i : order) h << "<th>" << html(head[i]) << "</th>";
   h << "</tr>\n</thead>\n<tbody>\n";
   for (const BatchRow& r : rows) {
     const std::string href = url(r.folder) + "/";
@@ -215,27 +265,36 @@ std::string index_html(const BatchManifest& m, const std::vector<BatchRow>& rows
     }
     h << "</td>";
     const std::vector<std::string> c = cells(r, terms);
-    for (size_t i = 0; i < c.size(); ++i) {
-      const bool last = i + 1 == c.size();
-      double ignored = 0;
-      char tail = 0;
-      const bool numeric = std::sscanf(c[i].c_str(), "%lf%c", &ignored, &tail) == 1;
-      h << "<td" << (numeric || c[i].empty() ? "" : " class=\"text\"") << ">";
-      if (last) {
-        h << "<a href=\"" << href << "\">" << html(c[i]) << "</a>";
+    for (const size_t i : order) {
+      const std::string& column = head[i];
+      const std::string rounded = measured(column, m) ? four_digits(c[i]) : "";
+      if (column == "folder") {
+        h << "<td class=\"text\"><a href=\"" << href << "\">" << html(c[i]) << "</a></td>";
+      } else if (!rounded.empty()) {  // sorted by the full value, shown rounded
+        h << "<td title=\"" << html(c[i]) << "\" data-v=\"" << html(c[i]) << "\">" << rounded
+          << "</td>";
+      } else if (column == "duration_s" && c[i].empty()) {
+        h << "<td class=\"none\" data-v=\"\">&mdash;</td>";
       } else {
-        h << html(c[i]);
+        const bool numeric = !four_digits(c[i]).empty();
+        const std::string cls = column == "executable"    ? "verdict-" + c[i]
+                                : column == "error"       ? "text error"
+                                : numeric || c[i].empty() ? ""
+                                                          : "text";
+        h << "<td" << (cls.empty() ? "" : " class=\"" + html(cls) + "\"") << ">" << html(c[i])
+          << "</td>";
       }
-      h << "</td>";
     }
     h << "</tr>\n";
   }
   h << "</tbody>\n</table>\n<script>\n"
-    << "// Sort by a column on click (numbers as numbers, empty cells last); again to reverse.\n"
+    << "// Sort by a column on click (numbers as numbers by their full value, data-v, empty\n"
+       "// cells last); again to reverse.\n"
        "(function(){var t=document.getElementById('jobs');var hs=t.tHead.rows[0].cells;\n"
+       "function v(e){var d=e.getAttribute('data-v');return d===null?e.textContent:d;}\n"
        "for(var i=0;i<hs.length;i++){(function(c){var up=true;hs[c].onclick=function(){\n"
        "var b=t.tBodies[0];var rs=Array.prototype.slice.call(b.rows);\n"
-       "rs.sort(function(x,y){var a=x.cells[c].textContent,d=y.cells[c].textContent;\n"
+       "rs.sort(function(x,y){var a=v(x.cells[c]),d=v(y.cells[c]);\n"
        "if(a===''||d==='')return (a==='')-(d==='');var p=parseFloat(a),q=parseFloat(d);\n"
        "var r=(!isNaN(p)&&!isNaN(q)&&isFinite(a)&&isFinite(d))?p-q:a.localeCompare(d);\n"
        "return up?r:-r;});up=!up;rs.forEach(function(r){b.appendChild(r);});};})(i);}})();\n"

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "render/png_image.h"
 #include "support/cli_runner.h"
 #include "support/test_paths.h"
 
@@ -169,6 +170,152 @@ TEST(BatchCommand, RunsEveryJobWritesTheTablesResumesAndForces) {
                        &err, &stdout_text),
             0);
   EXPECT_NE(stdout_text.find("2 ok, 0 failed, 0 skipped"), std::string::npos) << stdout_text;
+}
+
+// Runs headless Chromium on `page` with `args` (--dump-dom, --screenshot=...); its stdout.
+std::string chromium(const std::string& args, const std::string& page) {
+  const std::string base = fs::absolute(page).parent_path() / "chromium";
+  const std::string command = std::string(ISOEMP_CHROMIUM) +
+                              " --headless --no-sandbox --disable-gpu --hide-scrollbars "
+                              "--virtual-time-budget=5000 --user-data-dir=" +
+                              base + "_profile " + args + " file://" + fs::absolute(page).string() +
+                              " >" + base + "_out.txt 2>" + base + "_err.txt";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command << "\n"
+                                             << read_text_file(base + "_err.txt");
+  return read_text_file(base + "_out.txt");
+}
+
+// What a number shown to 4 significant digits may differ from its full value.
+void expect_four_digits(const std::string& shown, const std::string& full) {
+  const double v = std::stod(full);
+  EXPECT_LE(std::abs(std::stod(shown) - v), 5e-4 * std::abs(v)) << shown << " for " << full;
+  const std::string mantissa = shown.substr(0, shown.find('e'));
+  const size_t first = mantissa.find_first_of("123456789");
+  int digits = 0;
+  for (size_t i = first; first != std::string::npos && i < mantissa.size(); ++i)
+    digits += std::isdigit(static_cast<unsigned char>(mantissa[i])) != 0;
+  // Trailing zeros of a whole number (12350) are places, not digits.
+  if (mantissa.find('.') == std::string::npos) {
+    for (size_t i = mantissa.size(); i > first + 1 && mantissa[i - 1] == '0'; --i) --digits;
+  }
+  EXPECT_LE(digits, 4) << shown;
+}
+
+// The page as a person opens it: headless Chromium, 1400 px wide. It renders; the DOM table
+// has one row per job with the values rounded and the full value as tooltip; the verdict is
+// in view without scrolling right; the header stays in view while scrolling down.
+TEST(BatchCommand, IndexPageInHeadlessChromium) {
+  ASSERT_STRNE(ISOEMP_CHROMIUM, "") << "chromium not found at configure time (scripts/setup.sh)";
+  const std::string dir =
+      letter_batch("batch_page", "\"shape.basis\": [5, 10, 20, 5000]",
+                   ", \"size\": \"160x120\", \"set\": {\"limits.enabled\": true}");
+  const std::string out = dir + "/out";
+  const std::string args = "batch " + dir + "/manifest.json --out " + out + kFew;
+  std::string err;
+  ASSERT_EQ(run_isoemp(args, &err), 1) << err;  // basis 5000: more than the samples
+  auto rows = csv_rows(out + "/summary.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  const std::vector<std::string> head = rows[0];
+  const std::string timed = rows[2][column(head, "folder")];
+  // A result whose summary.json has a timing (as `run` writes it once it times the path).
+  {
+    auto summary = nlohmann::json::parse(read_text_file(out + "/" + timed + "/summary.json"));
+    summary["timing"] = {{"duration_s", 1.23456789}, {"slowdown", 1.5}};
+    std::ofstream(out + "/" + timed + "/summary.json") << summary.dump(2);
+  }
+  ASSERT_EQ(run_isoemp(args + " --collect", &err), 1) << err;  // the failed job again
+  rows = csv_rows(out + "/summary.csv");
+  EXPECT_EQ(rows[2][column(head, "duration_s")], "1.23456789");
+
+  // A copy of the page that measures itself once loaded, into attributes of <body>.
+  std::string page = read_text_file(out + "/index.html");
+  page.insert(page.rfind("</body>"), R"(<script>
+window.addEventListener('load', function() {
+  var b = document.body, t = document.getElementById('jobs'), hs = t.tHead.rows[0].cells;
+  for (var i = 0; i < hs.length; i++)
+    if (hs[i].textContent === 'executable')
+      b.setAttribute('data-executable-right', Math.ceil(hs[i].getBoundingClientRect().right));
+  b.setAttribute('data-width', window.innerWidth);
+  window.scrollTo(0, t.getBoundingClientRect().top + window.scrollY + 60);
+  b.setAttribute('data-scrolled', Math.round(window.scrollY));
+  b.setAttribute('data-table-top', Math.round(t.getBoundingClientRect().top));
+  b.setAttribute('data-header-top', Math.round(hs[0].getBoundingClientRect().top));
+});
+</script>
+)");
+  std::ofstream(out + "/probe.html") << page;
+  const std::string dom = chromium("--window-size=1400,400 --dump-dom", out + "/probe.html");
+  const auto attribute = [&](const std::string& name) {
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(dom, m, std::regex(name + "=\"(-?\\d+)\""))) << name;
+    return m.empty() ? 0 : std::stoi(m[1]);
+  };
+  EXPECT_EQ(attribute("data-width"), 1400);
+  EXPECT_LE(attribute("data-executable-right"), 1400);
+  EXPECT_GT(attribute("data-scrolled"), 0);
+  EXPECT_LT(attribute("data-table-top"), -50);  // the table went up past the window's top...
+  EXPECT_EQ(attribute("data-header-top"), 0);   // ...and its header stayed
+
+  // The table as the browser built it: one row per job; the values rounded, full in the title.
+  const std::string body =
+      dom.substr(dom.find("<tbody>"), dom.find("</tbody>") - dom.find("<tbody>"));
+  const std::regex row_re("<tr class=\"(\\w+)\">(.*?)</tr>");
+  const std::regex cell_re("<td([^>]*)>(.*?)</td>");
+  const std::regex title_re("title=\"([^\"]*)\"");
+  std::vector<std::string> th;
+  const std::string thead =
+      dom.substr(dom.find("<thead>"), dom.find("</thead>") - dom.find("<thead>"));
+  const std::regex th_re("<th>(.*?)</th>");
+  for (auto t = std::sregex_iterator(thead.begin(), thead.end(), th_re);
+       t != std::sregex_iterator(); ++t)
+    th.push_back((*t)[1]);
+  ASSERT_EQ(th.size(), head.size() + 1);
+  EXPECT_EQ(th[1], "executable");
+  EXPECT_EQ(th[2], "result_total");
+  EXPECT_EQ(th[3], "duration_s");
+  const auto at = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(th.begin(), th.end(), name) - th.begin());
+  };
+  int job = 0, rounded = 0;
+  for (auto r = std::sregex_iterator(body.begin(), body.end(), row_re); r != std::sregex_iterator();
+       ++r, ++job) {
+    const std::string row_text = (*r)[2];
+    std::vector<std::pair<std::string, std::string>> cells;
+    for (auto c = std::sregex_iterator(row_text.begin(), row_text.end(), cell_re);
+         c != std::sregex_iterator(); ++c)
+      cells.emplace_back((*c)[1], (*c)[2]);
+    ASSERT_EQ(cells.size(), th.size()) << row_text;
+    const std::vector<std::string>& csv = rows.at(job + 1);
+    EXPECT_EQ(cells[at("job")].second, csv[0]);
+    if ((*r)[1] != "ok") continue;  // the failed job's error has commas: csv_rows splits it
+    EXPECT_EQ(cells[at("executable")].second, csv[column(head, "executable")]);
+    for (const char* name :
+         {"result_total", "initial_total", "mean_ik_error_m", "max_ik_error_m", "ik"}) {
+      const std::string full = csv[column(head, name)];
+      ASSERT_FALSE(full.empty()) << name;
+      std::smatch title;
+      ASSERT_TRUE(std::regex_search(cells[at(name)].first, title, title_re))
+          << cells[at(name)].first;
+      EXPECT_EQ(title[1], full) << name;
+      expect_four_digits(cells[at(name)].second, full);
+      rounded += cells[at(name)].second != full;
+    }
+    const std::string duration = cells[at("duration_s")].second;
+    EXPECT_EQ(duration, csv[column(head, "folder")] == timed ? "1.235" : "\u2014") << job;
+  }
+  EXPECT_EQ(job, 4);
+  EXPECT_GT(rounded, 0);  // ten-digit values were shortened
+
+  // It renders: a 1400 x 900 picture with the thumbnails' colours in it.
+  const std::string shot = out + "/page.png";
+  chromium("--window-size=1400,900 --screenshot=" + shot, out + "/index.html");
+  const isoemp::Image image = isoemp::read_png(shot);
+  EXPECT_EQ(image.width, 1400);
+  EXPECT_EQ(image.height, 900);
+  std::set<uint32_t> colours;
+  for (size_t i = 0; i + 3 < image.rgba.size(); i += 4)
+    colours.insert(image.rgba[i] << 16 | image.rgba[i + 1] << 8 | image.rgba[i + 2]);
+  EXPECT_GT(colours.size(), 50u);
 }
 
 TEST(BatchCommand, AChangedInputFileRerunsOnlyItsJobs) {
