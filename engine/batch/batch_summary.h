@@ -38,10 +38,9 @@ BatchRow job_row_without_result(const BatchJob& job, const std::string& status,
 std::string summary_csv(const BatchManifest& manifest, const std::vector<BatchRow>& rows);
 // A static page with the same table for a person: each row's thumbnail (final.png, linked to
 // its folder), then executable, result_total and duration_s, then the other columns (error
-// last); measured
-// numbers shown to 4 significant digits with the full value as the cell's tooltip (title);
-// sortable by any column (by the full values); the header stays in view while scrolling.
-// Opens from disk; no server.
+// last); measured numbers shown to 4 significant digits with the full value as the cell's
+// tooltip (title); sortable by any column (by the full values); the header stays in view
+// while scrolling. Opens from disk; no server.
 std::string index_html(const BatchManifest& manifest, const std::vector<BatchRow>& rows);
 
 // A CSV text as rows of cells (quotes as summary_csv writes them). Throws Error naming

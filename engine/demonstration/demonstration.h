@@ -21,7 +21,6 @@ struct Demonstration {
   double rate = 0.0;
   std::string units = "m";
   int filled_samples = 0;
-  std::vector<std::string> warnings;  // the reader's (CaptureTrack::warnings), for the user
 
   int samples() const { return static_cast<int>(t.size()); }
   double dt() const { return samples() > 1 ? (t[samples() - 1] - t[0]) / (samples() - 1) : 0.0; }

@@ -185,7 +185,6 @@ Demonstration prepare_demonstration(const CaptureTrack& track, const Demonstrati
   d.rate = track.rate;
   d.units = units;
   d.filled_samples = filled;
-  d.warnings = track.warnings;
   // Resampling over the same time span.
   const auto& rs = o.resample;
   if (rs.rate && rs.samples) throw Error(file + ": resample to a rate or a sample count, not both");
