@@ -113,7 +113,9 @@ TEST(JointLimitsSettings, ScalesRulesAndErrors) {
               std::string::npos)
         << e.what();
   }
-  s.enabled = false;
+  s.enabled = false;  // a disabled block's values are checked all the same
+  EXPECT_THROW(joint_limits(model, s, "x"), Error);
+  s.acceleration = {4.0};
   EXPECT_TRUE(joint_limits(model, s, "x").empty());
   // An effort of 0 in the URDF names the joint and the attribute.
   const std::string urdf = R"(<robot name="p"><link name="b"/><link name="l"/>
