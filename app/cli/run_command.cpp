@@ -6,6 +6,7 @@
 
 #include "batch/scene_run.h"
 #include "commands.h"
+#include "demonstration/demonstration_loader.h"
 #include "dynamics/inverse_dynamics.h"
 #include "dynamics/limits_verdict.h"
 #include "headless_pictures.h"
@@ -103,6 +104,14 @@ void add_run_command(CLI::App& app) {
     run.threads = opt->threads;
     run.png = opt->png;
     run.frames = opt->frames;
+    // What the C3D reader had to decide (e.g. counts claiming more frames than the file
+    // holds), as `isoemp import` says it.
+    if (scene.demonstration.options.format == "c3d") {
+      const std::string file = scene.resolve(scene.demonstration.file);
+      for (const std::string& w : inspect_capture(file, scene.demonstration.options).warnings) {
+        std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), w.c_str());
+      }
+    }
     if (opt->dynamics) {  // fail before the run
       const RobotModel model = RobotModel::from_urdf_file(
           scene.resolve(scene.robot.urdf), scene.robot.base_link, scene.robot.tip_link);

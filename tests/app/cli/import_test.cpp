@@ -132,6 +132,24 @@ TEST(ImportCommand, CountsClaimingMoreFramesThanTheFileHoldsReadWhatItHolds) {
   const Demonstration letter = read_csv_demonstration(test::asset("demos/letter_a.csv"));
   ASSERT_EQ(d.samples(), 29);
   EXPECT_NEAR(d.position(28, 0), letter.position(28, 0), 1e-6);
+
+  // A scene on the file runs on the 29 frames and says so too.
+  const std::string dir = test::temp_path("optotrak_scene");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/scene.json") << R"({
+    "robot": {"urdf": ")" + test::asset("robots/planar3r.urdf") +
+                                            R"("},
+    "demonstration": {"file": ")" + c3d + R"(", "marker": "Pen", "up_axis": "y"},
+    "location": {"xyz": [0.98, 0.35, 0.0]}, "shape": {"basis": 5}, "ik": {"q0": [0.3, 0.5, 0.5]},
+    "optimizer": {"rollouts": 2, "updates": 1, "seed": 1}
+  })";
+  ASSERT_EQ(
+      isoemp::test::run_isoemp("run " + dir + "/scene.json --quiet --out " + dir + "/out", &err), 0)
+      << err;
+  EXPECT_EQ(err.find(c3d + ": warning: " + warning + "\n"), 0u) << err;
+  const auto summary =
+      nlohmann::json::parse(isoemp::test::read_text_file(dir + "/out/summary.json"));
+  EXPECT_EQ(summary["samples"].get<int>(), 29);
 }
 
 // A vendor's export: the header overstates the frames, a label repeats, Vicon's subject
