@@ -22,7 +22,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // A limit binds at a grid point when the profile uses it to within this fraction.
 constexpr double kBindingTolerance = 1e-3;
 // Tries of the limits verdict on the delivered samples before they are handed back.
-constexpr int kAttempts = 4;
+constexpr int kAttempts = 8;
 
 std::string number_text(double v) {
   char buffer[32];
@@ -146,6 +146,29 @@ double jerk_ratio(const Retiming& r, const JointLimits& limits) {
       .maxCoeff();
 }
 
+// Where a delivered sample passes a velocity or acceleration limit (finite differences, as
+// the verdict), the pace over the grid points within two samples of it is capped below the
+// profile's by the excess (s' scales velocity, s'^2 acceleration), a little more for margin.
+void lower_pace_where_passed(const Eigen::VectorXd& grid, const TimeParameterization& profile,
+                             const Retiming& r, const JointLimits& limits, Eigen::VectorXd& pace) {
+  const Eigen::MatrixXd qd = joint_velocities(r.q, r.dt), qdd = joint_accelerations(r.q, r.dt);
+  const Eigen::Index K = r.q.rows();
+  for (Eigen::Index k = 0; k < K; ++k) {
+    const double over = std::max(
+        (qd.row(k).cwiseAbs().transpose().array() / limits.velocity.array()).maxCoeff(),
+        std::sqrt(
+            (qdd.row(k).cwiseAbs().transpose().array() / limits.acceleration.array()).maxCoeff()));
+    if (!(over > 1.0)) continue;
+    const double s0 = r.s[std::max<Eigen::Index>(k - 2, 0)];
+    const double s1 = r.s[std::min<Eigen::Index>(k + 2, K - 1)];
+    for (Eigen::Index i = 0; i < grid.size(); ++i) {
+      if (grid[i] < s0 || grid[i] > s1) continue;
+      const double at = std::sqrt(std::max(profile.x()[i], 0.0));
+      pace[i] = std::min(pace[i], at / (over * 1.002));
+    }
+  }
+}
+
 }  // namespace
 
 const char* timing_mode_name(TimingMode mode) {
@@ -221,9 +244,10 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
       // No inertials: velocity and acceleration only, as the verdict judges it.
     }
   }
-  const Eigen::VectorXd pace = Eigen::VectorXd::Constant(G + 1, follow ? 1.0 : settings.max_pace);
-  // The limits the grid keeps; tightened where the delivered samples' verdict finds a
-  // limit passed between the grid points.
+  // The pace bound, lowered where the delivered samples' verdict finds a velocity or an
+  // acceleration passed between the grid points (by the excess: s' scales velocity, s'^2
+  // acceleration); a torque passed lowers that joint's effort for the grid.
+  Eigen::VectorXd pace = Eigen::VectorXd::Constant(G + 1, follow ? 1.0 : settings.max_pace);
   JointLimits kept = limits;
   // Under a jerk limit the profile is smoothed until the delivered samples keep it.
   for (int attempt = 0;; ++attempt) {
@@ -264,17 +288,15 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
       if (w > G) break;
     }
     const LimitsVerdict verdict = limits_verdict(model, limits, r.q, r.dt);
-    std::fprintf(stderr, "attempt %d dur %g worst %g %s %d\n", attempt, r.duration,
-                 verdict.worst_ratio, verdict.worst_kind.c_str(), verdict.worst_joint);
     // Within a thousandth (the verdict allows 1 %); a torque the grid did not constrain
     // cannot be helped by tightening it.
     if (verdict.worst_ratio <= 1.001 || attempt + 1 == kAttempts) break;
-    if (verdict.worst_kind == "torque" && !dynamics) break;
-    const int j = verdict.worst_joint;
-    const double f = 1.0 / (verdict.worst_ratio * (1.0 + 1e-3));
-    if (verdict.worst_kind == "velocity") kept.velocity[j] *= f;
-    if (verdict.worst_kind == "acceleration") kept.acceleration[j] *= f;
-    if (verdict.worst_kind == "torque") kept.effort[j] *= f;
+    if (verdict.worst_kind == "torque") {
+      if (!dynamics) break;
+      kept.effort[verdict.worst_joint] /= verdict.worst_ratio * (1.0 + 1e-3);
+      continue;
+    }
+    lower_pace_where_passed(grid.s, optimal, r, limits, pace);
   }
   return finish();
 }
