@@ -87,11 +87,16 @@ py::dict run(const std::string& scene_json, const std::string& scene_path,
   }
   const auto& history = optimizer->history();
   const Snapshot& result = *optimizer->result();
-  const RunRecord record{scene, *problem, history, result, seconds};
+  const DeliveredTrajectory delivered = deliver(*problem, result);
+  const RunRecord record{scene, *problem, history, result, seconds, &delivered};
   py::dict r;
   const Eigen::Index T = result.q.rows();
-  r["t"] = Eigen::VectorXd(Eigen::VectorXd::LinSpaced(T, 0.0, problem->dt * (T - 1)));
-  r["q"] = result.q;
+  // t and q as joints.csv holds them (the delivered timing); the search's path beside them.
+  const Eigen::Index K = delivered.timing.q.rows();
+  r["t"] = Eigen::VectorXd(Eigen::VectorXd::LinSpaced(K, 0.0, delivered.timing.dt * (K - 1)));
+  r["q"] = delivered.timing.q;
+  r["path_t"] = Eigen::VectorXd(Eigen::VectorXd::LinSpaced(T, 0.0, problem->dt * (T - 1)));
+  r["path_q"] = result.q;
   r["X_W"] = result.X_W;
   r["X_D"] = result.X_D;
   r["X_H"] = problem->X_H;

@@ -163,3 +163,26 @@ def test_the_example_script_runs(tmp_path):
                        env={**os.environ, "ISOEMP_EXAMPLE_UPDATES": "2"})
     assert p.returncode == 0, p.stderr
     assert "v1" in p.stdout and "best v1" in p.stdout
+
+
+def test_retime_times_a_joint_path_within_the_limits(tmp_path):
+    # A 3R path one second long, then retimed: follow keeps it (within its limits), fastest
+    # runs it at the limits, and the CLI gives the same samples.
+    t = np.linspace(0.0, 1.0, 101)
+    q = np.stack([0.5 * (1 - np.cos(np.pi * t)), 0.2 * t, -0.1 * t], axis=1)
+    t1, q1 = isoemp.retime(t, q, PLANAR, mode="follow")
+    np.testing.assert_array_equal(q1, q)
+    t2, q2 = isoemp.retime(t, q, PLANAR, mode="fastest", rate=200)
+    assert q2.shape[1] == 3 and abs(t2[1] - 0.005) < 1e-12
+    assert t2[-1] < 1.0 and np.abs(q2[-1] - q[-1]).max() < 1e-12
+    csv = tmp_path / "path.csv"
+    np.savetxt(csv, np.column_stack([t, q]), delimiter=",", comments="",
+               header="t,joint_1,joint_2,joint_3")
+    cli("retime", "--joints", str(csv), "--urdf", PLANAR, "--mode", "fastest", "--rate", "200",
+        "--out", str(tmp_path / "out.csv"))
+    _, cli_q = read_csv(tmp_path / "out.csv")
+    np.testing.assert_allclose(cli_q[:, 1:], q2, rtol=0, atol=1e-12)
+    with pytest.raises(isoemp.Error, match="increasing"):
+        isoemp.retime(t[::-1], q, PLANAR)
+    with pytest.raises(isoemp.Error, match="columns"):
+        isoemp.retime(t, q[:, :2], PLANAR)

@@ -115,14 +115,17 @@ _TERMS = ["total", "ik", "dissimilarity", "collision", "via_point", "joint_accel
 class Result:
     """What isoemp.run delivers (the files `isoemp run` writes hold the same).
 
-    t (T), q (T x n), X_W, X_D, X_H (T x 3), e (T), T_WD (4 x 4), joint_names,
+    t (K), q (K x n): the delivered timing, as joints.csv; path_t (T), path_q (T x n): the
+    search's path on the demonstration's clock, with X_W, X_D, X_H (T x 3), e (T); T_WD (4 x 4),
+    joint_names,
     cost: {term: {"initial": c0, "result": c}}, summary: summary.json as a dict,
     costs: {"update", "total", "ik", ..., "seconds": one value per update}, stopped: the
     on_update callback ended the search.
     """
 
     def __init__(self, raw):
-        for key in ("t", "q", "X_W", "X_D", "X_H", "e", "T_WD", "joint_names", "stopped"):
+        for key in ("t", "q", "path_t", "path_q", "X_W", "X_D", "X_H", "e", "T_WD", "joint_names",
+                    "stopped"):
             setattr(self, key, raw[key])
         self.cost = {term: {"initial": raw["initial"][term], "result": raw["result"][term]}
                      for term in _TERMS}

@@ -131,8 +131,8 @@ std::vector<double> clearance_column(const std::string& csv) {
   while (std::getline(in, line)) {
     std::istringstream row(line);
     std::string cell;
-    for (int k = 0; k <= 11 && std::getline(row, cell, ','); ++k) {
-      if (k == 11) out.push_back(std::stod(cell));
+    for (int k = 0; k <= 12 && std::getline(row, cell, ','); ++k) {
+      if (k == 12) out.push_back(std::stod(cell));
     }
   }
   return out;
