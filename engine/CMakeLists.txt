@@ -40,6 +40,7 @@ add_library(libisoemp
   optim/worker_pool.cpp
   optim/isoemp_optimizer.cpp
   optim/stomp_optimizer.cpp
+  optim/rigid_fit.cpp
   scene/scene.cpp
   scene/problem_builder.cpp
   report/atomic_file.cpp

@@ -71,6 +71,7 @@ isoemp_test(optim_test
   engine/optim/search_distribution_test.cpp
   engine/optim/isoemp_optimizer_test.cpp
   engine/optim/stomp_optimizer_test.cpp
+  engine/optim/rigid_fit_test.cpp
   engine/optim/worker_pool_test.cpp
   engine/optim/worker_pool_race_test.cpp)
 target_compile_definitions(optim_test PRIVATE ${ISOEMP_TEST_SANITIZED})

@@ -13,11 +13,12 @@
 namespace isoemp {
 namespace {
 
-// One method's clean total cost per update over the placements, and its deformation.
+// One method's clean total cost per update over the placements, its deformation and its
+// first and last cost terms.
 struct Series {
-  std::vector<std::vector<double>> cost;                // [update][placement]
-  std::vector<double> deviation;                        // [placement], m
-  std::vector<double> collision_first, collision_last;  // [placement]
+  std::vector<std::vector<double>> cost;   // [update][placement]
+  std::vector<double> deviation;           // [placement], m
+  std::vector<CostBreakdown> first, last;  // [placement]
   explicit Series(int K) : cost(K + 1) {}
   void add(const Problem& problem, const std::vector<std::shared_ptr<const Snapshot>>& h) {
     // A converged search ends early: its last cost stands for the rest.
@@ -25,15 +26,45 @@ struct Series {
       cost[u].push_back(h[std::min(u, h.size() - 1)]->cost.total);
     }
     deviation.push_back(mean_deviation(problem, *h.back()));
-    collision_first.push_back(h.front()->cost.collision);
-    collision_last.push_back(h.back()->cost.collision);
+    first.push_back(h.front()->cost);
+    last.push_back(h.back()->cost);
   }
   double mean(int u) const { return mean_of(cost[u]); }
   double stdev(int u) const { return std_of(cost[u]); }
-  double first() const { return mean(0); }
-  double last() const { return mean(static_cast<int>(cost.size()) - 1); }
+  int K() const { return static_cast<int>(cost.size()) - 1; }
+  double first_mean() const { return mean(0); }
+  double last_mean() const { return mean(K()); }
   double deviation_cm() const { return 100 * mean_of(deviation); }
+  // The mean of one cost term over the placements.
+  static double term(const std::vector<CostBreakdown>& c, double CostBreakdown::*field) {
+    std::vector<double> v;
+    for (const CostBreakdown& b : c) v.push_back(b.*field);
+    return mean_of(v);
+  }
+  // "tracking a, dissimilarity b, collision c" (the means), for the report's reasons.
+  static std::string terms(const std::vector<CostBreakdown>& c, const char* ik_name) {
+    return std::string(ik_name) + " " + fmt(term(c, &CostBreakdown::ik), 1) + ", dissimilarity " +
+           fmt(term(c, &CostBreakdown::dissimilarity), 1) + ", collision " +
+           fmt(term(c, &CostBreakdown::collision), 1);
+  }
 };
+
+// The first update from which the mean of `a` stays below that of `b` to the end; -1 when it
+// does not end below.
+int below_from(const Series& a, const Series& b) {
+  int from = -1;
+  for (int u = a.K(); u >= 0 && a.mean(u) < b.mean(u); --u) from = u;
+  return from;
+}
+
+// A STOMP column: its results.json prefix, its name, its colour in cost.png, its settings.
+struct Variant {
+  std::string key, name, colour;
+  StompSettings settings;
+  Series series;
+};
+
+const char* held(bool yes) { return yes ? "**held**" : "**not held**"; }
 
 }  // namespace
 
@@ -46,22 +77,32 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
     base.optimizer.rollouts = 8;
   }
   const int K = base.optimizer.updates;
+  const double w = base.weights.w, v1 = base.weights.v1;
   // The baseline as the paper computes it: STOMP's per-step update from the same start, its
   // cost the scene's C_MP on the FK path of the saturated joints (the distance to the
   // demonstration placed in W costs v1, as a deformation does). Variants: that distance also
-  // weighted w (as ISOEMP pays w for its IK residual), and one weight per roll-out (ISOEMP's
-  // update).
+  // weighted w (as ISOEMP pays w for its IK residual), one weight per roll-out (ISOEMP's
+  // update), and the floating one: ISOEMP's C with the letter rigidly fitted onto each path.
   StompSettings stomp;
   stomp.sigma = 0.01;  // rad: a tip motion of about ISOEMP's shape noise
-  StompSettings stomp_w = stomp;
-  stomp_w.tracking_weight = -1.0;
-  StompSettings stomp_episodic = stomp;
-  stomp_episodic.per_step = false;
+  std::vector<Variant> variants = {
+      {"stomp", "STOMP (paper's cost)", "#c0392b", stomp, Series(K)},
+      {"stomp_w", "STOMP, distance also x w", "#e67e22", stomp, Series(K)},
+      {"stomp_episodic", "STOMP, one weight per roll-out", "#7f7f7f", stomp, Series(K)},
+      {"stomp_floating", "STOMP, floating", "#27ae60", stomp, Series(K)}};
+  variants[1].settings.tracking_weight = -1.0;
+  variants[2].settings.per_step = false;
+  variants[3].settings.tracking_weight = -1.0;
+  variants[3].settings.floating = true;
+  const Variant& sto = variants[0];
+  const Variant& stv = variants[1];
+  const Variant& ste = variants[2];
+  const Variant& stf = variants[3];
 
   // Placements around the scene's: the letter stays partly out of reach and near the circle.
   std::mt19937_64 rng(cx.options.seed);
   std::uniform_real_distribution<double> shift(-0.05, 0.05), turn(-0.2, 0.2);
-  Series iso(K), sto(K), stv(K), ste(K);
+  Series iso(K);
   for (int k = 0; k < placements; ++k) {
     Scene s = base;
     s.location.xyz.x() += shift(rng);
@@ -71,149 +112,202 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
     const IsoempRun a = run_isoemp(s, cx.options.threads);
     iso.add(*a.problem, a.history);
     const std::shared_ptr<const Problem> problem = build_problem(s);
-    StompOptimizer b(problem, stomp, cx.options.threads);
-    b.run();
-    sto.add(*problem, b.history());
-    StompOptimizer c(problem, stomp_w, cx.options.threads);
-    c.run();
-    stv.add(*problem, c.history());
-    StompOptimizer d(problem, stomp_episodic, cx.options.threads);
-    d.run();
-    ste.add(*problem, d.history());
-    if (k == 0) {
-      // Nearly from above: the letter is planar.
-      cx.picture(*a.problem, *a.result, "isoemp_final", 1.3);
-      cx.picture(*problem, *b.history().back(), "stomp_final", 1.3);
+    for (Variant& v : variants) {
+      StompOptimizer b(problem, v.settings, cx.options.threads);
+      b.run();
+      v.series.add(*problem, b.history());
+      if (k == 0 && (&v == &sto || &v == &stf)) {
+        // Nearly from above: the letter is planar.
+        cx.picture(*problem, *b.history().back(), v.key + "_final", 1.3);
+      }
     }
+    if (k == 0) cx.picture(*a.problem, *a.result, "isoemp_final", 1.3);
   }
 
   nlohmann::json r;
   std::ostringstream csv, dat;
-  csv << "update,isoemp_mean,isoemp_std,stomp_mean,stomp_std,stomp_w_mean,stomp_w_std,"
-         "stomp_episodic_mean,stomp_episodic_std\n";
+  csv << "update,isoemp_mean,isoemp_std";
+  for (const Variant& v : variants) csv << "," << v.key << "_mean," << v.key << "_std";
+  csv << "\n";
   int crossover = -1;
   for (int u = 0; u <= K; ++u) {
     r["isoemp_mean"].push_back(iso.mean(u));
     r["isoemp_std"].push_back(iso.stdev(u));
-    r["stomp_mean"].push_back(sto.mean(u));
-    r["stomp_std"].push_back(sto.stdev(u));
-    r["stomp_w_mean"].push_back(stv.mean(u));
-    r["stomp_w_std"].push_back(stv.stdev(u));
-    r["stomp_episodic_mean"].push_back(ste.mean(u));
-    r["stomp_episodic_std"].push_back(ste.stdev(u));
-    if (crossover < 0 && iso.mean(u) < sto.mean(u)) crossover = u;
-    csv << u << "," << iso.mean(u) << "," << iso.stdev(u) << "," << sto.mean(u) << ","
-        << sto.stdev(u) << "," << stv.mean(u) << "," << stv.stdev(u) << "," << ste.mean(u) << ","
-        << ste.stdev(u) << "\n";
-    dat << u << " " << iso.mean(u) << " " << iso.stdev(u) << " " << sto.mean(u) << " "
-        << sto.stdev(u) << " " << stv.mean(u) << " " << ste.mean(u) << "\n";
+    csv << u << "," << iso.mean(u) << "," << iso.stdev(u);
+    dat << u << " " << iso.mean(u) << " " << iso.stdev(u);
+    for (const Variant& v : variants) {
+      r[v.key + "_mean"].push_back(v.series.mean(u));
+      r[v.key + "_std"].push_back(v.series.stdev(u));
+      csv << "," << v.series.mean(u) << "," << v.series.stdev(u);
+      dat << " " << v.series.mean(u) << " " << v.series.stdev(u);
+    }
+    csv << "\n";
+    dat << "\n";
+    if (crossover < 0 && iso.mean(u) < sto.series.mean(u)) crossover = u;
   }
-  r["isoemp_final_mean"] = iso.last();
-  r["stomp_final_mean"] = sto.last();
+  r["isoemp_final_mean"] = iso.last_mean();
   r["isoemp_final_std"] = iso.stdev(K);
-  r["stomp_final_std"] = sto.stdev(K);
-  r["stomp_w_final_mean"] = stv.last();
-  r["stomp_episodic_final_mean"] = ste.last();
-  r["stomp_sigma_rad"] = stomp.sigma;
-  r["stomp_w_tracking_weight"] = base.weights.w;
-  r["first_update_isoemp_below"] = crossover;
   r["isoemp_deviation_cm"] = iso.deviation_cm();
-  r["stomp_deviation_cm"] = sto.deviation_cm();
-  r["stomp_w_deviation_cm"] = stv.deviation_cm();
-  r["stomp_episodic_deviation_cm"] = ste.deviation_cm();
-  r["isoemp_final_collision_mean"] = mean_of(iso.collision_last);
-  r["stomp_initial_collision_mean"] = mean_of(sto.collision_first);
-  r["stomp_final_collision_mean"] = mean_of(sto.collision_last);
+  r["isoemp_final_collision_mean"] = Series::term(iso.last, &CostBreakdown::collision);
+  for (const Variant& v : variants) {
+    r[v.key + "_final_mean"] = v.series.last_mean();
+    r[v.key + "_final_std"] = v.series.stdev(K);
+    r[v.key + "_deviation_cm"] = v.series.deviation_cm();
+    r[v.key + "_isoemp_below_from"] = below_from(iso, v.series);
+  }
+  r["stomp_sigma_rad"] = stomp.sigma;
+  r["stomp_w_tracking_weight"] = w;
+  r["first_update_isoemp_below"] = crossover;
+  r["stomp_initial_collision_mean"] = Series::term(sto.series.first, &CostBreakdown::collision);
+  r["stomp_final_collision_mean"] = Series::term(sto.series.last, &CostBreakdown::collision);
   r["placements"] = placements;
   r["updates"] = K;
   r["rollouts"] = base.optimizer.rollouts;
   r["seed"] = cx.options.seed;
   r["quick"] = quick;
   cx.write("costs.csv", csv.str());
+
+  // Every method's mean as a line over its mean +- 1 std as a patch (the paper's Fig. 5b).
+  std::string plot = "plot ";
+  const auto series_plot = [&](int column, const std::string& colour, const std::string& name) {
+    const std::string m = "$" + std::to_string(column), s = "$" + std::to_string(column + 1);
+    plot += std::string(plot.size() > 5 ? ", " : "") + "'c.dat' u 1:((" + m + "-" + s + ")>0?" + m +
+            "-" + s + ":0):(" + m + "+" + s + ") w filledcurves lc rgb '" + colour +
+            "' notitle, '' u 1:" + std::to_string(column) + " w l lw 2 lc rgb '" + colour +
+            "' t \"" + name + "\"";
+  };
+  series_plot(2, "#1f4e9c", "ISOEMP");
+  for (size_t i = 0; i < variants.size(); ++i) {
+    series_plot(4 + 2 * static_cast<int>(i), variants[i].colour, variants[i].name);
+  }
   plot_png(cx.path("cost.png"),
            "set title 'letter a: total cost, mean +- 1 std over " + std::to_string(placements) +
                " placements'\nset xlabel 'update'\nset ylabel 'total cost'\nset yrange [0:*]\n"
-               "set style fill transparent solid 0.25 noborder\n"
-               "plot 'c.dat' u 1:(($2-$3)>0?$2-$3:0):($2+$3) w filledcurves lc rgb "
-               "'#1f4e9c' notitle, '' u 1:2 w l lw 2 lc rgb '#1f4e9c' t 'ISOEMP', "
-               "'' u 1:(($4-$5)>0?$4-$5:0):($4+$5) w filledcurves lc rgb '#c0392b' notitle, "
-               "'' u 1:4 w l lw 2 lc rgb '#c0392b' t 'STOMP', "
-               "'' u 1:6 w l lw 2 dt 2 lc rgb '#c0392b' t 'STOMP, distance also x w, mean', "
-               "'' u 1:7 w l lw 1 dt 3 lc rgb '#7f7f7f' t 'STOMP, one weight per roll-out, mean'",
+               "set key top right\nset style fill transparent solid 0.15 noborder\n" +
+               plot,
            {{"c.dat", dat.str()}});
 
   const auto order = [](double a, double b) { return a > b ? "higher" : "lower"; };
   const auto size = [](double a, double b) { return a > b ? "larger" : "smaller"; };
-  std::ostringstream md;
+  std::ostringstream md, claims;
   md << "# letter-a: ISOEMP against STOMP (paper Fig. 4-5)\n\n"
      << kPaperSearchNote << "\n\n"
      << "Planar 3R, the letter \"a\" from " << placements << " random initial placements (x, y "
      << "+-5 cm, yaw +-0.2 rad around the scene's), " << K << " updates of "
      << base.optimizer.rollouts << " roll-outs each for every method" << (quick ? " (--quick)" : "")
-     << ".\n\n![cost](cost.png)\n\n"
-     << "| | ISOEMP | STOMP (paper's cost) | STOMP, distance also x w | STOMP, one weight per "
-        "roll-out | paper |\n| --- | --- | --- | --- | --- | --- |\n"
-     << "| initial mean cost | " << fmt(iso.first(), 1) << " | " << fmt(sto.first(), 1) << " | "
-     << fmt(stv.first(), 1) << " | " << fmt(ste.first(), 1) << " | ISOEMP higher |\n"
-     << "| final mean cost | " << fmt(iso.last(), 1) << " | " << fmt(sto.last(), 1) << " | "
-     << fmt(stv.last(), 1) << " | " << fmt(ste.last(), 1) << " | ISOEMP lower |\n"
-     << "| first update with ISOEMP below STOMP | " << crossover << " | | | | about 10 |\n"
-     << "| mean deformation of the letter [cm] | " << fmt(iso.deviation_cm(), 2) << " | "
-     << fmt(sto.deviation_cm(), 2) << " | " << fmt(stv.deviation_cm(), 2) << " | "
-     << fmt(ste.deviation_cm(), 2) << " | ISOEMP less |\n\n"
+     << ".\n\n![cost](cost.png)\n\n| | ISOEMP";
+  for (const Variant& v : variants) md << " | " << v.name;
+  md << " | paper |\n| ---";
+  for (size_t i = 0; i <= variants.size() + 1; ++i) md << " | ---";
+  md << " |\n| initial mean cost | " << fmt(iso.first_mean(), 1);
+  for (const Variant& v : variants) md << " | " << fmt(v.series.first_mean(), 1);
+  md << " | ISOEMP higher |\n| final mean cost (std) | " << fmt(iso.last_mean(), 1) << " ("
+     << fmt(iso.stdev(K), 1) << ")";
+  for (const Variant& v : variants) {
+    md << " | " << fmt(v.series.last_mean(), 1) << " (" << fmt(v.series.stdev(K), 1) << ")";
+  }
+  md << " | ISOEMP lower |\n| ISOEMP below from update | ";
+  for (const Variant& v : variants) md << " | " << below_from(iso, v.series);
+  md << " | about 10 |\n| mean deformation of the letter [cm] | " << fmt(iso.deviation_cm(), 2);
+  for (const Variant& v : variants) md << " | " << fmt(v.series.deviation_cm(), 2);
+  md << " | ISOEMP less |\n\n"
+     << "\"ISOEMP below from update\" is the first update from which ISOEMP's mean stays below "
+        "that variant's to the end (-1: it does not end below).\n\n";
+
+  // The paper's three claims, against each variant, with the cost terms behind them.
+  md << "## The paper's three claims, variant by variant\n\n"
+     << "ISOEMP's terms, mean over the placements: at the start " << Series::terms(iso.first, "IK")
+     << "; at the end " << Series::terms(iso.last, "IK") << ".\n\n";
+  for (const Variant& v : variants) {
+    const Series& s = v.series;
+    const int from = below_from(iso, s);
+    const bool starts = iso.first_mean() > s.first_mean();
+    const bool ends = iso.last_mean() < s.last_mean();
+    const bool deforms = iso.deviation_cm() < s.deviation_cm();
+    const char* tracking = s.first.empty() || Series::term(s.first, &CostBreakdown::ik) == 0.0
+                               ? "tracking (off)"
+                               : "tracking x w";
+    md << "### " << v.name << "\n\n"
+       << "- ISOEMP starts higher: " << held(starts) << " (" << fmt(iso.first_mean(), 1)
+       << " against " << fmt(s.first_mean(), 1)
+       << "; this variant's start: " << Series::terms(s.first, tracking) << ").\n"
+       << "- ISOEMP ends lower, after about 10 updates: " << held(ends) << " ("
+       << fmt(iso.last_mean(), 1) << " against " << fmt(s.last_mean(), 1);
+    if (ends) md << ", below from update " << from;
+    md << "; this variant's end: " << Series::terms(s.last, tracking) << ").\n"
+       << "- ISOEMP deforms the letter less: " << held(deforms) << " ("
+       << fmt(iso.deviation_cm(), 2) << " cm against " << fmt(s.deviation_cm(), 2) << " cm).\n\n";
+    claims << "  vs " << v.name << ": starts higher " << (starts ? "held" : "NOT held")
+           << ", ends lower " << (ends ? "held" : "NOT held");
+    if (ends) claims << " (from update " << from << ")";
+    claims << ", deforms less " << (deforms ? "held" : "NOT held") << "\n";
+  }
+
+  md << "## Why\n\n"
      << "STOMP optimizes q_1:T directly: smooth clipped noise per joint over all T steps (sigma "
      << stomp.sigma << " rad), every sample saturated at the joint limits, started from the "
      << "IK tracking of the initial placement (ISOEMP's first clean roll-out: the same initial "
      << "conditions), with STOMP's own update: every time step weighs the roll-outs by its own "
-     << "cost (the REPS weighting, per step). As in the paper, its cost is the scene's C_MP "
-     << "computed on the FK path of the saturated joints: the dissimilarity v1 = "
-     << base.weights.v1 << " between that path and the demonstration placed in W, the "
-     << "collision and the via-points.\n\n"
-     << "Why the start differs. ISOEMP pays w = " << base.weights.w << " per metre of IK "
-     << "residual, STOMP v1 = " << base.weights.v1 << " per metre of the same miss (the part of "
-     << "the letter out of reach), so ISOEMP starts " << order(iso.first(), sto.first())
-     << " (the paper: higher). An earlier baseline of ours also charged STOMP w for that "
-     << "distance (the third column): it then pays w + v1 for what ISOEMP pays w for and starts "
-     << order(stv.first(), iso.first()) << " than ISOEMP, which is why our ISOEMP did not start "
-     << "above STOMP. That was a modelling choice of ours; the paper's cost is now the default "
-     << "(StompSettings::tracking_weight = 0).\n\n"
-     << "Why the deformations differ. STOMP's collision cost goes from "
-     << fmt(mean_of(sto.collision_first), 1) << " to " << fmt(mean_of(sto.collision_last), 1)
-     << " (ISOEMP's to " << fmt(mean_of(iso.collision_last), 1) << "). STOMP cannot move the "
-     << "letter into reach, only bend the joint path; ISOEMP moves the whole letter (theta_L) and "
-     << "bends it (theta_S), paying v1 per metre of deformation against w per metre of residual, "
-     << "so it trades deformation for reach at w / v1 = "
-     << fmt(base.weights.w / base.weights.v1, 0) << ". ISOEMP ends "
-     << order(iso.last(), sto.last()) << " (the paper: lower), with a "
-     << "deformation " << size(iso.deviation_cm(), sto.deviation_cm())
-     << " than STOMP's (the paper: smaller). With the distance also weighted w, STOMP keeps "
-     << "close to the placed letter and deforms it " << fmt(stv.deviation_cm(), 2)
-     << " cm: the earlier comparison, where ISOEMP deformed more, measured that variant.\n\n"
-     << "With one weight per roll-out from its total cost (ISOEMP's update) STOMP goes from "
-     << fmt(ste.first(), 1) << " to " << fmt(ste.last(), 1)
-     << (ste.last() > ste.first() ? ", up" : "")
+     << "cost (the REPS weighting, per step). In the paper's cost (the default column) it pays "
+     << "the scene's C_MP computed on the FK path of the saturated joints: the dissimilarity "
+     << "v1 = " << v1 << " between that path and the demonstration pinned at the initial "
+     << "placement, the collision and the via-points.\n\n"
+     << "Pinned: STOMP pays v1 = " << v1 << " per metre of the miss (the part of the letter out "
+     << "of reach) for which ISOEMP pays w = " << w << " per metre of IK residual, so ISOEMP "
+     << "starts " << order(iso.first_mean(), sto.series.first_mean())
+     << " (the paper: higher), and STOMP keeps that cheap miss to the end: it clears the "
+     << "collision (" << fmt(Series::term(sto.series.first, &CostBreakdown::collision), 1) << " -> "
+     << fmt(Series::term(sto.series.last, &CostBreakdown::collision), 1)
+     << ") by bending the joint path, which it cannot float away from the pinned letter. "
+     << "ISOEMP moves the whole letter (theta_L) and bends it (theta_S), paying v1 per metre "
+     << "of deformation against w per metre of residual: it trades deformation for reach at w / "
+     << "v1 = " << fmt(w / v1, 0) << ". ISOEMP ends "
+     << order(iso.last_mean(), sto.series.last_mean()) << " (the paper: lower), deforming "
+     << size(iso.deviation_cm(), sto.series.deviation_cm()) << " than STOMP (the paper: less).\n\n"
+     << "Distance also x w (an earlier baseline of ours): STOMP pays w + v1 for the miss ISOEMP "
+     << "pays w for, and starts " << order(stv.series.first_mean(), iso.first_mean())
+     << " than ISOEMP; still pinned, it keeps close to the placed letter (deformation "
+     << fmt(stv.series.deviation_cm(), 2) << " cm) and keeps paying w for the part out of "
+     << "reach.\n\n"
+     << "One weight per roll-out from its total cost (ISOEMP's update): "
+     << fmt(ste.series.first_mean(), 1) << " -> " << fmt(ste.series.last_mean(), 1)
      << ": a weighted mean of smooth noise over the whole motion cannot clear the collision's "
         "few steps without moving all the others. STOMP's projection of the update through M "
         "(StompSettings::smooth_update) is off: built on the clipped covariance, M spans the "
         "whole motion, so it spreads a local update over all of it and shrinks it by its share "
-        "of T. Absolute numbers depend on our letter, arm and noise scales, not the paper's.\n\n"
+        "of T.\n\n"
+     << "Floating (the paper's \"the trajectory is allowed to float in the workspace\"): "
+     << "ISOEMP's C on the FK path, the letter placed on each roll-out's path by its best "
+     << "rigid fit (Kabsch/Procrustes about z, the scene's locked z, roll and pitch kept), so "
+     << "that moving the whole letter costs nothing and STOMP searches the location through "
+     << "its joint noise. A STOMP path is always reached, so the part of the fitted letter it "
+     << "misses is both what ISOEMP's IK term charges (w) and a deformation (v1): it pays w + "
+     << "v1 = " << fmt(w + v1, 0) << " per metre of it, ISOEMP w for a residual or v1 for a "
+     << "deformation, whichever its search chooses. It goes " << fmt(stf.series.first_mean(), 1)
+     << " -> " << fmt(stf.series.last_mean(), 1) << " with a deformation of "
+     << fmt(stf.series.deviation_cm(), 2) << " cm: to float the "
+     << "letter it must move every step of the path together, which its per-step update of "
+     << "independent joint noise (sigma " << stomp.sigma << " rad) does only by the steps' "
+     << "agreement, while ISOEMP moves the whole letter in one component of theta_L.\n\n"
+     << "Absolute numbers depend on our letter, arm and noise scales, not the paper's.\n\n"
      << "ISOEMP solution (placement 0): ![isoemp](isoemp_final.png) STOMP solution: "
-     << "![stomp](stomp_final.png)\n";
+     << "![stomp](stomp_final.png) floating STOMP: ![stomp floating](stomp_floating_final.png)\n";
   cx.write("report.md", md.str());
   cx.write("results.json", r.dump(2) + "\n");
 
   std::ostringstream table;
-  table << "letter-a                 initial    final  deform[cm]\n"
-        << "ISOEMP                   " << fmt(iso.first(), 1) << "  " << fmt(iso.last(), 1) << "  "
-        << fmt(iso.deviation_cm(), 2) << "\n"
-        << "STOMP                    " << fmt(sto.first(), 1) << "  " << fmt(sto.last(), 1) << "  "
-        << fmt(sto.deviation_cm(), 2) << "\n"
-        << "STOMP (distance also xw) " << fmt(stv.first(), 1) << "  " << fmt(stv.last(), 1) << "  "
-        << fmt(stv.deviation_cm(), 2) << "\n"
-        << "STOMP (episodic update)  " << fmt(ste.first(), 1) << "  " << fmt(ste.last(), 1) << "  "
-        << fmt(ste.deviation_cm(), 2) << "\n"
-        << "paper: ISOEMP starts higher, below STOMP after ~10 updates (here: " << crossover
-        << "), ends lower\n";
+  const auto row = [&](const std::string& name, const Series& s) {
+    std::string label = name;
+    label.resize(std::max<size_t>(label.size(), 31), ' ');
+    table << label << " " << fmt(s.first_mean(), 1) << "  " << fmt(s.last_mean(), 1) << "  "
+          << fmt(s.deviation_cm(), 2) << "\n";
+  };
+  table << "letter-a                        initial  final  deform[cm]\n";
+  row("ISOEMP", iso);
+  for (const Variant& v : variants) row(v.name, v.series);
+  table << "paper: ISOEMP starts higher, below STOMP after ~10 updates, ends lower, deforms "
+           "less. Here, ISOEMP\n"
+        << claims.str();
   return table.str();
 }
 

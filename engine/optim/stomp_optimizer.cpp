@@ -7,6 +7,7 @@
 #include "collision/collision_world.h"
 #include "kinematics/forward_kinematics.h"
 #include "optim/exploration_noise.h"
+#include "optim/rigid_fit.h"
 #include "optim/rollout.h"
 #include "optim/worker_pool.h"
 #include "policy/location_transform.h"
@@ -14,10 +15,11 @@
 namespace isoemp {
 
 struct StompOptimizer::Evaluation {
-  Eigen::MatrixXd X_W;    // FK path
-  Eigen::MatrixXd X_D;    // FK path in D
-  Eigen::VectorXd e;      // ||FK_t - T_WD0 X_H,t||
-  Eigen::VectorXd local;  // the cost at each step
+  Eigen::MatrixXd X_W;     // FK path
+  Eigen::Isometry3d T_WD;  // where D is placed: T_WD0, or floating the path's best fit
+  Eigen::MatrixXd X_D;     // FK path in D
+  Eigen::VectorXd e;       // ||FK_t - T_WD X_H,t||
+  Eigen::VectorXd local;   // the cost at each step
   CostBreakdown cost;
 };
 
@@ -88,9 +90,17 @@ void StompOptimizer::evaluate(const Eigen::MatrixXd& q, Evaluation& out) const {
     forward_kinematics(*p.model, q.row(t).transpose(), ws);
     out.X_W.row(t) = ws.end.translation().transpose();
   }
-  // Into D, so that the dissimilarity term measures ||FK_t - T_WD0 X_H,t|| (rigid: same norm).
-  out.X_D = (out.X_W.rowwise() - T_WD0_.translation().transpose()) * T_WD0_.linear();
-  out.e = (out.X_W - X_H_W).rowwise().norm();
+  // Into D, so that the dissimilarity term measures ||FK_t - T_WD X_H,t|| (rigid: same norm).
+  if (settings_.floating) {
+    out.T_WD = rigid_fit_distances(p.X_H, out.X_W, p.theta0.theta_L, p.exploration.locked);
+    const Eigen::MatrixXd placed =
+        (p.X_H * out.T_WD.linear().transpose()).rowwise() + out.T_WD.translation().transpose();
+    out.e = (out.X_W - placed).rowwise().norm();
+  } else {
+    out.T_WD = T_WD0_;
+    out.e = (out.X_W - X_H_W).rowwise().norm();
+  }
+  out.X_D = (out.X_W.rowwise() - out.T_WD.translation().transpose()) * out.T_WD.linear();
   out.local = tracking_weight_ * out.e;
   CostBreakdown& c = out.cost;
   c = CostBreakdown{};
@@ -151,7 +161,8 @@ bool StompOptimizer::step() {
   auto s = std::make_shared<Snapshot>();
   s->update = update_;
   s->theta = p.theta0;
-  s->T_WD = T_WD0_;
+  if (settings_.floating) s->theta.theta_L = transform_to_location(clean.T_WD);
+  s->T_WD = clean.T_WD;
   s->X_D = std::move(clean.X_D);
   s->X_W = std::move(clean.X_W);
   s->q = q_;

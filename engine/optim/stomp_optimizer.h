@@ -33,6 +33,12 @@ struct StompSettings {
   // update over all of it and shrinks it by its share of T (the letter's collision stays);
   // the samples are smooth already, and so is their per-step mean.
   bool smooth_update = false;
+  // The demonstration floats (the paper's "the trajectory is allowed to float in the
+  // workspace"): every path is measured against D rigidly placed onto it (rigid_fit_distances
+  // over the location's unlocked components: the placement of least summed distance, what
+  // the terms charge), not against D pinned at theta_L0, so that STOMP searches the location
+  // through its joint noise and moving the whole letter costs nothing.
+  bool floating = false;
 };
 
 // The baseline of the paper's Fig. 5: STOMP on the joint trajectory q_1:T itself. Each joint
@@ -42,9 +48,11 @@ struct StompSettings {
 // the distance between the FK path and the demonstration placed in W at theta_L0), collision
 // and via-points on the FK path, plus tracking_weight times that same distance in place of
 // C_IK (CostBreakdown::ik). The start q_1:T is the IK tracking of the initial placement
-// (ISOEMP's first clean roll-out). Same updater (per time step or per sample), roll-out and
+// (ISOEMP's first clean roll-out). With `floating`, T_WD0 above is each path's own best rigid
+// placement of D instead. Same updater (per time step or per sample), roll-out and
 // update counts, and per-(seed, update, roll-out) seeds as IsoempOptimizer; Snapshots carry
-// X_W = FK path, X_D = T_WD0^-1 FK path and as e_t that distance (pictures colour by it).
+// X_W = FK path, X_D = T_WD^-1 FK path, T_WD and theta_L the placement it was measured against,
+// and as e_t that distance (pictures colour by it).
 class StompOptimizer {
  public:
   StompOptimizer(std::shared_ptr<const Problem> problem, const StompSettings& settings = {},
