@@ -24,7 +24,12 @@ constexpr double kLambdaAfterAccepted = 0.3;
 constexpr double kLambdaAfterRejected = 10.0;
 // A residual above this many times the tolerance (a target out of reach) hands its final
 // damping on to the next step of a path. Below it the next target is likely reachable, and an
-// inherited damping would only slow the steps there into a stall.
+// inherited damping would only slow the steps there into a stall. A step that gave up (its
+// damping passed kLambdaMax: no step it could take improved) hands on nothing: the next step
+// began at about 1e9, each of its steps moved q by e / 1e9, it stalled at once with its
+// damping shrunk by 0.3 per step, and so on for some ten steps of the path after every
+// excursion out of reach, the arm frozen at the edge while the target came back (the letter's
+// paper search: final mean cost 35.9 -> 149.9).
 constexpr double kFarFromTolerance = 10.0;
 // Stall: consecutive accepted steps that each improve ||e||^2 by less than this fraction.
 // While restarts remain a slow attempt is cut early (a fresh random start is cheaper than
@@ -274,7 +279,8 @@ void LevenbergMarquardtIk::solve(const Eigen::Isometry3d& target,
   const bool next_step = path_.last_answer && ws_is_result_ && seed_at_ws;
   const bool continues = next_step && path_.last_converged;
   const bool curved = !pose && continues && path_.last_continued;
-  const double lambda_floor = next_step && path_.last_far ? path_.end_lambda : 0.0;
+  const double lambda_floor =
+      next_step && path_.last_far && path_.end_lambda <= kLambdaMax ? path_.end_lambda : 0.0;
   const Eigen::Vector3d seed_p = ws_->end.translation();
   if (continues) seed_q_ = q_;
   int iterations = 0;

@@ -32,7 +32,8 @@ namespace isoemp {
 //   plain step at the same damping.
 // - The damping, when the last answer was far from its target (out of reach): the next
 //   target is a little further along the same boundary, and starting again from 0.1 ||e||^2
-//   only repeats the rejected steps that raised it.
+//   only repeats the rejected steps that raised it. Not when the last answer gave up (its
+//   damping passed the maximum): from there no step moves the arm at all.
 class LevenbergMarquardtIk : public IkSolver {
  public:
   LevenbergMarquardtIk(const RobotModel& model, const IkOptions& options);

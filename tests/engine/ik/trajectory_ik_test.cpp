@@ -149,5 +149,31 @@ TEST(TrackTrajectory, UnreachableStepsKeepTheirBestResidualAndNeverNaN) {
   EXPECT_LT(result.converged_steps, 100);
 }
 
+// A path 3 mm off the planar arm's plane (the letter's z after shape noise): each step reaches
+// the closest point within the plane and then gives up on the rest, every trial step
+// rejected until the damping passes its maximum. The next step must not inherit that damping:
+// it did, and from about 1e9 the arm stayed frozen for five or six steps, 1-7 cm from
+// targets it reaches, then caught up and gave up again (the letter's paper search: final mean
+// cost 35.9 -> 149.9).
+TEST(TrackTrajectory, AStepThatGaveUpHandsNoDampingOn) {
+  const RobotModel model = RobotModel::from_urdf_file(test::asset("robots/planar3r.urdf"));
+  IkOptions options;
+  options.tolerance = 1e-4;
+  const int T = 240;
+  const double off_plane = 0.003;
+  std::vector<Eigen::Isometry3d> path(T, Eigen::Isometry3d::Identity());
+  for (int t = 0; t < T; ++t) {
+    const double a = 2 * M_PI * t / T;
+    path[t].translation() =
+        Eigen::Vector3d(0.85 + 0.15 * std::cos(a), 0.35 + 0.15 * std::sin(a), off_plane);
+  }
+  LevenbergMarquardtIk first(model, options);
+  const IkResult start = first.solve(path[0], Eigen::Vector3d(0.3, 0.5, 0.5));
+  ASSERT_NEAR(start.error_norm, off_plane, 1e-4);
+  LevenbergMarquardtIk ik(model, options);
+  const TrajectoryIkResult result = track_trajectory(ik, path, start.q);
+  for (int t = 0; t < T; ++t) EXPECT_LT(result.e[t], off_plane + 5e-4) << "step " << t;
+}
+
 }  // namespace
 }  // namespace isoemp
