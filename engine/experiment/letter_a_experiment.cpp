@@ -89,15 +89,20 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
       {"stomp", "STOMP (paper's cost)", "#c0392b", stomp, Series(K)},
       {"stomp_w", "STOMP, distance also x w", "#e67e22", stomp, Series(K)},
       {"stomp_episodic", "STOMP, one weight per roll-out", "#7f7f7f", stomp, Series(K)},
-      {"stomp_floating", "STOMP, floating", "#27ae60", stomp, Series(K)}};
+      {"stomp_floating", "STOMP, floating", "#27ae60", stomp, Series(K)},
+      {"stomp_floating_episodic", "STOMP, floating, one weight per roll-out", "#8e44ad", stomp,
+       Series(K)}};
   variants[1].settings.tracking_weight = -1.0;
   variants[2].settings.per_step = false;
   variants[3].settings.tracking_weight = -1.0;
   variants[3].settings.floating = true;
+  variants[4].settings = variants[3].settings;
+  variants[4].settings.per_step = false;
   const Variant& sto = variants[0];
   const Variant& stv = variants[1];
   const Variant& ste = variants[2];
   const Variant& stf = variants[3];
+  const Variant& stfe = variants[4];
 
   // Placements around the scene's: the letter stays partly out of reach and near the circle.
   std::mt19937_64 rng(cx.options.seed);
@@ -283,12 +288,24 @@ std::string run_letter_a_experiment(const ExperimentContext& cx) {
      << "its joint noise. A STOMP path is always reached, so the part of the fitted letter it "
      << "misses is both what ISOEMP's IK term charges (w) and a deformation (v1): it pays w + "
      << "v1 = " << fmt(w + v1, 0) << " per metre of it, ISOEMP w for a residual or v1 for a "
-     << "deformation, whichever its search chooses. It goes " << fmt(stf.series.first_mean(), 1)
-     << " -> " << fmt(stf.series.last_mean(), 1) << " with a deformation of "
-     << fmt(stf.series.deviation_cm(), 2) << " cm: to float the "
-     << "letter it must move every step of the path together, which its per-step update of "
-     << "independent joint noise (sigma " << stomp.sigma << " rad) does only by the steps' "
-     << "agreement, while ISOEMP moves the whole letter in one component of theta_L.\n\n"
+     << "deformation, whichever its search chooses. With STOMP's per-step update the samples' "
+     << "step costs are measured against the current path's fit (against each sample's own, "
+     << "the update combined steps measured against different letters and the cost rose "
+     << "several times over); with one weight per roll-out each sample has its own fit. It "
+     << "goes " << fmt(stf.series.first_mean(), 1) << " -> " << fmt(stf.series.last_mean(), 1)
+     << " (one weight per roll-out: " << fmt(stfe.series.first_mean(), 1) << " -> "
+     << fmt(stfe.series.last_mean(), 1) << "), keeping the shape ("
+     << fmt(stf.series.deviation_cm(), 2) << " cm) and paying "
+     << fmt(Series::term(stf.series.last, &CostBreakdown::ik), 1)
+     << " at the end for the part of the letter it still does not reach: to bring the letter "
+        "into reach it must move every step of the path together, which per-joint noise of "
+     << stomp.sigma << " rad rarely does and the per-step update charges step by step against "
+     << "the letter where it is; ISOEMP moves the whole letter with one component of theta_L. "
+     << "Its deformation is larger for the reason above: at v1 = " << v1 << " against w = " << w
+     << " bending the letter into reach is ISOEMP's cheap answer (dissimilarity "
+     << fmt(Series::term(iso.last, &CostBreakdown::dissimilarity), 1) << ", IK "
+     << fmt(Series::term(iso.last, &CostBreakdown::ik), 1) << " at the end), while the "
+     << "floating STOMP pays w + v1 for any deformation.\n\n"
      << "Absolute numbers depend on our letter, arm and noise scales, not the paper's.\n\n"
      << "ISOEMP solution (placement 0): ![isoemp](isoemp_final.png) STOMP solution: "
      << "![stomp](stomp_final.png) floating STOMP: ![stomp floating](stomp_floating_final.png)\n";

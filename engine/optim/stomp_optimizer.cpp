@@ -80,7 +80,8 @@ void StompOptimizer::add_observer(OptimizationObserver* observer) {
   observers_.push_back(observer);
 }
 
-void StompOptimizer::evaluate(const Eigen::MatrixXd& q, Evaluation& out) const {
+void StompOptimizer::evaluate(const Eigen::MatrixXd& q, Evaluation& out,
+                              const Eigen::Isometry3d* placement) const {
   const Problem& p = *problem_;
   const int T = static_cast<int>(q.rows());
   const int dof = static_cast<int>(q.cols());
@@ -91,8 +92,10 @@ void StompOptimizer::evaluate(const Eigen::MatrixXd& q, Evaluation& out) const {
     out.X_W.row(t) = ws.end.translation().transpose();
   }
   // Into D, so that the dissimilarity term measures ||FK_t - T_WD X_H,t|| (rigid: same norm).
-  if (settings_.floating) {
-    out.T_WD = rigid_fit_distances(p.X_H, out.X_W, p.theta0.theta_L, p.exploration.locked);
+  if (settings_.floating || placement) {
+    out.T_WD = placement
+                   ? *placement
+                   : rigid_fit_distances(p.X_H, out.X_W, p.theta0.theta_L, p.exploration.locked);
     const Eigen::MatrixXd placed =
         (p.X_H * out.T_WD.linear().transpose()).rowwise() + out.T_WD.translation().transpose();
     out.e = (out.X_W - placed).rowwise().norm();
@@ -158,6 +161,7 @@ bool StompOptimizer::step() {
 
   Evaluation clean;
   evaluate(q_, clean);
+  const Eigen::Isometry3d placement = clean.T_WD;  // the samples' letter when floating per step
   auto s = std::make_shared<Snapshot>();
   s->update = update_;
   s->theta = p.theta0;
@@ -196,7 +200,7 @@ bool StompOptimizer::step() {
     // The saturated noise: the weighted mean of in-limit samples stays in the limits.
     noise[i] = sample - q_;
     Evaluation r;
-    evaluate(sample, r);
+    evaluate(sample, r, settings_.floating && settings_.per_step ? &placement : nullptr);
     costs[i] = r.cost.total;
     local.col(i) = r.local;
   });

@@ -37,7 +37,11 @@ struct StompSettings {
   // workspace"): every path is measured against D rigidly placed onto it (rigid_fit_distances
   // over the location's unlocked components: the placement of least summed distance, what
   // the terms charge), not against D pinned at theta_L0, so that STOMP searches the location
-  // through its joint noise and moving the whole letter costs nothing.
+  // through its joint noise and moving the whole letter costs nothing. With the per-step
+  // update, the samples' step costs are all measured against the current path's fit (each
+  // against its own fit, the update combined steps that were measured against different
+  // letters: on letter-a the cost rose from 363 to 2475 in 60 updates); one weight per sample
+  // takes each sample's own fit.
   bool floating = false;
 };
 
@@ -75,7 +79,9 @@ class StompOptimizer {
 
  private:
   struct Evaluation;
-  void evaluate(const Eigen::MatrixXd& q, Evaluation& out) const;
+  // `placement`: D placed there instead of T_WD0 or the path's own fit.
+  void evaluate(const Eigen::MatrixXd& q, Evaluation& out,
+                const Eigen::Isometry3d* placement = nullptr) const;
 
   std::shared_ptr<const Problem> problem_;
   StompSettings settings_;

@@ -49,11 +49,23 @@ TEST(ExperimentCommand, LetterAComparesIsoempWithStomp) {
   EXPECT_NE(table.find("STOMP"), std::string::npos) << table;
   for (const char* key :
        {"isoemp_final_mean", "stomp_final_mean", "isoemp_mean", "isoemp_std", "stomp_mean",
-        "stomp_std", "stomp_w_mean", "stomp_w_final_mean", "stomp_episodic_mean"}) {
+        "stomp_std", "stomp_w_mean", "stomp_w_final_mean", "stomp_episodic_mean",
+        "stomp_floating_final_mean", "stomp_floating_mean", "stomp_floating_std",
+        "stomp_floating_deviation_cm", "stomp_floating_isoemp_below_from",
+        "stomp_floating_episodic_final_mean"}) {
     EXPECT_TRUE(r.contains(key)) << key;
   }
   ASSERT_EQ(r["isoemp_mean"].size(), r["updates"].get<size_t>() + 1);
   ASSERT_EQ(r["stomp_w_mean"].size(), r["updates"].get<size_t>() + 1);
+  ASSERT_EQ(r["stomp_floating_mean"].size(), r["updates"].get<size_t>() + 1);
+  EXPECT_TRUE(std::filesystem::exists(isoemp::test::temp_path("experiment_letter-a") +
+                                      "/stomp_floating_final.png"));
+  // The three claims, for every STOMP variant, in the printed table and in the report.
+  EXPECT_NE(table.find("vs STOMP, floating: starts higher"), std::string::npos) << table;
+  const std::string report =
+      isoemp::test::read_text_file(isoemp::test::temp_path("experiment_letter-a") + "/report.md");
+  EXPECT_NE(report.find("### STOMP, floating\n"), std::string::npos);
+  EXPECT_NE(report.find("ISOEMP deforms the letter less"), std::string::npos);
   // Robust even in a few updates: ISOEMP and STOMP lower their mean cost (STOMP by clearing
   // the collision).
   EXPECT_LT(r["isoemp_final_mean"].get<double>(), r["isoemp_mean"][0].get<double>());

@@ -36,6 +36,32 @@ TEST(IsoempOptimizer, LetterSceneHalvesItsCostAndClearsTheForbiddenArea) {
     EXPECT_EQ(recorder.seen[k]->update, static_cast<int>(k));
 }
 
+// The paper's Algorithm 2 verbatim (REPS over the fixed covariance, the last clean roll-out
+// delivered) from three placements of the letter that letter-a's 25 resemble. 6fb2cb8 made each
+// step after one that gave up inherit a damping of about 1e9 (LevenbergMarquardtIk): the arm
+// froze for several steps at a time and these ended at 230, 245 and 181 (now about 46, 31, 43).
+TEST(IsoempOptimizer, PaperSearchReachesTheLetterFromOtherPlacements) {
+  const double dx[] = {-0.04, 0.02, -0.02}, dy[] = {0.03, 0.04, -0.045},
+               yaw[] = {-0.15, 0.05, 0.18};
+  for (int k = 0; k < 3; ++k) {
+    Scene scene = load_scene(test::asset("scenes/letter_a_planar3r.json"));
+    scene.location.xyz.x() += dx[k];
+    scene.location.xyz.y() += dy[k];
+    scene.location.rpy.z() += yaw[k];
+    OptimizerSettings& o = scene.optimizer;
+    o.method = UpdaterMethod::kReps;
+    o.covariance = CovarianceUpdate::kFixed;
+    o.decay = 1.0;
+    o.deliver = Delivery::kLast;
+    o.tolerance = 0.0;
+    o.updates = 60;
+    o.rollouts = 20;
+    o.seed = 1002 + k;
+    IsoempOptimizer optimizer(build_problem(scene));
+    EXPECT_LT(optimizer.run()->cost.total, 100.0) << "placement " << k;
+  }
+}
+
 TEST(IsoempOptimizer, FrozenShapeMovesOnlyTheLocation) {
   Scene scene = load_scene(test::asset("scenes/golf_lwr4.json"));
   scene.shape.sigma = 0.0;

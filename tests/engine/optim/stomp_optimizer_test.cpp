@@ -45,6 +45,38 @@ TEST(StompOptimizer, StartsFromIsoempsFirstCleanRolloutAndLowersTheCost) {
   EXPECT_EQ(static_cast<int>(stomp.history().size()), 16);
 }
 
+// Floating, the letter is placed on each path by its best rigid fit: turning the first joint
+// turns the whole FK path about the base, which costs the pinned letter's distance and not the
+// floating one's; the snapshot carries the placement it was measured against.
+TEST(StompOptimizer, FloatingMeasuresThePathAgainstTheLetterFittedOntoIt) {
+  const auto problem = letter(2, 4);
+  StompSettings pinned;
+  pinned.tracking_weight = -1.0;
+  StompSettings floating = pinned;
+  floating.floating = true;
+  const StompOptimizer a(problem, pinned), b(problem, floating);
+  Eigen::MatrixXd turned = a.q();
+  turned.col(0).array() += 0.1;
+  const double w = problem->cost.weights().w;
+  const CostBreakdown pinned_start = a.evaluate(a.q()), pinned_turned = a.evaluate(turned);
+  const CostBreakdown floating_start = b.evaluate(b.q()), floating_turned = b.evaluate(turned);
+  EXPECT_GT(pinned_turned.ik, pinned_start.ik + 10.0 * w);
+  EXPECT_NEAR(floating_turned.ik, floating_start.ik, 1e-3 * floating_start.ik);
+  EXPECT_LE(floating_start.ik, pinned_start.ik);  // the fit is at least as close as the start
+  EXPECT_NEAR(floating_start.dissimilarity * w, floating_start.ik * problem->cost.weights().v1,
+              1e-9 * floating_start.ik);
+
+  StompOptimizer c(problem, floating);
+  const auto last = c.run();
+  const Snapshot& first = *c.history().front();
+  const Eigen::MatrixXd placed = (problem->X_H * first.T_WD.linear().transpose()).rowwise() +
+                                 first.T_WD.translation().transpose();
+  EXPECT_NEAR(w * (first.X_W - placed).rowwise().norm().sum(), first.cost.ik, 1e-9 * first.cost.ik);
+  EXPECT_TRUE(location_to_transform(first.theta.theta_L).isApprox(first.T_WD, 1e-12));
+  EXPECT_EQ(first.theta.theta_L[2], problem->theta0.theta_L[2]);  // z stays locked
+  EXPECT_LT(last->cost.total, first.cost.total);
+}
+
 TEST(StompOptimizer, StepCostsSumToTheCostModelsTotal) {
   Scene scene = letter_scene(1, 2);
   scene.weights.joint_acceleration = 1e-3;
