@@ -6,6 +6,7 @@
 
 #include "batch/scene_run.h"
 #include "commands.h"
+#include "demonstration/demonstration_loader.h"
 #include "dynamics/inverse_dynamics.h"
 #include "dynamics/limits_verdict.h"
 #include "headless_pictures.h"
@@ -103,6 +104,14 @@ void add_run_command(CLI::App& app) {
     run.threads = opt->threads;
     run.png = opt->png;
     run.frames = opt->frames;
+    // What the C3D reader had to decide (e.g. counts claiming more frames than the file
+    // holds), as `isoemp import` says it.
+    if (scene.demonstration.options.format == "c3d") {
+      const std::string file = scene.resolve(scene.demonstration.file);
+      for (const std::string& w : inspect_capture(file, scene.demonstration.options).warnings) {
+        std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), w.c_str());
+      }
+    }
     if (opt->dynamics) {  // fail before the run
       const RobotModel model = RobotModel::from_urdf_file(
           scene.resolve(scene.robot.urdf), scene.robot.base_link, scene.robot.tip_link);
@@ -125,11 +134,18 @@ void add_run_command(CLI::App& app) {
                                        : ("update " + std::to_string(result.update)).c_str(),
           last.update, seconds, run_result.threads, result.e.mean(), out.c_str());
     }
-    // The verdict of the snapshot the files were written from.
     const Problem& problem = *run_result.problem;
+    const DeliveredTrajectory& delivered = run_result.delivered;
+    if (!opt->quiet) std::printf("%s: %s\n", scene.name.c_str(), timing_line(delivered).c_str());
+    if (!delivered.infeasible.empty()) {
+      std::fprintf(stderr, "%s: warning: %s; the path's own clock is delivered\n",
+                   scene.name.c_str(), delivered.infeasible.c_str());
+    }
+    // The verdict of the timing the files were written with.
     const JointLimits& limits = problem.cost.joint_limits();
     if (!limits.empty()) {
-      const LimitsVerdict verdict = limits_verdict(*problem.model, limits, result.q, problem.dt);
+      const LimitsVerdict verdict =
+          limits_verdict(*problem.model, limits, delivered.timing.q, delivered.timing.dt);
       if (!verdict.executable) {
         std::fprintf(stderr, "%s: warning: the result %s (see summary.json \"limits\")\n",
                      scene.name.c_str(), verdict_text(*problem.model, verdict).c_str());
