@@ -28,6 +28,7 @@ add_library(libisoemp
   dynamics/cubic_hermite.cpp
   dynamics/dynamics_replay.cpp
   cost/cost_model.cpp
+  cost/via_point_outcome.cpp
   demonstration/csv_demonstration_reader.cpp
   demonstration/text_table.cpp
   demonstration/marker_selection.cpp
@@ -40,6 +41,7 @@ add_library(libisoemp
   optim/worker_pool.cpp
   optim/isoemp_optimizer.cpp
   optim/stomp_optimizer.cpp
+  optim/via_point_projection.cpp
   scene/scene.cpp
   scene/problem_builder.cpp
   report/atomic_file.cpp

@@ -45,7 +45,7 @@ isoemp_test(collision_test engine/collision/collision_world_test.cpp engine/coll
   engine/collision/collada_collision_test.cpp)
 isoemp_test(geometry_test engine/geometry/triangle_mesh_test.cpp
   engine/geometry/collada_mesh_test.cpp)
-isoemp_test(cost_test engine/cost/cost_model_test.cpp)
+isoemp_test(cost_test engine/cost/cost_model_test.cpp engine/cost/via_point_outcome_test.cpp)
 isoemp_test(dynamics_test
   engine/dynamics/joint_rates_test.cpp
   engine/dynamics/inverse_dynamics_test.cpp
@@ -72,7 +72,8 @@ isoemp_test(optim_test
   engine/optim/isoemp_optimizer_test.cpp
   engine/optim/stomp_optimizer_test.cpp
   engine/optim/worker_pool_test.cpp
-  engine/optim/worker_pool_race_test.cpp)
+  engine/optim/worker_pool_race_test.cpp
+  engine/optim/via_point_projection_test.cpp)
 target_compile_definitions(optim_test PRIVATE ${ISOEMP_TEST_SANITIZED})
 isoemp_test(scene_test engine/scene/scene_test.cpp engine/scene/problem_inputs_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp engine/report/joint_trajectory_test.cpp)

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "core_affinity.h"
 #include "cost/cost_model.h"
+#include "cost/via_point_outcome.h"
 #include "ik/ik_solver.h"
 #include "kinematics/forward_kinematics.h"
 #include "optim/isoemp_optimizer.h"
@@ -27,6 +28,7 @@ struct Timed {
   double mean_ik_error = 0.0;
   int threads = 0;
   int samples = 0;
+  std::vector<ViaPointOutcome> via_points;  // of the delivered result, on the robot's FK path
 };
 
 Timed time_run(const std::string& label, std::shared_ptr<Problem> problem, int threads) {
@@ -35,12 +37,15 @@ Timed time_run(const std::string& label, std::shared_ptr<Problem> problem, int t
   const std::shared_ptr<const Snapshot> last = optimizer.run();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Snapshot& result = *optimizer.result();
   return {label,
           seconds,
           last->cost.total,
           last->e.mean(),
           optimizer.threads(),
-          static_cast<int>(problem->X_H.rows())};
+          static_cast<int>(problem->X_H.rows()),
+          via_point_outcomes(problem->cost.via_points(), *problem->model, result.q, problem->dt,
+                             {})};
 }
 
 }  // namespace
@@ -245,6 +250,18 @@ void add_bench_run_command(CLI::App& bench) {
     for (const Timed& r : rows) {
       std::printf("%-10s %10.3f %14.6g %18.6g\n", r.label.c_str(), r.seconds, r.final_cost,
                   r.mean_ik_error);
+    }
+    // Whether each IK's delivered result passes the via-points (on its FK path).
+    const std::vector<ViaPoint>& vias = ours->cost.via_points();
+    for (size_t v = 0; v < vias.size(); ++v) {
+      std::printf("via_points[%zu] (t = %.3g s, tolerance %.1f cm) missed by", v, vias[v].time,
+                  100 * vias[v].tolerance);
+      for (const Timed& r : rows) {
+        const ViaPointOutcome& o = r.via_points[v];
+        std::printf("%s %s %.2f cm (%s)", &r == &rows[0] ? "" : ",", r.label.c_str(),
+                    100 * o.miss_m, o.met ? "met" : "NOT met");
+      }
+      std::printf("\n");
     }
     std::printf("%s", arm_line.c_str());
     std::printf("%s", limits_line.c_str());

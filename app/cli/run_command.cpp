@@ -6,6 +6,7 @@
 
 #include "batch/scene_run.h"
 #include "commands.h"
+#include "cost/via_point_outcome.h"
 #include "dynamics/inverse_dynamics.h"
 #include "dynamics/limits_verdict.h"
 #include "headless_pictures.h"
@@ -134,6 +135,17 @@ void add_run_command(CLI::App& app) {
         std::fprintf(stderr, "%s: warning: the result %s (see summary.json \"limits\")\n",
                      scene.name.c_str(), verdict_text(*problem.model, verdict).c_str());
       }
+    }
+    // One line per via-point the robot does not pass (summary.json "via_points" has them all).
+    const std::vector<ViaPoint>& vias = problem.cost.via_points();
+    const auto outcomes = via_point_outcomes(vias, *problem.model, result.q, problem.dt, {});
+    for (size_t i = 0; i < outcomes.size(); ++i) {
+      if (outcomes[i].met) continue;
+      std::fprintf(stderr,
+                   "%s: warning: via_points[%zu] (t = %.3g s) missed by %.1f cm, more than its "
+                   "tolerance of %.1f cm (see summary.json \"via_points\")\n",
+                   scene.name.c_str(), i, outcomes[i].time, 100 * outcomes[i].miss_m,
+                   100 * vias[i].tolerance);
     }
     if (opt->dynamics) check_dynamics_of(out, 1000.0, "");
   });

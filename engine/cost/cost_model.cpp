@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "cost/via_point_outcome.h"
 #include "dynamics/joint_rates.h"
 #include "ik/pose_error.h"
 #include "kinematics/forward_kinematics.h"
@@ -48,18 +49,10 @@ bool CostModel::needs_joint_frames() const {
          !world_->obstacles().empty();
 }
 
-int CostModel::step_at(double time, int T) const {
-  const int t = static_cast<int>(std::lround(time / dt_));
-  return std::clamp(t, 0, T - 1);
-}
+int CostModel::step_at(double time, int T) const { return via_point_step(time, dt_, T); }
 
 double CostModel::horizontal_speed(const Eigen::MatrixXd& X, int t) const {
-  const int T = static_cast<int>(X.rows());
-  const int a = std::max(t - 1, 0);
-  const int b = std::min(t + 1, T - 1);
-  if (b == a) return 0.0;
-  const Eigen::Vector2d v = (X.row(b).head<2>() - X.row(a).head<2>()).transpose() / ((b - a) * dt_);
-  return v.norm();
+  return isoemp::horizontal_speed(X, t, dt_);
 }
 
 CostBreakdown CostModel::evaluate(const TrajectoryView& x) const {

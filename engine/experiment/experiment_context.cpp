@@ -16,7 +16,8 @@ namespace isoemp {
 
 const char* const kPaperSearchNote =
     "Search: the paper's Algorithm 2 verbatim (REPS, fixed exploration covariance: "
-    "optimizer.decay 1, covariance \"fixed\", deliver \"last\", no convergence test), so that "
+    "optimizer.decay 1, covariance \"fixed\", deliver \"last\", no convergence test, "
+    "via-points in the cost alone: via_points \"cost\"), so that "
     "the trends compare with the paper's figures; `isoemp run` defaults differ (README, "
     "\"The search\").";
 
@@ -26,6 +27,7 @@ void paper_search(OptimizerSettings& o) {
   o.covariance = CovarianceUpdate::kFixed;
   o.deliver = Delivery::kLast;
   o.tolerance = 0.0;
+  o.via_points = ViaPointHandling::kCost;
 }
 
 const char* const kKinematicStudyNote =

@@ -39,6 +39,7 @@ constexpr double kViaGoalCm = 2.0;  // "hits the ball": the paper's robot does
 void speed_search(OptimizerSettings& o) {
   o.method = UpdaterMethod::kCmaes;
   o.deliver = Delivery::kBest;
+  o.via_points = ViaPointHandling::kConstrain;  // the default: the shape meets the ball
 }
 
 // The limits verdict of a run's result and the time scale that would make that path

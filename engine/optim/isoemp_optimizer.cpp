@@ -8,6 +8,7 @@
 #include "optim/rollout.h"
 #include "optim/search_distribution.h"
 #include "optim/worker_pool.h"
+#include "policy/location_transform.h"
 
 namespace isoemp {
 
@@ -237,6 +238,9 @@ bool IsoempOptimizer::advance(bool may_hold_back) {
     theta_.theta_L += w[i] * noise[i].theta_L;
     theta_.theta_S += w[i] * noise[i].theta_S;
   }
+  // Back onto the via-points (a no-op without them): the mean stays the shape its clean
+  // roll-out runs, and does not wander along directions the projection takes out anyway.
+  p.via_projection.apply(location_to_transform(theta_.theta_L), theta_.theta_S);
   distribution_->update(z, y, w);
   ++update_;
   return true;

@@ -9,6 +9,7 @@
 #include "ik/ik_options.h"
 #include "kinematics/robot_model.h"
 #include "optim/exploration_noise.h"
+#include "optim/via_point_projection.h"
 #include "policy/gaussian_basis.h"
 #include "policy/policy_parameters.h"
 
@@ -21,6 +22,10 @@ enum class Delivery { kBest, kLast };
 // The exploration covariance: the scene's (decayed), or adapted by weighted maximum
 // likelihood on top of it (REPS, PI^2; CMA-ES always adapts its own).
 enum class CovarianceUpdate { kFixed, kAdapted };
+// How the search treats the via-points' positions: as equalities every roll-out's shape is
+// conditioned on (ViaPointProjection; the v3 term then charges only what the projection
+// leaves: orientation, speed), or as the v3 cost alone (the paper's).
+enum class ViaPointHandling { kConstrain, kCost };
 
 struct OptimizerSettings {
   UpdaterMethod method = UpdaterMethod::kReps;  // the paper's; see README "The search"
@@ -41,6 +46,7 @@ struct OptimizerSettings {
   // fraction over the last `patience` updates (0: never).
   double tolerance = 0.0;
   int patience = 20;
+  ViaPointHandling via_points = ViaPointHandling::kConstrain;
 };
 
 // Every input of one ISOEMP search, immutable while it runs.
@@ -66,6 +72,9 @@ struct Problem {
   Eigen::VectorXd q0;            // the robot's configuration before the motion
   Eigen::Matrix3d orientation_D = Eigen::Matrix3d::Identity();  // pose mode: end frame in D
   OptimizerSettings optimizer;
+  // Under ViaPointHandling::kConstrain with a shape that may move: the via-points' projection,
+  // applied to every roll-out's theta_S (empty otherwise).
+  ViaPointProjection via_projection;
 };
 
 }  // namespace isoemp

@@ -43,8 +43,9 @@ void run_rollout(const Problem& problem, const PolicyParameters& theta, std::uin
   const int T = static_cast<int>(problem.X_H.rows());
   out.theta = theta;
   out.T_WD = location_to_transform(theta.theta_L);
+  problem.via_projection.apply(out.T_WD, out.theta.theta_S);
   // Into out's storage: a reused Rollout allocates nothing.
-  problem.basis.reconstruct(theta.theta_S, out.X_D);
+  problem.basis.reconstruct(out.theta.theta_S, out.X_D);
   out.X_W.noalias() = out.X_D * out.T_WD.linear().transpose();
   out.X_W.rowwise() += out.T_WD.translation().transpose();
   const Eigen::Matrix3d orientation_W = out.T_WD.linear() * problem.orientation_D;

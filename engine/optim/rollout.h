@@ -36,6 +36,7 @@ class RolloutWorkspace {
   Rollout rollout;  // a noisy roll-out's result, reused: after the first nothing allocates
 };
 
+// theta_S conditioned on the via-points (Problem::via_projection, kept in out.theta), then
 // X_D = Phi theta_S, X_W = T_WD(theta_L) X_D, IK tracking from q0, then the cost. A pure
 // function of (problem, theta, seed): `seed` drives the first step's random restarts. With
 // a workspace and an `out` that have run once, allocation-free.

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cost/via_point_outcome.h"
 #include "dynamics/limits_verdict.h"
 #include "kinematics/forward_kinematics.h"
 #include "report/atomic_file.h"
@@ -92,6 +93,17 @@ std::string summary_json(const RunRecord& run) {
                    {"torque_ratio", std_vector(v.torque_ratio)},
                    {"executable", v.executable},
                    {"verdict", verdict_text(*run.problem.model, v)}};
+  }
+  // Whether the robot's FK path passes each via-point (README "Via-points"), at its time on
+  // the delivered clock (the search's: {} until a timing retimes the result).
+  j["via_points"] = json::array();
+  for (const ViaPointOutcome& o : via_point_outcomes(run.problem.cost.via_points(),
+                                                     *run.problem.model, result.q,
+                                                     run.problem.dt, {})) {
+    json v = {{"time", o.time}, {"delivered_time", o.delivered_time}, {"miss_m", o.miss_m},
+              {"met", o.met}};
+    if (o.speed_reached) v["speed_reached"] = *o.speed_reached;
+    j["via_points"].push_back(v);
   }
   return j.dump(2) + "\n";
 }

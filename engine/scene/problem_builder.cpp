@@ -94,6 +94,7 @@ std::shared_ptr<Problem> assemble(const Scene& scene, std::shared_ptr<const Robo
   const double dt = demo.dt() * time_scale;
   std::vector<ViaPoint> via_points = scene.via_points;
   for (ViaPoint& via : via_points) {
+    if (via.phase) via.time = *via.phase * demo.duration();
     via.time *= time_scale;
     if (via.speed) *via.speed /= time_scale;
   }
@@ -120,7 +121,7 @@ std::shared_ptr<Problem> assemble(const Scene& scene, std::shared_ptr<const Robo
     world->set_robot(model, scene.collision.capsules, scene.collision.self_collision);
   }
   for (size_t i = 0; i < scene.via_points.size(); ++i) {
-    if (scene.via_points[i].time > demo.duration() + 1e-9) {
+    if (!scene.via_points[i].phase && scene.via_points[i].time > demo.duration() + 1e-9) {
       throw Error(where + ": via_points[" + std::to_string(i) +
                   "].time: expected a time within the " + std::to_string(demo.duration()) +
                   " s demonstration");
@@ -142,6 +143,18 @@ std::shared_ptr<Problem> assemble(const Scene& scene, std::shared_ptr<const Robo
     const int t = problem->cost.step_at(via.time, T);
     problem->exploration.local.push_back(
         {static_cast<double>(t) / (T - 1), scene.shape.speed_sigma, 1.5});  // ~0.1 s a side
+  }
+  if (scene.optimizer.via_points == ViaPointHandling::kConstrain && scene.shape.sigma > 0.0) {
+    // The metric: the noise's own covariance (eq. 8, with any local noise), unclipped. With
+    // the clipped one, whose ends keep 90 % of the variance, the conditioned step is nearly a
+    // rigid shift of the whole swing that the location cannot take back (golf_lwr4, seeds 1
+    // and 2: mean deviation 12 cm, total 42 and 44); pinned at start and goal it is a bend
+    // towards the via-point, and the location places the rest (3.6 cm, 13.3 and 13.6).
+    ExplorationSettings metric = problem->exploration;
+    metric.clipped = false;
+    problem->via_projection = ViaPointProjection(
+        problem->basis.Phi(), ExplorationNoise(problem->basis.N(), metric).shape_covariance(),
+        problem->cost.via_points(), dt);
   }
   problem->ik_method = scene.ik.method;
   problem->ik.mode = scene.ik.mode;

@@ -582,9 +582,15 @@ Scene scene_from_json(const json& root, const std::string& path, const std::stri
     const Node list = top.at("via_points");
     for (size_t i = 0; i < list.array_size(); ++i) {
       const Node n = list.at(i);
-      n.expect_object({"time", "position", "rpy", "speed"});
+      n.expect_object({"time", "phase", "position", "rpy", "speed", "tolerance"});
       ViaPoint v;
-      v.time = n.at("time").number(0.0);
+      if (n.has("time") == n.has("phase")) n.fail("an object with either \"time\" or \"phase\"");
+      if (n.has("phase")) {
+        v.phase = n.at("phase").number(0.0, 1.0);
+      } else {
+        v.time = n.at("time").number(0.0);
+      }
+      v.tolerance = n.number("tolerance", v.tolerance, 1e-6);
       v.position = n.at("position").vector3();
       if (n.has("rpy")) v.orientation = rpy_matrix(n.at("rpy").vector3());
       if (n.has("speed")) v.speed = n.at("speed").number(0.0);
@@ -595,7 +601,14 @@ Scene scene_from_json(const json& root, const std::string& path, const std::stri
     const Node n = top.at("optimizer");
     n.expect_object({"method", "epsilon", "h", "rollouts", "updates", "seed", "min_total_cost",
                      "deliver", "decay", "min_sigma_fraction", "covariance", "covariance_rate",
-                     "tolerance", "patience"});
+                     "tolerance", "patience", "via_points"});
+    const std::string via_points = n.string("via_points", "constrain");
+    if (via_points == "constrain" || via_points == "cost") {
+      s.optimizer.via_points =
+          via_points == "cost" ? ViaPointHandling::kCost : ViaPointHandling::kConstrain;
+    } else {
+      n.at("via_points").fail("\"constrain\" or \"cost\"");
+    }
     const std::string method = n.string("method", "reps");
     if (method == "reps") {
       s.optimizer.method = UpdaterMethod::kReps;
@@ -717,7 +730,12 @@ std::string scene_to_json(const Scene& s) {
   for (const Obstacle& o : s.obstacles) j["obstacles"].push_back(obstacle_json(o));
   j["via_points"] = json::array();
   for (const ViaPoint& v : s.via_points) {
-    json via = {{"time", v.time}, {"position", vec(v.position)}};
+    json via = {{"position", vec(v.position)}, {"tolerance", v.tolerance}};
+    if (v.phase) {
+      via["phase"] = *v.phase;
+    } else {
+      via["time"] = v.time;
+    }
     if (v.orientation) via["rpy"] = vec(matrix_rpy(*v.orientation));
     if (v.speed) via["speed"] = *v.speed;
     j["via_points"].push_back(via);
@@ -739,7 +757,8 @@ std::string scene_to_json(const Scene& s) {
       {"covariance", s.optimizer.covariance == CovarianceUpdate::kFixed ? "fixed" : "adapted"},
       {"covariance_rate", s.optimizer.covariance_rate},
       {"tolerance", s.optimizer.tolerance},
-      {"patience", s.optimizer.patience}};
+      {"patience", s.optimizer.patience},
+      {"via_points", s.optimizer.via_points == ViaPointHandling::kCost ? "cost" : "constrain"}};
   return j.dump(2) + "\n";
 }
 

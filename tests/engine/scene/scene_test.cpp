@@ -145,6 +145,66 @@ TEST(Scene, ProblemBuilderChecksFilesAndCrossFieldRules) {
   }
 }
 
+TEST(Scene, ViaPointsByPhaseToleranceAndHandling) {
+  const std::string robots = test::asset("robots/planar3r.urdf");
+  const std::string demo = test::asset("demos/letter_a.csv");
+  auto scene_with = [&](const std::string& vias, const std::string& extra = "") {
+    return test::write_temp_file(
+        "via.json", "{\"robot\": {\"urdf\": \"" + robots +
+                        "\"}, \"demonstration\": {\"file\": \"" + demo +
+                        "\", \"time_scale\": 2}, \"via_points\": [" + vias + "]" + extra + "}");
+  };
+  const Scene s = load_scene(
+      scene_with("{\"phase\": 0.5, \"position\": [0,0,0], \"tolerance\": 0.002}, {\"time\": 1, "
+                 "\"position\": [0,0,0]}"));
+  ASSERT_EQ(s.via_points.size(), 2u);
+  EXPECT_DOUBLE_EQ(*s.via_points[0].phase, 0.5);
+  EXPECT_DOUBLE_EQ(s.via_points[0].tolerance, 0.002);
+  EXPECT_FALSE(s.via_points[1].phase);
+  EXPECT_DOUBLE_EQ(s.via_points[1].tolerance, 0.01);  // the default
+  EXPECT_EQ(s.optimizer.via_points, ViaPointHandling::kConstrain);
+  const auto p = build_problem(s);
+  // A phase is a fraction of the capture's duration, on the search's (scaled) clock.
+  const double duration = (p->X_H.rows() - 1) * p->dt;
+  EXPECT_NEAR(p->cost.via_points()[0].time, 0.5 * duration, 1e-9);
+  EXPECT_DOUBLE_EQ(p->cost.via_points()[1].time, 2.0);
+  EXPECT_FALSE(p->via_projection.empty());
+  // The round trip keeps phase, time and tolerance as written.
+  const std::string path = test::temp_path("via_roundtrip.json");
+  std::ofstream(path) << scene_to_json(s);
+  const Scene back = load_scene(path);
+  EXPECT_DOUBLE_EQ(*back.via_points[0].phase, 0.5);
+  EXPECT_DOUBLE_EQ(back.via_points[1].time, 1.0);
+  EXPECT_DOUBLE_EQ(back.via_points[0].tolerance, 0.002);
+  // The paper's handling: the cost alone, no projection.
+  const auto cost = build_problem(load_scene(scene_with(
+      "{\"time\": 1, \"position\": [0,0,0]}", ", \"optimizer\": {\"via_points\": \"cost\"}")));
+  EXPECT_TRUE(cost->via_projection.empty());
+
+  const auto message = [&](const std::string& vias, const std::string& extra = "") {
+    try {
+      build_problem(load_scene(scene_with(vias, extra)));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("{\"phase\": 1.5, \"position\": [0,0,0]}").find("via_points[0].phase: expected"),
+            std::string::npos);
+  EXPECT_NE(message("{\"phase\": 0.5, \"time\": 1, \"position\": [0,0,0]}")
+                .find("via_points[0]: expected an object with either \"time\" or \"phase\""),
+            std::string::npos);
+  EXPECT_NE(message("{\"time\": 1, \"position\": [0,0,0], \"tolerance\": 0}")
+                .find("via_points[0].tolerance: expected"),
+            std::string::npos);
+  EXPECT_NE(message("{\"time\": 1, \"position\": [0,0,0]}", ", \"optimizer\": {\"via_points\": 1}")
+                .find("optimizer.via_points"),
+            std::string::npos);
+  // A time past the capture's end is still refused.
+  EXPECT_NE(message("{\"time\": 99, \"position\": [0,0,0]}").find("via_points[0].time: expected a time within"),
+            std::string::npos);
+}
+
 TEST(Scene, DemonstrationOriginIsReadWrittenAndScaledAbout) {
   const std::string scene_path = test::asset("scenes/golf_lwr4.json");
   Scene scene = load_scene(scene_path);
