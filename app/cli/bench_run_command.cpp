@@ -38,14 +38,14 @@ Timed time_run(const std::string& label, std::shared_ptr<Problem> problem, int t
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const Snapshot& result = *optimizer.result();
-  return {label,
-          seconds,
-          last->cost.total,
-          last->e.mean(),
-          optimizer.threads(),
-          static_cast<int>(problem->X_H.rows()),
-          via_point_outcomes(problem->cost.via_points(), *problem->model, result.q, problem->dt,
-                             {})};
+  return {
+      label,
+      seconds,
+      last->cost.total,
+      last->e.mean(),
+      optimizer.threads(),
+      static_cast<int>(problem->X_H.rows()),
+      via_point_outcomes(problem->cost.via_points(), *problem->model, result.q, problem->dt, {})};
 }
 
 }  // namespace

@@ -14,10 +14,10 @@ class RobotModel;
 // Whether the robot passed a via-point: judged on what it executes (the FK path of the joint
 // path), not on the adapted trajectory X_W that IK tracks.
 struct ViaPointOutcome {
-  double time = 0.0;            // [s] on the search's clock (the via-point's time)
-  double delivered_time = 0.0;  // [s] where it falls on the delivered timing
-  double miss_m = 0.0;          // distance of the FK path from the point at its step
-  bool met = false;             // miss_m <= the via-point's tolerance
+  double time = 0.0;                    // [s] on the search's clock (the via-point's time)
+  double delivered_time = 0.0;          // [s] where it falls on the delivered timing
+  double miss_m = 0.0;                  // distance of the FK path from the point at its step
+  bool met = false;                     // miss_m <= the via-point's tolerance
   std::optional<double> speed_reached;  // [m/s] horizontal, where a speed is asked
 };
 

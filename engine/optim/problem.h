@@ -29,10 +29,10 @@ enum class ViaPointHandling { kConstrain, kCost };
 
 struct OptimizerSettings {
   UpdaterMethod method = UpdaterMethod::kReps;  // the paper's; see README "The search"
-  double epsilon = 0.5;  // REPS KL bound
-  double h = 10.0;       // PI^2 eliteness
-  int rollouts = 30;     // noisy roll-outs per update
-  int updates = 100;     // K
+  double epsilon = 0.5;                         // REPS KL bound
+  double h = 10.0;                              // PI^2 eliteness
+  int rollouts = 30;                            // noisy roll-outs per update
+  int updates = 100;                            // K
   std::uint64_t seed = 1;
   double min_total_cost = 0.0;  // success: a clean roll-out below this ends the search
   Delivery deliver = Delivery::kBest;

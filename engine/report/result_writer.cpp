@@ -97,10 +97,11 @@ std::string summary_json(const RunRecord& run) {
   // Whether the robot's FK path passes each via-point (README "Via-points"), at its time on
   // the delivered clock (the search's: {} until a timing retimes the result).
   j["via_points"] = json::array();
-  for (const ViaPointOutcome& o : via_point_outcomes(run.problem.cost.via_points(),
-                                                     *run.problem.model, result.q,
-                                                     run.problem.dt, {})) {
-    json v = {{"time", o.time}, {"delivered_time", o.delivered_time}, {"miss_m", o.miss_m},
+  for (const ViaPointOutcome& o : via_point_outcomes(
+           run.problem.cost.via_points(), *run.problem.model, result.q, run.problem.dt, {})) {
+    json v = {{"time", o.time},
+              {"delivered_time", o.delivered_time},
+              {"miss_m", o.miss_m},
               {"met", o.met}};
     if (o.speed_reached) v["speed_reached"] = *o.speed_reached;
     j["via_points"].push_back(v);

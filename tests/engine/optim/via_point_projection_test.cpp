@@ -14,12 +14,12 @@
 namespace isoemp {
 namespace {
 
-struct Setup {
+struct Fixture {
   GaussianBasis basis{100, 12};
   Eigen::MatrixXd metric = ExplorationNoise::smooth_covariance(12, true);
   Eigen::MatrixXd theta_S = Eigen::MatrixXd::Random(12, 3);
-  Eigen::Isometry3d T_WD = location_to_transform(
-      (LocationParameters() << 0.4, -0.2, 0.1, 0.3, -0.2, 1.1).finished());
+  Eigen::Isometry3d T_WD =
+      location_to_transform((LocationParameters() << 0.4, -0.2, 0.1, 0.3, -0.2, 1.1).finished());
 };
 
 ViaPoint via_at(double time, const Eigen::Vector3d& p) {
@@ -29,13 +29,13 @@ ViaPoint via_at(double time, const Eigen::Vector3d& p) {
   return v;
 }
 
-Eigen::Vector3d in_W(const Setup& s, const Eigen::MatrixXd& theta_S, int t) {
+Eigen::Vector3d in_W(const Fixture& s, const Eigen::MatrixXd& theta_S, int t) {
   const Eigen::MatrixXd X_D = s.basis.reconstruct(theta_S);
   return s.T_WD * Eigen::Vector3d(X_D.row(t).transpose());
 }
 
 TEST(ViaPointProjection, TheAdaptedTrajectoryPassesEveryViaPointExactly) {
-  Setup s;
+  Fixture s;
   const double dt = 0.01;
   const std::vector<ViaPoint> vias = {via_at(0.30, {0.6, 0.0, 0.05}),
                                       via_at(0.71, {0.2, 0.3, 0.4})};
@@ -53,7 +53,7 @@ TEST(ViaPointProjection, TheAdaptedTrajectoryPassesEveryViaPointExactly) {
 TEST(ViaPointProjection, TakesTheSmallestStepInTheNoisesMetric) {
   // Among all shapes that pass the point, the projection is the closest to the start in the
   // Sigma^-1 norm: any other step that meets the constraint is longer.
-  Setup s;
+  Fixture s;
   const ViaPoint via = via_at(0.5, {0.3, 0.1, 0.2});
   const ViaPointProjection projection(s.basis.Phi(), s.metric, {via}, 0.01);
   Eigen::MatrixXd theta = s.theta_S;
@@ -76,7 +76,7 @@ TEST(ViaPointProjection, TakesTheSmallestStepInTheNoisesMetric) {
 }
 
 TEST(ViaPointProjection, WithoutViaPointsLeavesTheShape) {
-  Setup s;
+  Fixture s;
   const ViaPointProjection projection(s.basis.Phi(), s.metric, {}, 0.01);
   EXPECT_TRUE(projection.empty());
   Eigen::MatrixXd theta = s.theta_S;
@@ -85,7 +85,7 @@ TEST(ViaPointProjection, WithoutViaPointsLeavesTheShape) {
 }
 
 TEST(ViaPointProjection, TwoPointsAtOneStepGetTheirMiddle) {
-  Setup s;
+  Fixture s;
   const std::vector<ViaPoint> vias = {via_at(0.4, {0.0, 0.0, 0.0}), via_at(0.4, {0.2, 0.0, 0.0})};
   const ViaPointProjection projection(s.basis.Phi(), s.metric, vias, 0.01);
   Eigen::MatrixXd theta = s.theta_S;
@@ -104,8 +104,8 @@ TEST(ViaPointProjection, MainJobHitsTheBallAtSeveralSeeds) {
     IsoempOptimizer optimizer(problem);
     optimizer.run();
     const Snapshot& result = *optimizer.result();
-    const std::vector<ViaPointOutcome> outcomes = via_point_outcomes(
-        problem->cost.via_points(), *problem->model, result.q, problem->dt, {});
+    const std::vector<ViaPointOutcome> outcomes =
+        via_point_outcomes(problem->cost.via_points(), *problem->model, result.q, problem->dt, {});
     ASSERT_EQ(outcomes.size(), 1u);
     EXPECT_TRUE(outcomes[0].met) << "seed " << seed << ": missed by " << outcomes[0].miss_m;
     EXPECT_LT(outcomes[0].miss_m, 0.005) << "seed " << seed;

@@ -149,10 +149,10 @@ TEST(Scene, ViaPointsByPhaseToleranceAndHandling) {
   const std::string robots = test::asset("robots/planar3r.urdf");
   const std::string demo = test::asset("demos/letter_a.csv");
   auto scene_with = [&](const std::string& vias, const std::string& extra = "") {
-    return test::write_temp_file(
-        "via.json", "{\"robot\": {\"urdf\": \"" + robots +
-                        "\"}, \"demonstration\": {\"file\": \"" + demo +
-                        "\", \"time_scale\": 2}, \"via_points\": [" + vias + "]" + extra + "}");
+    return test::write_temp_file("via.json", "{\"robot\": {\"urdf\": \"" + robots +
+                                                 "\"}, \"demonstration\": {\"file\": \"" + demo +
+                                                 "\", \"time_scale\": 2}, \"via_points\": [" +
+                                                 vias + "]" + extra + "}");
   };
   const Scene s = load_scene(
       scene_with("{\"phase\": 0.5, \"position\": [0,0,0], \"tolerance\": 0.002}, {\"time\": 1, "
@@ -189,8 +189,9 @@ TEST(Scene, ViaPointsByPhaseToleranceAndHandling) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message("{\"phase\": 1.5, \"position\": [0,0,0]}").find("via_points[0].phase: expected"),
-            std::string::npos);
+  EXPECT_NE(
+      message("{\"phase\": 1.5, \"position\": [0,0,0]}").find("via_points[0].phase: expected"),
+      std::string::npos);
   EXPECT_NE(message("{\"phase\": 0.5, \"time\": 1, \"position\": [0,0,0]}")
                 .find("via_points[0]: expected an object with either \"time\" or \"phase\""),
             std::string::npos);
@@ -201,7 +202,8 @@ TEST(Scene, ViaPointsByPhaseToleranceAndHandling) {
                 .find("optimizer.via_points"),
             std::string::npos);
   // A time past the capture's end is still refused.
-  EXPECT_NE(message("{\"time\": 99, \"position\": [0,0,0]}").find("via_points[0].time: expected a time within"),
+  EXPECT_NE(message("{\"time\": 99, \"position\": [0,0,0]}")
+                .find("via_points[0].time: expected a time within"),
             std::string::npos);
 }
 
