@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include "cost/via_point_outcome.h"
 #include "dynamics/joint_rates.h"
 #include "dynamics/limits_verdict.h"
 #include "line_plot.h"
@@ -102,6 +103,23 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
         "writes (optimizer.deliver: the best clean roll-out, or the last).");
     ImGui::Text("mean IK error %.4g m, max %.4g m (latest)", latest->e.mean(),
                 latest->e.maxCoeff());
+    // Whether the robot passes each via-point (FK path of the result), as summary.json says.
+    const std::vector<ViaPoint>& vias = view.problem->cost.via_points();
+    if (!vias.empty()) {
+      static const Snapshot* of = nullptr;
+      static std::vector<ViaPointOutcome> outcomes;
+      if (of != &result) {
+        outcomes = via_point_outcomes(vias, *view.problem->model, result.q, view.problem->dt, {});
+        of = &result;
+      }
+      for (size_t i = 0; i < outcomes.size() && i < vias.size(); ++i) {
+        const ViaPointOutcome& o = outcomes[i];
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(o.met ? kDissimilarity : kCollision),
+                           "via-point %zu at %.3g s: missed by %.2f cm, %s (tolerance %.2g cm)",
+                           i + 1, o.time, 100 * o.miss_m, o.met ? "met" : "NOT met",
+                           100 * vias[i].tolerance);
+      }
+    }
     if (latest->converged && !latest->success) {
       ImGui::TextDisabled("converged at update %d", latest->update);
     }

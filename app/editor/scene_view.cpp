@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include "camera_control.h"
+#include "cost/via_point_outcome.h"
 #include "dynamics_playback.h"
 #include "editor_document.h"
 #include "optimization_session.h"
@@ -275,6 +276,17 @@ RenderFrame SceneView::frame(const EditorDocument& document, const SessionView& 
     markers.push_back(m);
   }
   frame.markers = markers;
+  // Each via-point green where the shown roll-out's FK path passes it, red where it misses
+  // (the Search panel gives the miss).
+  if (view.problem && view.latest() && view.problem->cost.via_points().size() == markers.size()) {
+    const Snapshot& shown = *view.latest();
+    const auto outcomes = via_point_outcomes(view.problem->cost.via_points(), *view.problem->model,
+                                             shown.q, view.problem->dt, {});
+    for (size_t i = 0; i < outcomes.size(); ++i) {
+      frame.markers[i].color = outcomes[i].met ? Eigen::Vector4f(0.3f, 0.85f, 0.3f, 1.0f)
+                                               : Eigen::Vector4f(0.95f, 0.25f, 0.2f, 1.0f);
+    }
+  }
 
   const Selection& s = document.selection;
   if (s.kind == Selection::Kind::kViaPoint && s.index < static_cast<int>(frame.markers.size())) {

@@ -28,6 +28,7 @@ std::vector<ViaPointOutcome> via_point_outcomes(const std::vector<ViaPoint>& via
   assert(delivered_time.empty() || delivered_time.size() == via_points.size());
   const int T = static_cast<int>(fk_path.rows());
   std::vector<ViaPointOutcome> out;
+  if (T == 0) return out;  // no path (a snapshot without one): nothing to judge
   out.reserve(via_points.size());
   for (size_t i = 0; i < via_points.size(); ++i) {
     const ViaPoint& via = via_points[i];

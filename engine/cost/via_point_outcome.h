@@ -28,10 +28,10 @@ int via_point_step(double time, double dt, int T);
 // differences (one-sided at the ends).
 double horizontal_speed(const Eigen::MatrixXd& X, int t, double dt);
 
-// One outcome per via-point, in order. fk_path: T x 3 end-effector positions of the delivered
-// joint path, sampled every dt on the search's clock; delivered_time: where each via-point
-// falls on the delivered timing, one per via-point, from the caller's timing (empty: the
-// delivered clock is the search's, and each falls at its own time).
+// One outcome per via-point, in order (none for an empty path). fk_path: T x 3 end-effector
+// positions of the delivered joint path, sampled every dt on the search's clock; delivered_time:
+// where each via-point falls on the delivered timing, one per via-point, from the caller's timing
+// (empty: the delivered clock is the search's, and each falls at its own time).
 std::vector<ViaPointOutcome> via_point_outcomes(const std::vector<ViaPoint>& via_points,
                                                 const Eigen::MatrixXd& fk_path, double dt,
                                                 const std::vector<double>& delivered_time);
