@@ -110,7 +110,8 @@ isoemp_test(editor_test
   app/editor/user_files_test.cpp
   app/editor/capture_picker_test.cpp
   app/editor/typed_path_test.cpp
-  app/editor/placement_test.cpp)
+  app/editor/placement_test.cpp
+  app/editor/via_point_phase_test.cpp)
 target_link_libraries(editor_test PRIVATE libisoemp_editor_model)
 # The editor driven frame by frame on OSMesa, with a scripted mouse and keyboard.
 isoemp_test(editor_interaction_test app/editor/editor_interaction_test.cpp

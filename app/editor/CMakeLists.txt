@@ -20,6 +20,7 @@ add_library(libisoemp_editor_model STATIC
   typed_path.cpp
   placement.cpp
   resize_handles.cpp
+  via_point_phase.cpp
 )
 target_include_directories(libisoemp_editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(libisoemp_editor_model PUBLIC libisoemp libisoemp_render Threads::Threads)

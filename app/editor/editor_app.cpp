@@ -18,6 +18,7 @@
 #include "render/renderer.h"
 #include "report/result_writer.h"
 #include "scene_panel.h"
+#include "via_point_phase.h"
 
 namespace isoemp::editor {
 namespace fs = std::filesystem;
@@ -98,9 +99,28 @@ void EditorApp::open_scene(const std::string& path) {
   }
 }
 
+namespace {
+
+// The status bar's note on via-points that moved with a capture of another duration.
+std::string via_points_moved_text(int moved) {
+  if (moved <= 0) return "";
+  return "; " + std::to_string(moved) + (moved == 1 ? " via-point" : " via-points") +
+         " moved to the same phase of the new capture";
+}
+
+}  // namespace
+
 void EditorApp::import_demonstration(const std::string& path) {
-  document_.import_demonstration(path);
-  status_ = "demonstration " + fs::path(path).filename().string() + " placed at frame D";
+  // The duration the via-points were placed on: the current capture's, or, while a dropped
+  // capture still waits for its pick, the one before it.
+  if (!picker_open_ || !via_points_placed_on_) {
+    via_points_placed_on_ =
+        document_.has_scene() ? capture_duration(document_.scene()) : std::nullopt;
+  }
+  const int moved = document_.import_demonstration(path, via_points_placed_on_);
+  status_ = "demonstration " + fs::path(path).filename().string() + " placed at frame D" +
+            via_points_moved_text(moved);
+  if (moved >= 0) via_points_placed_on_.reset();
   picker_open_ = false;
   framed_for_revision_ = -1;  // the new path framed in its first picture
   try {  // several markers or joints: the user picks before the search can start
@@ -129,12 +149,19 @@ void EditorApp::use_picker() {
   const std::vector<std::string> labels = picker_.chosen_labels();
   std::string names;
   for (const std::string& l : labels) names += (names.empty() ? "" : ", ") + l;
-  document_.edit(picker_.applied(document_.scene()),
-                 std::string(picker_.joints() ? "pick joint " : "pick markers ") + names);
+  Scene picked = picker_.applied(document_.scene());
+  // A capture of another duration: via-points given by time keep their phase, in this step.
+  int moved = 0;
+  if (via_points_placed_on_ && !picked.via_points.empty()) {
+    const std::optional<double> duration = capture_duration(picked);
+    if (duration) moved = keep_via_point_phase(picked, *via_points_placed_on_, *duration);
+  }
+  via_points_placed_on_.reset();
+  document_.edit(picked, std::string(picker_.joints() ? "pick joint " : "pick markers ") + names);
   status_ = (picker_.joints()    ? "following joint "
              : labels.size() > 1 ? "following the mean of "
                                  : "following marker ") +
-            names;
+            names + via_points_moved_text(moved);
   picker_open_ = false;
   framed_for_revision_ = -1;
 }

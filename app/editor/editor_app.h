@@ -100,6 +100,9 @@ class EditorApp {
   FileDialog file_dialog_;
   CapturePicker picker_;
   bool picker_open_ = false;
+  // The duration of the capture the via-points were placed on, while a dropped capture of
+  // unknown duration waits for its pick.
+  std::optional<double> via_points_placed_on_;
   std::vector<std::string> recent_, shipped_;
 
   std::function<void()> after_confirm_;

@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "report/atomic_file.h"
+#include "via_point_phase.h"
 
 namespace isoemp::editor {
 
@@ -83,7 +84,7 @@ void EditorDocument::clamp_selection() {
   if (indexed && (selection.index < 0 || selection.index >= count)) selection = {};
 }
 
-void EditorDocument::import_demonstration(const std::string& file) {
+int EditorDocument::import_demonstration(const std::string& file, std::optional<double> placed_on) {
   Scene s = scene();
   namespace fs = std::filesystem;
   // Stored relative to the scene file when there is one, as a user would write it.
@@ -97,7 +98,13 @@ void EditorDocument::import_demonstration(const std::string& file) {
   s.demonstration.options = DemonstrationOptions{};  // the new file's format and markers
   // A lab-frame capture lands where frame D is, not metres away.
   s.demonstration.options.origin = "first";
+  int moved = 0;
+  if (placed_on && !s.via_points.empty()) {
+    const std::optional<double> duration = capture_duration(s);
+    moved = duration ? keep_via_point_phase(s, *placed_on, *duration) : -1;
+  }
   edit(s, "import demonstration " + fs::path(file).filename().string());
+  return moved;
 }
 
 void EditorDocument::add_obstacle(Obstacle::Type type, const Eigen::Vector3d& at) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -44,7 +45,10 @@ class EditorDocument {
   const UndoHistory& history() const { return history_; }
 
   // Common edits; each is one undo step.
-  void import_demonstration(const std::string& file);
+  // One undo step. With `placed_on` (the duration of the capture the via-points were placed
+  // on), via-points given by time move to the same phase of the new capture: returns how many
+  // moved, or -1 when the new capture cannot be read yet (its markers still to be picked).
+  int import_demonstration(const std::string& file, std::optional<double> placed_on = std::nullopt);
   void add_obstacle(Obstacle::Type type, const Eigen::Vector3d& at);
   void add_via_point(double time, const Eigen::Vector3d& at);
   void delete_selected();

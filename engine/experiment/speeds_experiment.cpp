@@ -33,7 +33,9 @@ constexpr int kSpeedUpdateFactor = 2;
 // initial guess it sometimes settles, like REPS, in a basin where part of the swing leaves
 // the arm's reach (total cost about 10^3 against about 10). Starting it from a few seeds
 // and keeping the lowest delivered cost (the search's own criterion, not the via miss)
-// makes that unlikely.
+// makes that unlikely. With the ball's position a constraint (optimizer.via_points
+// "constrain", the default) every start of seeds 1-3 met the ball within 0.005 cm and both
+// speeds within 0.3 %: the starts now only choose the lowest total (slower: 8.0 against 11.4).
 constexpr int kSpeedStarts = 3;
 constexpr double kViaGoalCm = 2.0;  // "hits the ball": the paper's robot does
 void speed_search(OptimizerSettings& o) {
