@@ -240,7 +240,12 @@ void objects_tab(PropertyEditor& p, EditorDocument& document, double duration,
   if (ImGui::BeginListBox("##vias", ImVec2(-1, 4 * ImGui::GetTextLineHeightWithSpacing()))) {
     for (int i = 0; i < static_cast<int>(s.via_points.size()); ++i) {
       char name[64];
-      std::snprintf(name, sizeof name, "via %d at t = %.3f s##v%d", i + 1, s.via_points[i].time, i);
+      const ViaPoint& v = s.via_points[i];
+      if (v.phase) {
+        std::snprintf(name, sizeof name, "via %d at phase %.3f##v%d", i + 1, *v.phase, i);
+      } else {
+        std::snprintf(name, sizeof name, "via %d at t = %.3f s##v%d", i + 1, v.time, i);
+      }
       const bool selected = sel.kind == Selection::Kind::kViaPoint && sel.index == i;
       if (clickable(ImGui::Selectable(name, selected), "via " + std::to_string(i + 1)))
         sel = {Selection::Kind::kViaPoint, i};
@@ -250,8 +255,16 @@ void objects_tab(PropertyEditor& p, EditorDocument& document, double duration,
   if (sel.kind == Selection::Kind::kViaPoint && sel.index < static_cast<int>(s.via_points.size())) {
     ImGui::PushID("via");
     ViaPoint& v = s.via_points[sel.index];
-    p.number("time", v.time, 0.002, 0.0, duration, "%.3f s",
-             "When the trajectory must pass the point, from the demonstration's start.");
+    if (v.phase) {
+      p.number("phase", *v.phase, 0.001, 0.0, 1.0, "%.3f",
+               "When the trajectory must pass the point, as a fraction of the demonstration's "
+               "duration: it keeps its place when the capture changes.");
+    } else {
+      p.number("time", v.time, 0.002, 0.0, duration, "%.3f s",
+               "When the trajectory must pass the point, from the demonstration's start.");
+    }
+    p.number("tolerance", v.tolerance, 0.0005, 1e-6, 1.0, "%.4f m",
+             "Met when the robot's path (FK) passes within this distance.");
     p.vector3("position", v.position, 0.005, "%.3f m", "In W; drag the handles in the view.");
     bool has_speed = v.speed.has_value();
     if (p.check("speed", has_speed, "Also ask for a horizontal speed there (x-y plane)."))

@@ -132,6 +132,26 @@ TEST_F(EditorCapture, ADroppedC3dOpensThePickerShowsThePreviewAndTwoMarkersAreOn
   EXPECT_FALSE(app.picker_open());
 }
 
+TEST_F(EditorCapture, ViaPointsMoveToTheSamePhaseOfADroppedCaptureOfAnotherDuration) {
+  if (!fs::exists(real_c3d())) GTEST_SKIP() << "no real capture at " << real_c3d();
+  EditorApp& app = host->app();
+  const double time = app.document().scene().via_points.at(0).time;  // of the 3 s swing
+  app.drop_files({real_c3d()});
+  ASSERT_TRUE(app.picker_open());
+  app.picker().choose_labels({"LWristTop", "RWristTop"});
+  app.use_picker();
+  const Scene& s = app.document().scene();
+  // The 1.81 s driver swing: the ball at the same phase of it, and the status bar says so.
+  EXPECT_NEAR(s.via_points[0].time, time * 1.813889 / 2.991667, 1e-3);
+  EXPECT_NE(app.status_text().find("1 via-point moved to the same phase"), std::string::npos)
+      << app.status_text();
+  settle();
+  EXPECT_TRUE(app.session().view()->error.empty()) << app.session().view()->error;
+  ASSERT_TRUE(app.session().view()->latest());  // the search runs without editing them
+  ASSERT_TRUE(app.document().undo());           // the pick and the move: one step
+  EXPECT_DOUBLE_EQ(app.document().scene().via_points[0].time, time);
+}
+
 TEST_F(EditorCapture, ADroppedBvhOpensTheJointTreeAndAJointIsPicked) {
   EditorApp& app = host->app();
   app.drop_files({test::write_temp_file("editor_capture.bvh", kBvh)});
