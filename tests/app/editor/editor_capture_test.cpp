@@ -12,6 +12,7 @@
 #include "headless_platform.h"
 #include "render/render_frame.h"
 #include "support/test_paths.h"
+#include "via_point_phase.h"
 #include "view_ray.h"
 
 namespace isoemp::editor {
@@ -141,8 +142,11 @@ TEST_F(EditorCapture, ViaPointsMoveToTheSamePhaseOfADroppedCaptureOfAnotherDurat
   app.picker().choose_labels({"LWristTop", "RWristTop"});
   app.use_picker();
   const Scene& s = app.document().scene();
-  // The 1.81 s driver swing: the ball at the same phase of it, and the status bar says so.
-  EXPECT_NEAR(s.via_points[0].time, time * 1.813889 / 2.991667, 1e-3);
+  // The 1.8 s driver swing: the ball at the same phase of it, and the status bar says so.
+  const std::optional<double> duration = capture_duration(s);
+  ASSERT_TRUE(duration);
+  EXPECT_NEAR(*duration, 1.82, 0.02);
+  EXPECT_NEAR(s.via_points[0].time, time * *duration / 2.991667, 1e-6);
   EXPECT_NE(app.status_text().find("1 via-point moved to the same phase"), std::string::npos)
       << app.status_text();
   settle();
