@@ -12,6 +12,7 @@
 #include "optim/via_point_projection.h"
 #include "policy/gaussian_basis.h"
 #include "policy/policy_parameters.h"
+#include "timing/retiming.h"
 
 namespace isoemp {
 
@@ -72,6 +73,7 @@ struct Problem {
   Eigen::VectorXd q0;            // the robot's configuration before the motion
   Eigen::Matrix3d orientation_D = Eigen::Matrix3d::Identity();  // pose mode: end frame in D
   OptimizerSettings optimizer;
+  TimingSettings timing;  // how the delivered path is timed (timing/retiming.h)
   // Under ViaPointHandling::kConstrain with a shape that may move: the via-points' projection,
   // applied to every roll-out's theta_S (empty otherwise).
   ViaPointProjection via_projection;
