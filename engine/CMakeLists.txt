@@ -33,6 +33,7 @@ add_library(libisoemp
   timing/time_parameterization.cpp
   timing/retiming.cpp
   cost/cost_model.cpp
+  cost/via_point_outcome.cpp
   demonstration/csv_demonstration_reader.cpp
   demonstration/text_table.cpp
   demonstration/marker_selection.cpp
@@ -46,6 +47,7 @@ add_library(libisoemp
   optim/isoemp_optimizer.cpp
   optim/stomp_optimizer.cpp
   optim/rigid_fit.cpp
+  optim/via_point_projection.cpp
   scene/scene.cpp
   scene/problem_builder.cpp
   report/atomic_file.cpp

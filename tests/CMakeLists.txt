@@ -49,7 +49,7 @@ isoemp_test(timing_test
   engine/timing/joint_path_spline_test.cpp
   engine/timing/reachability_test.cpp
   engine/timing/retiming_test.cpp)
-isoemp_test(cost_test engine/cost/cost_model_test.cpp)
+isoemp_test(cost_test engine/cost/cost_model_test.cpp engine/cost/via_point_outcome_test.cpp)
 isoemp_test(dynamics_test
   engine/dynamics/joint_rates_test.cpp
   engine/dynamics/inverse_dynamics_test.cpp
@@ -77,7 +77,8 @@ isoemp_test(optim_test
   engine/optim/stomp_optimizer_test.cpp
   engine/optim/rigid_fit_test.cpp
   engine/optim/worker_pool_test.cpp
-  engine/optim/worker_pool_race_test.cpp)
+  engine/optim/worker_pool_race_test.cpp
+  engine/optim/via_point_projection_test.cpp)
 target_compile_definitions(optim_test PRIVATE ${ISOEMP_TEST_SANITIZED})
 isoemp_test(scene_test engine/scene/scene_test.cpp engine/scene/problem_inputs_test.cpp)
 isoemp_test(report_test engine/report/atomic_file_test.cpp engine/report/joint_trajectory_test.cpp)
@@ -115,7 +116,8 @@ isoemp_test(editor_test
   app/editor/user_files_test.cpp
   app/editor/capture_picker_test.cpp
   app/editor/typed_path_test.cpp
-  app/editor/placement_test.cpp)
+  app/editor/placement_test.cpp
+  app/editor/via_point_phase_test.cpp)
 target_link_libraries(editor_test PRIVATE libisoemp_editor_model)
 # The editor driven frame by frame on OSMesa, with a scripted mouse and keyboard.
 isoemp_test(editor_interaction_test app/editor/editor_interaction_test.cpp

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "cost/via_point_outcome.h"
 #include "dynamics/limits_verdict.h"
 #include "kinematics/forward_kinematics.h"
 #include "report/atomic_file.h"
@@ -132,6 +133,22 @@ std::string summary_text(const RunRecord& run, const DeliveredTrajectory& delive
   j["mean_deviation_m"] = (run.problem.X_H - result.X_D).rowwise().norm().mean();
   j["seed"] = o.seed;
   set_delivery(j, run.problem, delivered);
+  // Whether the robot's FK path passes each via-point (docs "Via-points"), and where each
+  // falls on the delivered clock.
+  const std::vector<ViaPoint>& vias = run.problem.cost.via_points();
+  std::vector<double> delivered_time;
+  for (const ViaPoint& via : vias)
+    delivered_time.push_back(delivered.timing.clock.delivered_time(via.time));
+  j["via_points"] = json::array();
+  for (const ViaPointOutcome& o :
+       via_point_outcomes(vias, *run.problem.model, result.q, run.problem.dt, delivered_time)) {
+    json v = {{"time", o.time},
+              {"delivered_time", o.delivered_time},
+              {"miss_m", o.miss_m},
+              {"met", o.met}};
+    if (o.speed_reached) v["speed_reached"] = *o.speed_reached;
+    j["via_points"].push_back(v);
+  }
   return j.dump(2) + "\n";
 }
 

@@ -13,6 +13,7 @@
 #include "headless_platform.h"
 #include "render/render_frame.h"
 #include "support/test_paths.h"
+#include "via_point_phase.h"
 #include "view_ray.h"
 
 namespace isoemp::editor {
@@ -108,6 +109,29 @@ TEST_F(EditorCapture, ADroppedC3dOpensThePickerShowsThePreviewAndTwoMarkersAreOn
   EXPECT_EQ(app.document().scene().demonstration.file, before);
   settle(1);
   EXPECT_FALSE(app.picker_open());
+}
+
+TEST_F(EditorCapture, ViaPointsMoveToTheSamePhaseOfADroppedCaptureOfAnotherDuration) {
+  if (!fs::exists(real_c3d())) GTEST_SKIP() << "no real capture at " << real_c3d();
+  EditorApp& app = host->app();
+  const double time = app.document().scene().via_points.at(0).time;  // of the 3 s swing
+  app.drop_files({real_c3d()});
+  ASSERT_TRUE(app.picker_open());
+  app.picker().choose_labels({"LWristTop", "RWristTop"});
+  app.use_picker();
+  const Scene& s = app.document().scene();
+  // The 1.8 s driver swing: the ball at the same phase of it, and the status bar says so.
+  const std::optional<double> duration = capture_duration(s);
+  ASSERT_TRUE(duration);
+  EXPECT_NEAR(*duration, 1.82, 0.02);
+  EXPECT_NEAR(s.via_points[0].time, time * *duration / 2.991667, 1e-6);
+  EXPECT_NE(app.status_text().find("1 via-point moved to the same phase"), std::string::npos)
+      << app.status_text();
+  settle();
+  EXPECT_TRUE(app.session().view()->error.empty()) << app.session().view()->error;
+  ASSERT_TRUE(app.session().view()->latest());  // the search runs without editing them
+  ASSERT_TRUE(app.document().undo());           // the pick and the move: one step
+  EXPECT_DOUBLE_EQ(app.document().scene().via_points[0].time, time);
 }
 
 TEST_F(EditorCapture, ADroppedBvhOpensTheJointTreeAndAJointIsPicked) {
