@@ -36,6 +36,7 @@ set(ISOEMP_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
 
 add_subdirectory(engine)
 add_subdirectory(app)
+add_subdirectory(docs)
 include(cmake/install.cmake)
 
 if(ISOEMP_BUILD_TESTS)

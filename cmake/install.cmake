@@ -1,6 +1,6 @@
 # cmake --install: the executable, the shipped assets, the engine library with its public
-# headers and CMake package, desktop entry, icon, bash completion; cpack -G DEB (README
-# "Install").
+# headers and CMake package, the user guide, desktop entry, icon, bash completion; cpack -G
+# DEB (docs/layout.md "Install").
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -43,6 +43,11 @@ if(HELP2MAN_EXECUTABLE)
   add_custom_target(isoemp_man ALL DEPENDS ${ISOEMP_MAN_PAGE})
   install(FILES ${ISOEMP_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endif()
+
+# The user guide as the source tree holds it (README.md links docs/), with its pictures.
+install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
+        FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
 
 # The desktop's menu and shell.
 install(FILES ${CMAKE_SOURCE_DIR}/packaging/isoemp.desktop

@@ -30,7 +30,8 @@ escape() { sed -e 's/\\/\\e/g' -e 's/^[.'"'"']/\\\&&/'; }
   echo "PREFIX/share/isoemp: the shipped robots, demos, scenes and batches; a file argument"
   echo "that is not found from the current folder is looked up there."
   echo "[SEE ALSO]"
-  echo "The README of isoemp: scene keys, result files, the ROS export, the Python module."
+  echo "The user guide of isoemp (README.md and docs/, installed in PREFIX/share/doc/isoemp): scene keys,"
+  echo "result files, captures, the editor, batches, the ROS export, the Python module."
 } >"$include"
 help2man --no-info --no-discard-stderr --name "map a human demonstration onto a robot arm (ISOEMP)" \
   --section 1 --include "$include" --output "$out" "$isoemp"

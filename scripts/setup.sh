@@ -10,7 +10,7 @@ packages=(
   liborocos-kdl-dev libkdl-parser-dev libbullet-dev
   libosmesa6-dev libgl-dev libglfw3-dev libimgui-dev libassimp-dev libstb-dev python3-glad xvfb xauth
   gnuplot-nox parallel python3-yaml
-  pybind11-dev python3-dev python3-numpy python3-pytest help2man
+  pybind11-dev python3-dev python3-numpy python3-pytest help2man doxygen
   clang-14 libfuzzer-14-dev
 )
 

@@ -191,7 +191,13 @@ if(TARGET isoemp_python)
     "PYTHONPATH=${ISOEMP_PYTHON_DIR};ISOEMP_CLI=$<TARGET_FILE:isoemp>;ISOEMP_ASSETS_SOURCE=${ISOEMP_ASSETS_DIR};ISOEMP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()
 
-# README's command list against --help; defaults and examples; the man page (help2man).
+# The command reference (docs/commands.md) against --help; defaults and examples; the man
+# page (help2man).
 add_test(NAME Help.ReadmeCommandsMatchHelp
          COMMAND ${ISOEMP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/app/cli/help_test.py
-                 $<TARGET_FILE:isoemp> ${CMAKE_SOURCE_DIR}/README.md ${ISOEMP_MAN_PAGE})
+                 $<TARGET_FILE:isoemp> ${CMAKE_SOURCE_DIR}/docs/commands.md ${ISOEMP_MAN_PAGE})
+
+# Every relative link and anchor of README.md and the user guide (docs/) resolves.
+add_test(NAME Docs.LinksResolve
+         COMMAND ${ISOEMP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/links_test.py
+                 ${CMAKE_SOURCE_DIR})

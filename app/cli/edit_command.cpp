@@ -28,9 +28,10 @@ void add_edit_command(CLI::App& app) {
   cmd->add_option("--png", opt->png,
                   "save the whole editor (view and panels) to this PNG once the K updates of "
                   "--updates are shown, then exit");
-  cmd->add_option("--script", opt->script,
-                  "run a script of user actions (README: Scripted editor sessions), then exit; "
-                  "exit 1 at the first failed line");
+  cmd->add_option(
+      "--script", opt->script,
+      "run a script of user actions (docs/editor.md: Scripted editor sessions), then exit; "
+      "exit 1 at the first failed line");
   cmd->add_option("--size", opt->size, "window size WIDTHxHEIGHT (default 1280x800)");
   cmd->add_option("--updates", opt->updates, "with --png: updates K to run first")
       ->check(CLI::NonNegativeNumber);

@@ -21,7 +21,7 @@ struct BatchJob {
   std::string inputs;
 };
 
-// A batch manifest (README "Batches"): a scene, the scene JSON paths to vary over lists of
+// A batch manifest (docs/batch.md): a scene, the scene JSON paths to vary over lists of
 // values, and where the results go.
 struct BatchManifest {
   std::string path;                // the manifest file

@@ -6,7 +6,7 @@
 
 namespace isoemp {
 
-// How to read a capture file and prepare it into a Demonstration (README "Demonstrations").
+// How to read a capture file and prepare it into a Demonstration (docs/captures.md).
 struct DemonstrationOptions {
   std::string format;                // "csv", "trc", "c3d", "bvh"; "" guesses from the extension
   std::vector<std::string> markers;  // C3D/TRC: one label, or several for their mean

@@ -19,7 +19,7 @@ namespace isoemp {
 // fewer than 2 samples left).
 Demonstration prepare_demonstration(const CaptureTrack& track, const DemonstrationOptions& options);
 // The most samples a prepared demonstration may have (after trim and resampling): beyond it
-// the search's matrices would exhaust memory (README "Limits").
+// the search's matrices would exhaust memory (docs/reliability.md "Limits").
 constexpr int kMaxDemonstrationSamples = 1000000;
 // Refuses a track whose times are not finite and strictly increasing or whose valid samples
 // hold a non-finite coordinate, naming the file and the frame (from 1).

@@ -17,8 +17,8 @@ namespace isoemp {
 const char* const kPaperSearchNote =
     "Search: the paper's Algorithm 2 verbatim (REPS, fixed exploration covariance: "
     "optimizer.decay 1, covariance \"fixed\", deliver \"last\", no convergence test), so that "
-    "the trends compare with the paper's figures; `isoemp run` defaults differ (README, "
-    "\"The search\").";
+    "the trends compare with the paper's figures; `isoemp run` defaults differ "
+    "(docs/search.md).";
 
 void paper_search(OptimizerSettings& o) {
   o.method = UpdaterMethod::kReps;

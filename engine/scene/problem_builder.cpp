@@ -43,7 +43,7 @@ void check_problem_size(const std::string& where, long long T, long long basis, 
                           long long limit) {
     throw Error(where + ": " + field + ": " + product + " = " + std::to_string(value) +
                 " is above the limit of " + std::to_string(limit) +
-                " (it would exhaust memory; see README \"Limits\")");
+                " (it would exhaust memory; see docs/reliability.md \"Limits\")");
   };
   if (basis * T > kMaxBasisTimesSamples)
     refuse("shape.basis", "basis N x samples T", basis * T, kMaxBasisTimesSamples);

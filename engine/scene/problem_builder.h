@@ -14,8 +14,8 @@ namespace isoemp {
 // Throws Error naming the scene's field for anything inconsistent (e.g. q0's length).
 std::shared_ptr<Problem> build_problem(const Scene& scene);
 
-// Limits that keep a run's memory bounded (README "Limits"): Phi is T x N, every update keeps
-// its clean roll-out (T rows), and the noisy roll-outs of one update live at once.
+// Limits that keep a run's memory bounded (docs/reliability.md "Limits"): Phi is T x N, every
+// update keeps its clean roll-out (T rows), and the noisy roll-outs of one update live at once.
 constexpr long long kMaxBasisTimesSamples = 10000000;     // 80 MB of Phi
 constexpr long long kMaxRolloutsTimesSamples = 10000000;  // per update
 constexpr long long kMaxUpdatesTimesSamples = 10000000;   // the history of clean roll-outs

@@ -1,4 +1,4 @@
-// The bad-input table of README.md ("Bad input"), row by row, end to end through the CLI.
+// The bad-input table of docs/reliability.md, row by row, end to end through the CLI.
 // Every row must end with exit status 2 and one line on stderr, write nothing and leave an
 // existing results folder untouched. Each case runs in a fresh folder holding its fixtures;
 // the whole folder is compared before and after the run.
@@ -63,8 +63,8 @@ struct Fixture {
 };
 
 struct Case {
-  std::string id;      // the row's first cell in README.md
-  std::string expect;  // a part of the one line isoemp prints, also in the README row
+  std::string id;      // the row's first cell in docs/reliability.md
+  std::string expect;  // a part of the one line isoemp prints, also in the guide's row
   std::function<std::string(const Fixture&)> args;
 };
 
@@ -382,7 +382,7 @@ TEST_P(BadInput, ExitsWithOneLineAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(cases()),
                          [](const auto& info) { return info.param.id; });
 
-// README.md's table has a row for every case, holding the part of the message the case
+// docs/reliability.md's table has a row for every case, holding the part of the message the case
 // expects; and at least 40 rows.
 TEST(BadInputTable, EveryReadmeRowIsACase) {
   if (std::getenv("ISOEMP_PRINT_BAD_INPUT_TABLE")) {
@@ -407,10 +407,11 @@ TEST(BadInputTable, EveryReadmeRowIsACase) {
                 << " | " << status << " |\n";
     }
   }
-  const std::string readme = read_text_file(std::string(ISOEMP_ASSETS_DIR) + "/../README.md");
-  ASSERT_FALSE(readme.empty());
+  const std::string guide =
+      read_text_file(std::string(ISOEMP_ASSETS_DIR) + "/../docs/reliability.md");
+  ASSERT_FALSE(guide.empty());
   std::map<std::string, std::string> rows;  // id -> the whole row
-  std::istringstream lines(readme);
+  std::istringstream lines(guide);
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind("| `", 0) != 0) continue;
     const auto end = line.find('`', 3);
@@ -423,11 +424,12 @@ TEST(BadInputTable, EveryReadmeRowIsACase) {
   std::set<std::string> ids;
   for (const Case& c : cases()) {
     ids.insert(c.id);
-    ASSERT_TRUE(rows.count(c.id)) << "README.md has no row `" << c.id << "`";
+    ASSERT_TRUE(rows.count(c.id)) << "docs/reliability.md has no row `" << c.id << "`";
     EXPECT_NE(rows[c.id].find(c.expect), std::string::npos)
-        << "README row " << c.id << " does not say '" << c.expect << "'";
+        << "docs/reliability.md row " << c.id << " does not say '" << c.expect << "'";
   }
-  for (const auto& [id, row] : rows) EXPECT_TRUE(ids.count(id)) << "no test for README row " << id;
+  for (const auto& [id, row] : rows)
+    EXPECT_TRUE(ids.count(id)) << "no test for docs/reliability.md row " << id;
 }
 
 }  // namespace

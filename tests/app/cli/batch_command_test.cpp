@@ -230,7 +230,7 @@ TEST(BatchCommand, ThreeShardsThroughGnuParallelThenCollectEqualOneRun) {
   std::string err;
   ASSERT_EQ(run_isoemp("batch " + manifest + " --out " + dir + "/one --jobs 2" + kFew, &err), 0)
       << err;
-  // The README's recipe for one machine.
+  // The guide's recipe for one machine (docs/batch.md).
   const std::string command = "env -u DISPLAY parallel --halt now,fail=1 -j 3 " +
                               std::string(ISOEMP_CLI) + " batch " + manifest + " --out " + dir +
                               "/sharded --shard {}/3 --quiet" + kFew + " ::: 0 1 2 >" + dir +

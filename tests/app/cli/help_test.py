@@ -1,7 +1,8 @@
-"""README's command list against the program's --help, so that they cannot drift; every
-option states its default; every command has an example; the man page covers every command.
+"""The command reference (docs/commands.md) against the program's --help, so that they cannot
+drift; every option states its default; every command has an example; the man page covers
+every command.
 
-usage: help_test.py ISOEMP README [MAN_PAGE]
+usage: help_test.py ISOEMP COMMANDS_MD [MAN_PAGE]
 """
 import re
 import subprocess
@@ -34,28 +35,28 @@ def options(text):
 
 
 def main():
-    isoemp, readme = sys.argv[1:3]
+    isoemp, reference = sys.argv[1:3]
     top = help_text(isoemp)
     commands = {c: help_text(isoemp, c) for c in subcommands(top)}
     for sub in subcommands(commands.get("bench", "")):
         commands["bench " + sub] = help_text(isoemp, "bench", sub)
     del commands["bench"]  # a group: its members are the commands
 
-    # README: one heading per command, "### `isoemp NAME ARGS...`".
+    # The reference: one heading per command, "### `isoemp NAME ARGS...`".
     documented = {}
-    for heading in re.findall(r"^### `isoemp ([^`]*)`", open(readme).read(), re.M):
+    for heading in re.findall(r"^### `isoemp ([^`]*)`", open(reference).read(), re.M):
         words = heading.split()
         name = words[0] + (" " + words[1] if words[0] == "bench" else "")
         documented[name] = set(re.findall(r"(--[a-z][-a-z0-9]*)", heading))
     problems = []
     for name in sorted(set(commands) - set(documented)):
-        problems.append(f"README has no '### `isoemp {name} ...`' heading")
+        problems.append(f"{reference} has no '### `isoemp {name} ...`' heading")
     for name in sorted(set(documented) - set(commands)):
-        problems.append(f"README documents 'isoemp {name}', which --help does not list")
+        problems.append(f"{reference} documents 'isoemp {name}', which --help does not list")
     for name, text in sorted(commands.items()):
         opts = options(text)
         for o in sorted(documented.get(name, set()) - set(opts)):
-            problems.append(f"README's heading of 'isoemp {name}' names {o}, not in its --help")
+            problems.append(f"{reference}'s heading of 'isoemp {name}' names {o}, not in its --help")
         for o, line in opts.items():
             if o in ("--help", "--version") or "REQUIRED" in line:
                 continue
@@ -72,7 +73,7 @@ def main():
         print(p)
     if problems:
         sys.exit(1)
-    print(f"{len(commands)} commands: README and --help agree")
+    print(f"{len(commands)} commands: {reference} and --help agree")
 
 
 if __name__ == "__main__":

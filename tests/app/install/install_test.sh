@@ -11,7 +11,8 @@ for f in bin/isoemp share/isoemp/scenes/golf_lwr4.json share/isoemp/robots/lwr4.
          share/isoemp/demos/golf_swing.csv share/isoemp/batches/golf_robots.json \
          include/isoemp/kinematics/robot_model.h include/isoemp/common/error.h \
          lib/cmake/isoemp/isoempConfig.cmake share/applications/isoemp.desktop \
-         share/icons/hicolor/scalable/apps/isoemp.svg share/bash-completion/completions/isoemp; do
+         share/icons/hicolor/scalable/apps/isoemp.svg share/bash-completion/completions/isoemp \
+         share/doc/isoemp/README.md share/doc/isoemp/docs/captures.md; do
   [ -e "$prefix/$f" ] || { echo "missing after install: $f"; exit 1; }
 done
 ls "$prefix"/lib/libisoemp.* >/dev/null
