@@ -47,7 +47,7 @@ endif()
 # The user guide as the source tree holds it (README.md links docs/), with its pictures.
 install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
-        FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
+        FILES_MATCHING PATTERN "*.md" PATTERN "*.png" PATTERN "api" EXCLUDE)
 
 # The desktop's menu and shell.
 install(FILES ${CMAKE_SOURCE_DIR}/packaging/isoemp.desktop

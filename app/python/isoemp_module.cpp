@@ -228,21 +228,56 @@ py::tuple load_demo(const std::string& path, const py::dict& options) {
 }  // namespace
 
 PYBIND11_MODULE(_isoemp, m) {
-  m.doc() = "isoemp engine (see the isoemp package)";
-  py::register_exception<Error>(m, "Error", PyExc_ValueError);
-  m.def("scene_json", [](const std::string& path) { return scene_to_json(load_scene(path)); });
-  m.def("check_scene", [](const std::string& text, const std::string& path) {
-    return scene_to_json(parse_scene(text, path));
-  });
-  m.def("save_scene", [](const std::string& text, const std::string& from, const std::string& to) {
-    const std::string saved = scene_to_json(relocated(parse_scene(text, from), to));
-    write_file_atomically(to, saved);
-    return saved;
-  });
+  m.doc() =
+      "isoemp's engine, the compiled half of the isoemp package: the package's Scene, run, fk, ik "
+      "and load_demonstration call these with the scene as JSON text. Use the package.";
+  py::register_exception<Error>(m, "Error", PyExc_ValueError).attr("__doc__") =
+      "Bad input (a file, a field, a value): the one line the CLI prints, naming the file, the "
+      "line or JSON path and what was expected. A ValueError.";
+  m.def(
+      "scene_json", [](const std::string& path) { return scene_to_json(load_scene(path)); },
+      py::arg("path"),
+      "The scene file at `path` as JSON text, every default filled in and file paths made "
+      "absolute (as results/NAME/scene.json holds it). Raises Error for a bad scene.");
+  m.def(
+      "check_scene",
+      [](const std::string& text, const std::string& path) {
+        return scene_to_json(parse_scene(text, path));
+      },
+      py::arg("text"), py::arg("path"),
+      "Parses scene JSON `text` as if read from `path` (relative paths resolve from its folder) "
+      "and returns it with the defaults filled in; raises Error naming the JSON path of anything "
+      "wrong.");
+  m.def(
+      "save_scene",
+      [](const std::string& text, const std::string& from, const std::string& to) {
+        const std::string saved = scene_to_json(relocated(parse_scene(text, from), to));
+        write_file_atomically(to, saved);
+        return saved;
+      },
+      py::arg("text"), py::arg("from_path"), py::arg("to_path"),
+      "Writes scene JSON `text` (read as from `from_path`) to `to_path` atomically, its relative "
+      "file paths rewritten to point at the same files from there; returns the text written.");
   m.def("run", &run, py::arg("scene_json"), py::arg("scene_path"), py::arg("updates"),
         py::arg("rollouts"), py::arg("seed"), py::arg("threads"), py::arg("out"),
-        py::arg("on_update"));
-  m.def("fk", &fk);
-  m.def("ik", &ik);
-  m.def("load_demonstration", &load_demo);
+        py::arg("on_update"),
+        "Runs the ISOEMP search of the scene (JSON text, read as from scene_path) as `isoemp run` "
+        "does, without the GIL; updates, rollouts, seed override the scene's (None: as the scene "
+        "says), threads <= 0: one per core, out: also write the results folder there (\"\": "
+        "none). on_update(k, cost) is called with the GIL after each update; False stops the "
+        "search. Returns a dict of numpy arrays (t, q, X_W, X_D, X_H, e, T_WD), the costs and "
+        "summary.json's text, as isoemp.Result reads it.");
+  m.def("fk", &fk, py::arg("urdf"), py::arg("q"), py::arg("many"), py::arg("base"), py::arg("tip"),
+        "Forward kinematics of the URDF's chain (base, tip: \"\" for the defaults): the tip frame "
+        "in the base frame as a 4 x 4 matrix for one configuration q (many False), else one per "
+        "row of q (T x n). Joint values in radians or metres.");
+  m.def("ik", &ik, py::arg("urdf"), py::arg("position"), py::arg("rpy"), py::arg("seed"),
+        py::arg("base"), py::arg("tip"), py::arg("method"), py::arg("tolerance"),
+        py::arg("max_iterations"), py::arg("restarts"), py::arg("orientation_weight"),
+        "Inverse kinematics as `isoemp ik`: the chain's joint values reaching `position` [m] in "
+        "the base frame (with rpy [rad]: the pose, R = Rz(y) Ry(p) Rx(r)); returns {\"q\", "
+        "\"error\", \"iterations\", \"converged\"}.");
+  m.def("load_demonstration", &load_demo, py::arg("path"), py::arg("options"),
+        "A capture (CSV, TRC, C3D, BVH) prepared as a scene's demonstration block with these "
+        "options would be: (t [s, from 0], X [m, T x 3, z up]).");
 }

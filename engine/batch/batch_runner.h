@@ -8,6 +8,7 @@
 
 namespace isoemp {
 
+// How a batch runs its jobs: the shard, jobs at once, threads, and whether to rerun finished jobs.
 struct BatchOptions {
   int shard = 0, shards = 1;  // run the jobs whose index % shards == shard
   int jobs = 1;               // jobs at once; the threads are split between them
@@ -23,6 +24,7 @@ class BatchObserver {
   virtual void job_finished(const BatchJob& job, const BatchRow& row, int finished, int total) = 0;
 };
 
+// What a batch did: job counts by status, its wall time and the jobs' own time.
 struct BatchTotals {
   int jobs = 0, ok = 0, failed = 0, skipped = 0, missing = 0;
   double seconds = 0.0;      // wall time of the whole call

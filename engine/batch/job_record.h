@@ -21,7 +21,9 @@ inline constexpr const char* kJobRecordFile = "batch_job.json";
 
 // The record in `folder`, or nothing when there is none (or it cannot be read).
 std::optional<JobRecord> read_job_record(const std::string& folder);
+// Writes the record into `folder` atomically, with the job's inputs (BatchJob::inputs).
 void write_job_record(const std::string& folder, const BatchJob& job, const JobRecord& record);
+// Removes the record from `folder`, before the job runs again (none there: nothing to do).
 void remove_job_record(const std::string& folder);
 
 // True when `folder` holds the complete result of `job` for its current inputs.

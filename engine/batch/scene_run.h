@@ -20,11 +20,12 @@ struct SceneRunOptions {
   std::vector<OptimizationObserver*> observers;  // e.g. a progress printer
 };
 
+// What run_scene hands back: the problem, every update's clean roll-out and the delivered result.
 struct SceneRunResult {
   std::shared_ptr<const Problem> problem;
   std::vector<std::shared_ptr<const Snapshot>> history;  // clean roll-out per update
   std::shared_ptr<const Snapshot> result;  // what the search delivered (the files hold it)
-  double seconds = 0.0;  // the search's wall time, as summary.json states it
+  double seconds = 0.0;                    // the search's wall time, as summary.json states it
   int threads = 0;
 };
 

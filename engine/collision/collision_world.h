@@ -19,6 +19,7 @@ namespace isoemp {
 // their edges rounded by 0.1 um, as Bullet's. Queries are const and thread-safe.
 class CollisionWorld {
  public:
+  // The signed distance of a point or shape to the nearest obstacle [m], and that obstacle.
   struct Distance {
     double distance = std::numeric_limits<double>::infinity();  // < 0: penetration depth
     int obstacle = -1;                                          // -1: none within cutoff

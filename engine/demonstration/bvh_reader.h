@@ -13,6 +13,7 @@ namespace isoemp {
 // one, e.g. the CMU library's conversions); override it with the options' units. Throws
 // Error naming the file and assimp's reason (with the line where it gives one).
 CaptureInfo read_bvh_info(const std::string& path);
+// The world position and orientation of `joint` over every frame, in the file's units.
 CaptureTrack read_bvh_track(const std::string& path, const std::string& joint);
 
 }  // namespace isoemp

@@ -20,6 +20,8 @@ Demonstration read_csv_demonstration(const std::string& path);
 // without one, from `rate` [Hz]. Units "m" unless a comment line "# units: mm" (or cm)
 // before the header says otherwise. An empty or NaN position marks an invalid sample.
 CaptureTrack read_csv_track(const std::string& path, std::optional<double> rate = std::nullopt);
+// What a CSV file offers (its columns, rate, frames and units), as `isoemp import --list` prints
+// it.
 CaptureInfo read_csv_info(const std::string& path, std::optional<double> rate = std::nullopt);
 
 }  // namespace isoemp

@@ -15,11 +15,13 @@ struct DemonstrationOptions {
   std::string units;                 // "m", "cm", "mm"; "" means as the file states
   std::optional<double> rate;        // CSV without a time column: its sample rate [Hz]
 
-  struct Trim {  // times from the first frame [s], or frames counted from 1 (inclusive)
+  // What to keep: times from the first frame [s], or frames counted from 1 (inclusive).
+  struct Trim {
     std::optional<double> start, end;
     std::optional<int> first_frame, last_frame;
   } trim;
-  struct Resample {  // at most one: a new rate, or a sample count over the same duration
+  // At most one: a new rate [Hz], or a sample count over the same duration.
+  struct Resample {
     std::optional<double> rate;
     std::optional<int> samples;
   } resample;

@@ -16,6 +16,7 @@ std::vector<std::string> split_blanks(const std::string& line);
 bool parse_number(const std::string& text, double* value);
 // Empty, "nan" or "NaN": the capture lost the point there.
 bool is_missing(const std::string& text);
+// A line of blanks only (or empty).
 bool is_blank(const std::string& line);
 
 }  // namespace isoemp

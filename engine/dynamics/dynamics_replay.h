@@ -9,6 +9,8 @@
 
 namespace isoemp {
 
+// How the Bullet replay runs: its rate [Hz], the PD gains' natural frequency [rad/s], gravity
+// [m/s^2, in the base frame].
 struct ReplaySettings {
   double rate = 1000.0;             // simulation and control rate [Hz]
   double natural_frequency = 40.0;  // of the PD error dynamics [rad/s], critically damped

@@ -25,6 +25,7 @@ struct LimitsVerdict {
   std::string worst_kind;
 };
 
+// The verdict on the joint path q (T x dof, samples dt [s] apart) against `limits`.
 LimitsVerdict limits_verdict(const RobotModel& model, const JointLimits& limits,
                              const Eigen::MatrixXd& q, double dt);
 

@@ -6,6 +6,7 @@
 
 namespace isoemp {
 
+// The options of `isoemp experiment`: where to write, the assets, the seed and the budget.
 struct ExperimentOptions {
   std::string out;     // folder for tables, figures, report.md and results.json
   std::string assets;  // the shipped assets folder (scenes/, robots/, demos/)

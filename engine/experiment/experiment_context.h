@@ -44,11 +44,13 @@ void kinematic_study(Scene& scene);
 // One line for report.md saying so.
 extern const char* const kKinematicStudyNote;
 
+// One ISOEMP search of an experiment: its problem, every update's snapshot and the delivered one.
 struct IsoempRun {
   std::shared_ptr<Problem> problem;
   std::vector<std::shared_ptr<const Snapshot>> history;
   std::shared_ptr<const Snapshot> result;  // what the search delivered
 };
+// Builds the scene's problem and runs its search on `threads` worker threads.
 IsoempRun run_isoemp(const Scene& scene, int threads);
 // The same for a problem an experiment has adjusted after building it from a scene.
 IsoempRun run_isoemp(std::shared_ptr<Problem> problem, int threads);
@@ -69,6 +71,7 @@ struct PaperComparison {
   // results.json keys: ik_normalized, deviation_cm, ik_cost, mean_ik_error_m, paper_*.
   std::vector<std::pair<std::string, std::vector<double>>> results;
 };
+// Writes the comparison's CSV and bar charts into cx's folder and returns its report rows and keys.
 PaperComparison compare_with_paper(const ExperimentContext& cx, const IkDeviationSeries& series,
                                    const std::vector<std::string>& labels,
                                    const std::vector<std::string>& bar_labels,
@@ -81,6 +84,7 @@ PaperComparison compare_with_paper(const ExperimentContext& cx, const IkDeviatio
 double mean_deviation(const Problem& problem, const Snapshot& snapshot);
 // Mean and sample standard deviation.
 double mean_of(const std::vector<double>& v);
+// The sample standard deviation of v (0 for fewer than two values).
 double std_of(const std::vector<double>& v);
 // Fixed-point text.
 std::string fmt(double value, int digits = 3);

@@ -5,6 +5,7 @@
 
 namespace isoemp {
 
+// The options of `isoemp bench scaling`: assets, output folder, updates, repeats, threads.
 struct ScalingOptions {
   std::string assets;  // the shipped assets folder (its scenes/ are timed)
   std::string out;     // where scaling.csv and scaling.png go; "" writes nothing
@@ -24,6 +25,7 @@ struct ScalingPoint {
   double iterations_per_step = 0.0;  // IK iterations per step, over every roll-out
 };
 
+// The timed points of `isoemp bench scaling` and the growth exponent fitted to each sweep.
 struct ScalingStudy {
   std::vector<ScalingPoint> points;
   // time ~ x^k by least squares on the logarithms, for the sweeps T, N and rollouts.

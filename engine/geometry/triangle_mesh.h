@@ -26,8 +26,11 @@ struct TriangleMesh {
 
 // Primitives centred at the origin; cylinders, capsules and cones along z.
 TriangleMesh make_box(const Eigen::Vector3d& size);
+// A cylinder of `radius` and `length` [m], centred at the origin, along z.
 TriangleMesh make_cylinder(double radius, double length, int segments = 32);
+// A UV sphere of `radius` [m] at the origin.
 TriangleMesh make_sphere(double radius, int segments = 24, int rings = 16);
+// A capsule: a cylinder of `length` [m] along z between two hemispheres of `radius` [m].
 TriangleMesh make_capsule(double radius, double length, int segments = 24, int rings = 8);
 TriangleMesh make_cone(double radius, double height, int segments = 24);  // base at z = 0
 

@@ -14,6 +14,7 @@ enum class IkMethod {
   kKdlLma,              // orocos-kdl ChainIkSolverPos_LMA (peer)
 };
 
+// How an IK solve runs: position or pose mode, tolerance, iteration cap, restarts.
 struct IkOptions {
   IkMode mode = IkMode::kPosition;
   // Converged when ||e|| < tolerance, e = [position error (m); orientation_weight * rotation

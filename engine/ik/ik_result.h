@@ -4,6 +4,7 @@
 
 namespace isoemp {
 
+// One IK solve's answer: the best configuration, its residual and the work it took.
 struct IkResult {
   Eigen::VectorXd q;        // the best configuration found (within the joint limits)
   Eigen::VectorXd error;    // target - reached: position (3) [, rotation vector (3)], unweighted

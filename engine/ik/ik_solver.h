@@ -55,8 +55,10 @@ class IkSolver {
 // Names as users type them: "lm", "paper", "kdl-nrjl", "kdl-lma". Throws Error naming
 // `where` for an unknown name.
 IkMethod ik_method_from_name(const std::string& name, const std::string& where);
+// The name users type for `method` (the inverse of ik_method_from_name).
 std::string ik_method_name(IkMethod method);
 
+// A solver of `method` for the model's chain.
 std::unique_ptr<IkSolver> make_ik_solver(IkMethod method, const RobotModel& model,
                                          const IkOptions& options);
 

@@ -10,6 +10,7 @@
 
 namespace isoemp {
 
+// The IK tracking of a path: q_1:T and the residuals e_1:T the cost C_IK sums.
 struct TrajectoryIkResult {
   Eigen::MatrixXd q;  // T x dof, row t the configuration for step t
   Eigen::VectorXd e;  // T, e_t: the smallest residual norm reached at step t (paper eq. 6)
@@ -20,6 +21,7 @@ struct TrajectoryIkResult {
   std::vector<Eigen::Isometry3d> joint_frames;
 };
 
+// What track_trajectory keeps besides q and e.
 struct TrackingOptions {
   // Keep every step's joint frames (from the solver's own last kinematics where it holds
   // them), for costs that place the links.
@@ -34,6 +36,7 @@ void track_trajectory(IkSolver& solver, const std::vector<Eigen::Isometry3d>& ta
                       const Eigen::Ref<const Eigen::VectorXd>& q0, TrajectoryIkResult& result,
                       IkResult& step, const TrackingOptions& options = {});
 
+// The same, returning a fresh result (allocates).
 TrajectoryIkResult track_trajectory(IkSolver& solver, const std::vector<Eigen::Isometry3d>& targets,
                                     const Eigen::Ref<const Eigen::VectorXd>& q0);
 

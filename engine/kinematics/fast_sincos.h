@@ -67,6 +67,7 @@ inline void fast_sincos(double x, double& s, double& c) {
 // fast_sincos of x[0 .. kSincosBatch), side by side in vector registers: forward
 // kinematics computes every joint's pair this way (141 -> 120 ns per LWR 4+ pass).
 constexpr int kSincosBatch = 8;
+// Sines into s and cosines into c of the kSincosBatch angles x [rad].
 inline void fast_sincos_batch(const double* x, double* s, double* c) {
   bool in_range = true;
   for (int i = 0; i < kSincosBatch; ++i) in_range &= std::abs(x[i]) < 1e6;

@@ -17,6 +17,7 @@ struct FixedTransformShortcuts {
   int translation_axis = -1;
 };
 
+// The shortcuts a fixed transform allows (exact zeros only).
 inline FixedTransformShortcuts shortcuts_of(const Eigen::Isometry3d& transform) {
   FixedTransformShortcuts shortcuts;
   shortcuts.is_translation = transform.linear().isIdentity(0.0);

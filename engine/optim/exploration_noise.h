@@ -20,6 +20,7 @@ struct LocalShapeNoise {
   double width = 1.0;  // std-dev of its Gaussian window over the weights [centre spacings]
 };
 
+// The exploration of a search: theta_L's std-devs [m, rad] and locks, the shape's sigma_S [m].
 struct ExplorationSettings {
   LocationParameters sigma_L = LocationParameters::Zero();  // std-dev per theta_L component
   std::array<bool, 6> locked{};                             // locked components never move

@@ -42,6 +42,7 @@ inline Snapshot without_paths(const Snapshot& s) {
   return thin;
 }
 
+// Told of every snapshot the search publishes (CLI progress, the editor's view, writers).
 class OptimizationObserver {
  public:
   virtual ~OptimizationObserver() = default;

@@ -14,6 +14,7 @@ namespace isoemp {
 
 class WorkerPool;
 
+// The STOMP baseline's settings: its joint noise, its IK-like weight and how it updates.
 struct StompSettings {
   // Std-dev of the smooth joint noise at its peak [rad; m for prismatic joints].
   double sigma = 0.03;

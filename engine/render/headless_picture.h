@@ -10,6 +10,7 @@
 
 namespace isoemp {
 
+// A picture's size [px], camera and what the frame shows.
 struct PictureOptions {
   int width = 1280;
   int height = 960;
@@ -26,6 +27,7 @@ OrbitCamera picture_camera(const Problem& problem, const Snapshot& snapshot,
 // frames of the robot executing it (frame_0000.png ...) in `dir` with a fixed camera.
 void write_picture(const Problem& problem, const Snapshot& snapshot, const PictureOptions& options,
                    const std::string& png);
+// `count` frames of the robot executing the snapshot into `dir`, one fixed camera.
 void write_frames(const Problem& problem, const Snapshot& snapshot, const PictureOptions& options,
                   int count, const std::string& dir);
 

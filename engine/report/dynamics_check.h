@@ -14,6 +14,7 @@ struct DynamicsCheck {
   std::string line;  // replay_line(...)
   std::string written;
 };
+// Replays `dir`'s result (see DynamicsCheck) and writes dynamics.csv.
 DynamicsCheck check_dynamics(const std::string& dir, const ReplaySettings& settings,
                              const std::string& out = "");
 

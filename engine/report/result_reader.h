@@ -20,6 +20,7 @@ struct JointPath {
   Eigen::MatrixXd q;
   double dt = 0.0;
 };
+// Reads joints.csv at `path` for a robot of `dof` joints (see JointPath).
 JointPath read_joint_path(const std::string& path, int dof);
 
 }  // namespace isoemp

@@ -23,6 +23,7 @@ JointTrajectory result_joint_trajectory(const RobotModel& model, const Eigen::Ma
 // degrees; prismatic joints stay in metres).
 std::string trajectory_text(const JointTrajectory& trajectory, TrajectoryFormat format);
 
+// What export_trajectory wrote: the file, its samples and their rate [Hz].
 struct TrajectoryExport {
   std::string written;  // the file
   int samples = 0;

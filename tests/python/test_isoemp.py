@@ -163,3 +163,29 @@ def test_the_example_script_runs(tmp_path):
                        env={**os.environ, "ISOEMP_EXAMPLE_UPDATES": "2"})
     assert p.returncode == 0, p.stderr
     assert "v1" in p.stdout and "best v1" in p.stdout
+
+
+def test_help_documents_every_public_name():
+    """help(isoemp) says what each public class, method and function is, and the compiled
+    module's functions carry more than pybind11's bare signature."""
+    import inspect
+    import pydoc
+
+    text = pydoc.render_doc(isoemp, renderer=pydoc.plaintext)
+    assert "map a human demonstration onto a robot arm" in text
+    for name in isoemp.__all__:
+        obj = getattr(isoemp, name)
+        assert inspect.getdoc(obj), f"isoemp.{name} has no docstring"
+        assert name in text
+        if inspect.isclass(obj) and obj is not isoemp.Error:
+            for member, value in vars(obj).items():
+                if callable(value) or isinstance(value, classmethod):
+                    if member.startswith("_") and member != "__init__":
+                        continue
+                    assert inspect.getdoc(getattr(obj, member)), f"isoemp.{name}.{member}"
+    assert "Bad input" in isoemp.Error.__doc__
+    compiled = isoemp._isoemp
+    for name, value in vars(compiled).items():
+        if callable(value) and not name.startswith("_") and value is not isoemp.Error:
+            lines = [l for l in (value.__doc__ or "").strip().split("\n") if l.strip()]
+            assert len(lines) >= 2, f"isoemp._isoemp.{name}: no docstring beyond its signature"

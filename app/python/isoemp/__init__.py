@@ -75,6 +75,8 @@ class Scene(_Node):
     """A scene file: every key (defaults filled in) by attribute or as a dict."""
 
     def __init__(self, data=None, path="scene.json"):
+        """A scene from `data` (the JSON object as a dict); `path` is where it lives, so that
+        its relative file paths resolve from that folder."""
         super().__init__()
         object.__setattr__(self, "path", os.path.abspath(path))
         for k, v in (data or {}).items():
@@ -88,10 +90,13 @@ class Scene(_Node):
 
     @classmethod
     def load(cls, path):
+        """The scene file at `path` (or a shipped one by name, e.g. "scenes/golf_lwr4.json"),
+        every default filled in. Raises Error naming the JSON path of anything wrong."""
         path = _shipped_or_given(path)
         return cls(json.loads(_isoemp.scene_json(path)), path)
 
     def to_json(self):
+        """The scene as JSON text, as a scene file holds it."""
         return json.dumps(self, indent=2)
 
     def check(self):
@@ -122,6 +127,7 @@ class Result:
     """
 
     def __init__(self, raw):
+        """Made by isoemp.run from the engine's answer."""
         for key in ("t", "q", "X_W", "X_D", "X_H", "e", "T_WD", "joint_names", "stopped"):
             setattr(self, key, raw[key])
         self.cost = {term: {"initial": raw["initial"][term], "result": raw["result"][term]}
