@@ -8,7 +8,7 @@ namespace isoemp {
 // differences: central inside, one-sided at the two ends (the acceleration at an end is its
 // neighbour's). One definition for the limits cost, the verdict, the replay and the exports.
 Eigen::MatrixXd joint_velocities(const Eigen::MatrixXd& q, double dt);
-// q-dot-dot of the same path (T x dof, [rad/s^2] or [m/s^2]), by the same differences.
+// The accelerations of the same path (T x dof, [rad/s^2]; [m/s^2] for a prismatic joint).
 Eigen::MatrixXd joint_accelerations(const Eigen::MatrixXd& q, double dt);
 
 // The same into a given matrix: once it has the size, nothing allocates (the cost's hot path).
