@@ -21,6 +21,7 @@ struct SceneRunOptions {
   std::vector<OptimizationObserver*> observers;  // e.g. a progress printer
 };
 
+// What run_scene hands back: the problem, every update's clean roll-out and the delivered result.
 struct SceneRunResult {
   std::shared_ptr<const Problem> problem;
   std::vector<std::shared_ptr<const Snapshot>> history;  // clean roll-out per update
