@@ -14,6 +14,8 @@
 
 namespace isoemp {
 
+// The weights of the cost terms: w (IK residual), v1 (dissimilarity), v2 (collision), v3
+// (via-points), v4 (limits), and the joint acceleration's.
 struct CostWeights {
   double w = 100.0;    // IK residual
   double v1 = 1.0;     // dissimilarity to the demonstration

@@ -9,7 +9,7 @@
 
 namespace isoemp {
 
-// The scene's "limits" block (README "Limits"): how the URDF's limits are used.
+// The scene's "limits" block (docs/limits-and-timing.md): how the URDF's limits are used.
 struct LimitSettings {
   bool enabled = true;
   double velocity_scale = 1.0;       // a safety fraction of the URDF velocity

@@ -28,8 +28,10 @@ enum class CovarianceUpdate { kFixed, kAdapted };
 // leaves: orientation, speed), or as the v3 cost alone (the paper's).
 enum class ViaPointHandling { kConstrain, kCost };
 
+// How the search runs: the updater and its settings, roll-outs and updates, the seed, what it
+// delivers and when it stops.
 struct OptimizerSettings {
-  UpdaterMethod method = UpdaterMethod::kReps;  // the paper's; see README "The search"
+  UpdaterMethod method = UpdaterMethod::kReps;  // the paper's; see docs/search.md
   double epsilon = 0.5;                         // REPS KL bound
   double h = 10.0;                              // PI^2 eliteness
   int rollouts = 30;                            // noisy roll-outs per update

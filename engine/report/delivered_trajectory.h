@@ -24,6 +24,7 @@ struct DeliveredTrajectory {
   int samples() const { return static_cast<int>(timing.q.rows()); }
 };
 
+// The search's result timed by problem.timing within problem.cost's limits.
 DeliveredTrajectory deliver(const Problem& problem, const Snapshot& result);
 
 // "timing follow: 3.41 s for the demonstrated 3 s (1.14x), 12 samples at 120 Hz".

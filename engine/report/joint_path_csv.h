@@ -23,6 +23,7 @@ struct TimedJointPath {
 // the file, the line and the column at fault (`source` names the text in messages).
 TimedJointPath parse_joint_path_csv(const std::string& text, const std::string& source,
                                     const RobotModel& model);
+// The same from the file at `path`.
 TimedJointPath read_joint_path_csv(const std::string& path, const RobotModel& model);
 
 }  // namespace isoemp

@@ -11,6 +11,8 @@
 
 namespace isoemp {
 
+// What write_results writes: the scene, its problem, every update's clean roll-out, the
+// delivered result and the search's wall time [s].
 struct RunRecord {
   const Scene& scene;
   const Problem& problem;

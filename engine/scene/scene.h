@@ -20,12 +20,13 @@
 
 namespace isoemp {
 
-// Every input of a run, as a scene file states it (see README "Scene files"). Paths are
+// Every input of a run, as a scene file states it (see docs/scene-file.md). Paths are
 // stored as written in the file; resolve() makes them usable from the current directory.
 struct Scene {
   std::string path;  // the file it was read from ("" for a scene built in memory)
   std::string name;  // "name", or the file's stem
 
+  // "robot": the URDF, the chain's base and tip links, the tool frame after the tip [m, rad].
   struct Robot {
     std::string urdf;
     std::string base_link, tip_link;
@@ -33,6 +34,8 @@ struct Scene {
     Eigen::Vector3d tool_rpy = Eigen::Vector3d::Zero();
   } robot;
 
+  // "demonstration": the capture, its scale about D's origin, how it is read and prepared, its
+  // time scale.
   struct Demonstration {
     std::string file;
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();
@@ -42,6 +45,8 @@ struct Scene {
     double time_scale = 1.0;
   } demonstration;
 
+  // "location": the initial theta_L (xyz [m], rpy [rad] of T_WD), its sigma [m, rad] and locked
+  // components.
   struct Location {
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
     Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
@@ -49,6 +54,7 @@ struct Scene {
     std::array<bool, 6> locked{};
   } location;
 
+  // "shape": the Gaussian basis (N, width in centre spacings) and its sigma [m].
   struct Shape {
     int basis = 20;
     double width = 1.0;
@@ -59,6 +65,7 @@ struct Scene {
     double speed_sigma = 0.05;
   } shape;
 
+  // "ik": the IK mode and method, tolerance, iteration cap, restarts and q0.
   struct Ik {
     IkMode mode = IkMode::kPosition;
     IkMethod method = IkMethod::kLevenbergMarquardt;
@@ -76,6 +83,7 @@ struct Scene {
   bool v4_given = false;
   LimitSettings limits;  // "limits": which robot limits the v4 term and the verdict use
 
+  // "collision": path or arm mode, the margin [m], link shapes and self-collision.
   struct Collision {
     enum class Mode { kPath, kArm };
     Mode mode = Mode::kPath;  // the end-effector path, or every link of the arm

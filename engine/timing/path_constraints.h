@@ -35,6 +35,7 @@ const char* limit_kind_name(LimitKind kind);  // "velocity", ...
 // IEEE T-RO 2018, eq. 3): per point i, 0 <= x <= x_max_i, and per row r,
 // lo_ir <= a_ir u + b_ir x <= hi_ir. Each add_* turns one kind of limit into such bounds.
 struct PathConstraints {
+  // What one bound keeps: the joint, the kind of limit and its value.
   struct Row {
     int joint = -1;  // -1: not a joint's (pace)
     LimitKind kind = LimitKind::kAcceleration;

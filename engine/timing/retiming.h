@@ -11,7 +11,7 @@
 
 namespace isoemp {
 
-// The scene's "timing" block (README "Limits and timing"): how the delivered path is timed.
+// The scene's "timing" block (docs/limits-and-timing.md): how the delivered path is timed.
 enum class TimingMode {
   kFollow,   // the demonstrated pace, slowed only where a limit binds
   kFastest,  // time-optimal along the path
@@ -19,6 +19,8 @@ enum class TimingMode {
 };
 const char* timing_mode_name(TimingMode mode);  // "follow", "fastest", "fixed"
 
+// The timing block's settings: the mode, the delivered rate [Hz], the grid, the torque
+// constraints and the fastest mode's pace cap.
 struct TimingSettings {
   TimingMode mode = TimingMode::kFollow;
   double rate = 0.0;   // [Hz] of the delivered samples; <= 0: the path's own (1 / dt)
