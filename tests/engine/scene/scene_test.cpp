@@ -1,5 +1,6 @@
 #include "scene/scene.h"
 
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <utility>
@@ -251,7 +252,12 @@ TEST(Scene, LimitsBlockAndTimeScale) {
   ASSERT_FALSE(plain->cost.joint_limits().empty());
   EXPECT_DOUBLE_EQ(plain->cost.joint_limits().velocity[0], 2.0);
   EXPECT_DOUBLE_EQ(plain->cost.joint_limits().acceleration[0], 10.0);  // 5 x velocity
-  EXPECT_DOUBLE_EQ(plain->cost.weights().v4, 100.0);
+  // The default "follow" timing keeps the limits: no v4 in the search unless the scene sets it;
+  // "fixed" timing charges them with v4 = 100.
+  EXPECT_DOUBLE_EQ(plain->cost.weights().v4, 0.0);
+  Scene fixed = load_scene(scene_with(""));
+  fixed.timing.mode = TimingMode::kFixed;
+  EXPECT_DOUBLE_EQ(build_problem(fixed)->cost.weights().v4, 100.0);
   EXPECT_DOUBLE_EQ(plain->cost.charge_from(), 0.97);
 
   const Scene s =
@@ -398,6 +404,51 @@ TEST(Scene, SearchSettingsAreReadAndBadOnesNamed) {
             std::string::npos);
   EXPECT_NE(message("\"covariance\": \"full\"").find("optimizer.covariance: expected"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace isoemp
+
+namespace isoemp {
+namespace {
+
+TEST(Scene, TimingBlockAndAccelerationNoneRoundTrip) {
+  const std::string robots = test::asset("robots/planar3r.urdf");
+  const std::string demo = test::asset("demos/letter_a.csv");
+  const std::string text = "{\"robot\": {\"urdf\": \"" + robots + "\"}, \"demonstration\": "
+                           "{\"file\": \"" + demo + "\"}, \"timing\": {\"mode\": \"fastest\", "
+                           "\"rate\": 250, \"grid\": 800, \"torque\": false}, \"limits\": "
+                           "{\"acceleration\": \"none\", \"jerk\": 40}}";
+  const Scene s = parse_scene(text, "t.json");
+  EXPECT_EQ(s.timing.mode, TimingMode::kFastest);
+  EXPECT_EQ(s.timing.rate, 250.0);
+  EXPECT_EQ(s.timing.grid, 800);
+  EXPECT_FALSE(s.timing.torque);
+  EXPECT_TRUE(s.limits.acceleration_none);
+  ASSERT_EQ(s.limits.jerk.size(), 1u);
+  const Scene again = parse_scene(scene_to_json(s), "t.json");
+  EXPECT_EQ(again.timing.mode, TimingMode::kFastest);
+  EXPECT_EQ(again.timing.grid, 800);
+  EXPECT_TRUE(again.limits.acceleration_none);
+  EXPECT_FALSE(again.v4_given);  // an absent v4 stays absent
+  const auto p = build_problem(s);
+  EXPECT_TRUE(std::isinf(p->cost.joint_limits().acceleration[0]));
+  EXPECT_EQ(p->cost.joint_limits().jerk.size(), 3);
+  const auto refused = [&](const std::string& block, const std::string& expected) {
+    try {
+      parse_scene("{\"robot\": {\"urdf\": \"" + robots + "\"}, \"demonstration\": {\"file\": \"" +
+                      demo + "\"}, " + block + "}",
+                  "t.json");
+      ADD_FAILURE() << block;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  refused("\"timing\": {\"mode\": \"slow\"}", "t.json: timing.mode: expected \"follow\"");
+  refused("\"timing\": {\"rate\": 0}", "t.json: timing.rate: expected a number");
+  refused("\"timing\": {\"speed\": 1}", "t.json: timing.speed: unknown key");
+  refused("\"limits\": {\"jerk\": -1}", "t.json: limits.jerk: expected a number > 0");
+  refused("\"limits\": {\"acceleration\": \"fast\"}", "t.json: limits.acceleration: expected");
 }
 
 }  // namespace
