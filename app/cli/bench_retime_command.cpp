@@ -43,11 +43,13 @@ void add_bench_retime_command(CLI::App& bench) {
     int grid = 1000, repeats = 51, threads = 0;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("scene", opt->scene, "scene JSON file")->capture_default_str();
-  cmd->add_option("--grid", opt->grid, "grid intervals")
+  cmd->footer("Example: isoemp bench retime scenes/golf_lwr4.json --grid 1000");
+  cmd->add_option("scene", opt->scene, "scene JSON file (default: the main job's)")
+      ->capture_default_str();
+  cmd->add_option("--grid", opt->grid, "grid intervals (default 1000)")
       ->check(CLI::Range(10, 1000000))
       ->capture_default_str();
-  cmd->add_option("--repeats", opt->repeats, "timings per figure (the median is printed)")
+  cmd->add_option("--repeats", opt->repeats, "timings per figure, the median printed (default 51)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option("--threads", opt->threads, "worker threads of the search (default: per core)")

@@ -50,8 +50,8 @@ void add_retime_command(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   cmd->add_option("result", opt->dir, "results folder of isoemp run");
   cmd->add_option("--joints", opt->joints,
-                  "a joint path CSV instead: t, then one column per joint of --urdf");
-  cmd->add_option("--urdf", opt->urdf, "the robot of --joints");
+                  "a joint path CSV instead: t, then one column per joint of --urdf (default: none)");
+  cmd->add_option("--urdf", opt->urdf, "the robot of --joints (default: none)");
   cmd->add_option("--base", opt->base, "base link of --urdf's chain (default: its root)");
   cmd->add_option("--tip", opt->tip, "tip link of --urdf's chain (default: the longest chain's)");
   cmd->add_option("--mode", opt->mode,
@@ -67,13 +67,14 @@ void add_retime_command(CLI::App& app) {
   cmd->add_option("--acceleration", opt->acceleration,
                   "for --joints: an acceleration limit in rad/s^2 for every joint, or none "
                   "(default: 5 x the velocity limit)");
-  cmd->add_flag("--no-torque", opt->no_torque, "leave the torque constraints out");
+  cmd->add_flag("--no-torque", opt->no_torque,
+                "leave the torque constraints out (default: the scene's timing.torque, or in)");
   cmd->add_option("--out", opt->out,
                   "results folder to write (default: RESULT itself); for --joints the CSV to "
                   "write (default: <joints>_retimed.csv)");
   cmd->footer(
-      "Examples: isoemp retime results/golf_lwr4 --mode fastest --out results/golf_fast\n"
-      "          isoemp retime --joints path.csv --urdf robots/lwr4.urdf --mode fastest");
+      "Example: isoemp retime results/golf_lwr4 --mode fastest --out results/golf_fast\n"
+      "         isoemp retime --joints path.csv --urdf robots/lwr4.urdf --mode fastest");
   cmd->callback([opt] {
     if (opt->joints.empty() == opt->dir.empty())
       throw Error("retime: expected a results folder or --joints PATH.csv (one of them)");

@@ -27,12 +27,13 @@ void ViaPointProjection::apply(const Eigen::Isometry3d& T_WD, Eigen::MatrixXd& t
   thread_local Eigen::MatrixXd residual;  // V x 3, this thread's
   residual.resize(points_.rows(), 3);
   for (Eigen::Index v = 0; v < points_.rows(); ++v) {
-    const Eigen::Vector3d in_D =
-        T_WD.linear().transpose() * (points_.row(v).transpose() - T_WD.translation());
+    // Into a fixed-size vector first: a dynamic row in the product would take a heap temporary.
+    const Eigen::Vector3d point = points_.row(v).transpose();
+    const Eigen::Vector3d in_D = T_WD.linear().transpose() * (point - T_WD.translation());
     residual.row(v) = in_D.transpose();
   }
-  residual.noalias() -= Phi_v_ * theta_S;
-  theta_S.noalias() += gain_ * residual;
+  residual.noalias() -= Phi_v_.lazyProduct(theta_S);  // lazy: no product workspace
+  theta_S.noalias() += gain_.lazyProduct(residual);
 }
 
 }  // namespace isoemp

@@ -74,7 +74,7 @@ json timing_json(const RobotModel& model, const DeliveredTrajectory& d) {
             {"samples", d.samples()},
             {"unchanged", r.unchanged},
             {"binding", binding}};
-  t["infeasible"] = d.infeasible.empty() ? json(nullptr) : json(d.infeasible);
+  if (!d.infeasible.empty()) t["infeasible"] = d.infeasible;  // why no timing keeps the limits
   return t;
 }
 

@@ -69,7 +69,9 @@ void expect_same_result(const fs::path& a, const fs::path& b) {
   auto sa = nlohmann::json::parse(read_text_file((a / "summary.json").string()));
   auto sb = nlohmann::json::parse(read_text_file((b / "summary.json").string()));
   sa.erase("seconds");
+  sa["timing"].erase("solve_seconds");  // the timing's wall time too
   sb.erase("seconds");
+  sb["timing"].erase("solve_seconds");
   EXPECT_EQ(sa.dump(), sb.dump()) << a;
   const auto drop_time = [](const std::string& text) {  // costs.csv's last column is wall time
     return std::regex_replace(text, std::regex(",[^,\n]*\n"), "\n");
@@ -301,7 +303,12 @@ window.addEventListener('load', function() {
       rounded += cells[at(name)].second != full;
     }
     const std::string duration = cells[at("duration_s")].second;
-    EXPECT_EQ(duration, csv[column(head, "folder")] == timed ? "1.235" : "\u2014") << job;
+    // Every result has a timing now; the test's own stands out by its value.
+    if (csv[column(head, "folder")] == timed) {
+      EXPECT_EQ(duration, "1.235") << job;
+    } else if (!csv[column(head, "duration_s")].empty()) {
+      EXPECT_NE(duration, "\u2014") << job;
+    }
   }
   EXPECT_EQ(job, 4);
   EXPECT_GT(rounded, 0);  // ten-digit values were shortened

@@ -53,14 +53,16 @@ TEST(CheckCommand, ReplaysAResultAndWritesDynamicsCsv) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "t,q_sim_joint_1,q_sim_joint_2,q_sim_joint_3,tau_joint_1,tau_joint_2,tau_joint_3,x,y,"
             "z,distance");
-  // The letter's 240 samples at 120 Hz last 239/120 s: rows from t = 0 to 1.991 s, 1992 of
-  // them at 1 kHz and 200 at 100 Hz.
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1992);
+  // The delivered samples (summary.json samples, dt) at 1 kHz and at 100 Hz.
+  const auto delivered =
+      nlohmann::json::parse(isoemp::test::read_text_file(out + "/summary.json"));
+  const double duration = (delivered["samples"].get<int>() - 1) * delivered["dt"].get<double>();
+  EXPECT_NEAR(std::count(csv.begin(), csv.end(), '\n'), 1 + duration * 1000.0, 2.0);
   const std::string other = isoemp::test::temp_path("check_100hz.csv");
   ASSERT_EQ(isoemp::test::run_isoemp("check " + out + " --rate 100 --out " + other, &err), 0)
       << err;
   const std::string slow = isoemp::test::read_text_file(other);
-  EXPECT_EQ(std::count(slow.begin(), slow.end(), '\n'), 1 + 200);
+  EXPECT_NEAR(std::count(slow.begin(), slow.end(), '\n'), 1 + duration * 100.0, 2.0);
 
   // run --dynamics does the same after the run.
   const std::string again = isoemp::test::temp_path("check_run_dynamics");

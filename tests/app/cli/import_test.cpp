@@ -149,7 +149,7 @@ TEST(ImportCommand, CountsClaimingMoreFramesThanTheFileHoldsReadWhatItHolds) {
   EXPECT_EQ(err.find(c3d + ": warning: " + warning + "\n"), 0u) << err;
   const auto summary =
       nlohmann::json::parse(isoemp::test::read_text_file(dir + "/out/summary.json"));
-  EXPECT_EQ(summary["samples"].get<int>(), 29);
+  EXPECT_EQ(summary["path_samples"].get<int>(), 29);
 }
 
 // A vendor's export: the header overstates the frames, a label repeats, Vicon's subject
@@ -218,7 +218,7 @@ TEST(ImportCommand, SceneWithAC3dDemonstrationRunsEndToEnd) {
       << err;
   const auto summary =
       nlohmann::json::parse(isoemp::test::read_text_file(dir + "/out/summary.json"));
-  EXPECT_EQ(summary["samples"].get<int>(), 120);
+  EXPECT_EQ(summary["path_samples"].get<int>(), 120);
   const std::string joints = isoemp::test::read_text_file(dir + "/out/joints.csv");
   EXPECT_EQ(std::count(joints.begin(), joints.end(), '\n'), 121);
   // The results' copy of the scene keeps the demonstration keys.
@@ -259,7 +259,7 @@ TEST(ImportCommand, SceneMarkersTakeAPattern) {
       << err;
   const auto summary =
       nlohmann::json::parse(isoemp::test::read_text_file(dir + "/out/summary.json"));
-  EXPECT_EQ(summary["samples"].get<int>(), 60);
+  EXPECT_EQ(summary["path_samples"].get<int>(), 60);
   scene("Subject01:*Elbow*");
   EXPECT_EQ(
       isoemp::test::run_isoemp("run " + dir + "/scene.json --quiet --out " + dir + "/out2", &err),

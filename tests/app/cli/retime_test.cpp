@@ -46,7 +46,7 @@ TEST(Timing, TheMainJobIsAnExecutableSwingOfAtMost4p5Seconds) {
   EXPECT_GE(t["duration_s"].get<double>(), t["demonstrated_duration_s"].get<double>());
   EXPECT_NEAR(t["slowdown"].get<double>(),
               t["duration_s"].get<double>() / t["demonstrated_duration_s"].get<double>(), 1e-12);
-  EXPECT_TRUE(t["infeasible"].is_null());
+  EXPECT_FALSE(t.contains("infeasible"));
   EXPECT_TRUE(s["limits"]["executable"].get<bool>()) << s["limits"].dump();
   EXPECT_LE(s["mean_ik_error_m"].get<double>(), 1e-3);
   EXPECT_EQ(t["binding"].size(), 8u);  // seven joints and the pace
@@ -92,7 +92,7 @@ TEST(Timing, RetimeAResultsFolderFastestIsNoSlowerThanFollow) {
 
 TEST(Timing, RetimeAJointCsvFromAnywhere) {
   const std::string csv = isoemp::test::write_temp_file(
-      "retime_joints.csv", "t,j1,j2,j3\n0,0,0,0\n0.1,0.2,0.1,0\n0.2,0.6,0.2,0.1\n0.3,1,0.3,0.1\n");
+      "retime_joints.csv", "t,joint_1,joint_2,joint_3\n0,0,0,0\n0.1,0.2,0.1,0\n0.2,0.6,0.2,0.1\n0.3,1,0.3,0.1\n");
   const std::string out = isoemp::test::temp_path("retime_joints_out.csv");
   std::string err, text;
   ASSERT_EQ(run_isoemp("retime --joints " + csv + " --urdf " +

@@ -74,8 +74,10 @@ TEST(RunCommand, SameSeedSameSummaryForOneAndTwoThreads) {
   auto sa = nlohmann::json::parse(isoemp::test::read_text_file(a + "/summary.json"));
   auto sb = nlohmann::json::parse(isoemp::test::read_text_file(b + "/summary.json"));
   EXPECT_GT(sa["seconds"].get<double>(), 0.0);
-  sa.erase("seconds");  // wall time is the one field that may differ
+  sa.erase("seconds");
+  sa["timing"].erase("solve_seconds");  // the timing's wall time too  // wall time is the one field that may differ
   sb.erase("seconds");
+  sb["timing"].erase("solve_seconds");
   EXPECT_EQ(sa.dump(), sb.dump());
   EXPECT_EQ(sa["seed"].get<int>(), 7);
   EXPECT_EQ(isoemp::test::read_text_file(a + "/joints.csv"),
