@@ -219,8 +219,8 @@ TEST(ImportCommand, SceneWithAC3dDemonstrationRunsEndToEnd) {
   const auto summary =
       nlohmann::json::parse(isoemp::test::read_text_file(dir + "/out/summary.json"));
   EXPECT_EQ(summary["path_samples"].get<int>(), 120);
-  const std::string joints = isoemp::test::read_text_file(dir + "/out/joints.csv");
-  EXPECT_EQ(std::count(joints.begin(), joints.end(), '\n'), 121);
+  const std::string joints = isoemp::test::read_text_file(dir + "/out/path.csv");
+  EXPECT_EQ(std::count(joints.begin(), joints.end(), '\n'), 121);  // the search's samples
   // The results' copy of the scene keeps the demonstration keys.
   const auto used = nlohmann::json::parse(isoemp::test::read_text_file(dir + "/out/scene.json"));
   EXPECT_EQ(used["demonstration"]["marker"], "Pen");
