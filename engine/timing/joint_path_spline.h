@@ -27,7 +27,6 @@ class JointPathSpline {
     return (q_.row(begin_ + 1) - q_.row(begin_)).transpose() / h_;
   }
   Eigen::VectorXd end_slope() const { return (q_.row(end_) - q_.row(end_ - 1)).transpose() / h_; }
-  const Eigen::MatrixXd& knots() const { return q_; }
 
   // q, dq/ds and d2q/ds2 at s, clamped to [0, S]; the outputs must have dof() entries.
   void evaluate(double s, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> dq,

@@ -203,8 +203,8 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
     if (own_rate) {
       r.dt = dt;
       r.q = q;
-      r.s = Eigen::VectorXd::LinSpaced(T, 0.0, r.demonstrated_duration);
-      for (int k = 0; k < T; ++k) r.s[k] = k * dt;
+      r.s.resize(T);
+      for (int k = 0; k < T; ++k) r.s[k] = k * dt;  // the samples' own path times
       r.duration = r.demonstrated_duration;
       r.unchanged = true;
     } else {
