@@ -31,6 +31,7 @@ add_library(libisoemp
   timing/path_constraints.cpp
   timing/reachability.cpp
   timing/time_parameterization.cpp
+  timing/moving_average.cpp
   timing/retiming.cpp
   cost/cost_model.cpp
   cost/via_point_outcome.cpp

@@ -47,6 +47,7 @@ isoemp_test(geometry_test engine/geometry/triangle_mesh_test.cpp
   engine/geometry/collada_mesh_test.cpp)
 isoemp_test(timing_test
   engine/timing/joint_path_spline_test.cpp
+  engine/timing/moving_average_test.cpp
   engine/timing/reachability_test.cpp
   engine/timing/retiming_test.cpp)
 isoemp_test(cost_test engine/cost/cost_model_test.cpp engine/cost/via_point_outcome_test.cpp)

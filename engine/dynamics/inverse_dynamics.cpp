@@ -12,6 +12,79 @@ Eigen::Matrix3d skew_square(const Eigen::Vector3d& d) {
   return d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose();
 }
 
+// Per joint, in its child frame: R (child in parent) and p (child origin in parent).
+struct ChainFrames {
+  std::vector<Eigen::Matrix3d> R;
+  std::vector<Eigen::Vector3d> p, w, dw, a, F, N;
+};
+
+void place_frames(const std::vector<Joint>& joints, const Eigen::VectorXd& q, ChainFrames& f) {
+  const int n = static_cast<int>(joints.size());
+  for (auto* v : {&f.p, &f.w, &f.dw, &f.a, &f.F, &f.N}) v->resize(n);
+  f.R.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = joints[i];
+    if (j.is_revolute()) {
+      f.R[i] = j.origin.linear() * Eigen::AngleAxisd(q[i], j.axis).toRotationMatrix();
+      f.p[i] = j.origin.translation();
+    } else {
+      f.R[i] = j.origin.linear();
+      f.p[i] = j.origin.translation() + j.origin.linear() * (j.axis * q[i]);
+    }
+  }
+}
+
+// One Newton-Euler pass over placed frames: the angular velocity/acceleration w, dw and the
+// origin's linear acceleration a outwards from the base (which accelerates by a_base), then
+// the wrenches inwards.
+template <class Out>
+void newton_euler(const std::vector<Joint>& joints, const std::vector<RigidBody>& bodies,
+                  const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                  const Eigen::Vector3d& a_base, ChainFrames& f, Out&& tau) {
+  const int n = static_cast<int>(joints.size());
+  Eigen::Vector3d w_prev = Eigen::Vector3d::Zero();
+  Eigen::Vector3d dw_prev = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a_prev = a_base;
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = joints[i];
+    const Eigen::Vector3d& s = j.axis;
+    const Eigen::Matrix3d Rt = f.R[i].transpose();
+    const Eigen::Vector3d a_origin =
+        Rt * (a_prev + dw_prev.cross(f.p[i]) + w_prev.cross(w_prev.cross(f.p[i])));
+    const Eigen::Vector3d w_in = Rt * w_prev;
+    if (j.is_revolute()) {
+      f.w[i] = w_in + s * qd[i];
+      f.dw[i] = Rt * dw_prev + w_in.cross(s * qd[i]) + s * qdd[i];
+      f.a[i] = a_origin;
+    } else {
+      f.w[i] = w_in;
+      f.dw[i] = Rt * dw_prev;
+      f.a[i] = a_origin + 2.0 * f.w[i].cross(s * qd[i]) + s * qdd[i];
+    }
+    const RigidBody& b = bodies[i];
+    const Eigen::Vector3d a_com = f.a[i] + f.dw[i].cross(b.com) + f.w[i].cross(f.w[i].cross(b.com));
+    f.F[i] = b.mass * a_com;
+    f.N[i] = b.inertia * f.dw[i] + f.w[i].cross(b.inertia * f.w[i]);
+    w_prev = f.w[i];
+    dw_prev = f.dw[i];
+    a_prev = f.a[i];
+  }
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // wrench the child exerts, in frame i
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (int i = n - 1; i >= 0; --i) {
+    Eigen::Vector3d f_child = Eigen::Vector3d::Zero();
+    Eigen::Vector3d m_child = Eigen::Vector3d::Zero();
+    if (i + 1 < n) {
+      f_child = f.R[i + 1] * force;
+      m_child = f.R[i + 1] * moment + f.p[i + 1].cross(f_child);
+    }
+    const RigidBody& b = bodies[i];
+    force = f.F[i] + f_child;
+    moment = f.N[i] + m_child + b.com.cross(f.F[i]);
+    tau[i] = joints[i].is_revolute() ? moment.dot(joints[i].axis) : force.dot(joints[i].axis);
+  }
+}
+
 }  // namespace
 
 InverseDynamics::InverseDynamics(const RobotModel& model, const Eigen::Vector3d& gravity)
@@ -41,68 +114,26 @@ InverseDynamics::InverseDynamics(const RobotModel& model, const Eigen::Vector3d&
 
 Eigen::VectorXd InverseDynamics::torques(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                          const Eigen::VectorXd& qdd) const {
-  const int n = static_cast<int>(joints_.size());
-  // Per joint, in its child frame: R (child in parent), p (child origin in parent), the
-  // angular velocity/acceleration w, dw, the origin's linear acceleration a.
-  thread_local std::vector<Eigen::Matrix3d> R;
-  thread_local std::vector<Eigen::Vector3d> p, w, dw, a, F, N;
-  R.resize(n);
-  p.resize(n);
-  w.resize(n);
-  dw.resize(n);
-  a.resize(n);
-  F.resize(n);
-  N.resize(n);
-  Eigen::Vector3d w_prev = Eigen::Vector3d::Zero();
-  Eigen::Vector3d dw_prev = Eigen::Vector3d::Zero();
-  Eigen::Vector3d a_prev = -gravity_;  // the base accelerates up: gravity for every body
-  for (int i = 0; i < n; ++i) {
-    const Joint& j = joints_[i];
-    const Eigen::Vector3d& s = j.axis;
-    if (j.is_revolute()) {
-      R[i] = j.origin.linear() * Eigen::AngleAxisd(q[i], s).toRotationMatrix();
-      p[i] = j.origin.translation();
-    } else {
-      R[i] = j.origin.linear();
-      p[i] = j.origin.translation() + j.origin.linear() * (s * q[i]);
-    }
-    const Eigen::Matrix3d Rt = R[i].transpose();
-    const Eigen::Vector3d a_origin =
-        Rt * (a_prev + dw_prev.cross(p[i]) + w_prev.cross(w_prev.cross(p[i])));
-    const Eigen::Vector3d w_in = Rt * w_prev;
-    if (j.is_revolute()) {
-      w[i] = w_in + s * qd[i];
-      dw[i] = Rt * dw_prev + w_in.cross(s * qd[i]) + s * qdd[i];
-      a[i] = a_origin;
-    } else {
-      w[i] = w_in;
-      dw[i] = Rt * dw_prev;
-      a[i] = a_origin + 2.0 * w[i].cross(s * qd[i]) + s * qdd[i];
-    }
-    const RigidBody& b = bodies_[i];
-    const Eigen::Vector3d a_com = a[i] + dw[i].cross(b.com) + w[i].cross(w[i].cross(b.com));
-    F[i] = b.mass * a_com;
-    N[i] = b.inertia * dw[i] + w[i].cross(b.inertia * w[i]);
-    w_prev = w[i];
-    dw_prev = dw[i];
-    a_prev = a[i];
-  }
-  Eigen::VectorXd tau(n);
-  Eigen::Vector3d f = Eigen::Vector3d::Zero();  // wrench the child exerts, in frame i
-  Eigen::Vector3d m = Eigen::Vector3d::Zero();
-  for (int i = n - 1; i >= 0; --i) {
-    Eigen::Vector3d f_child = Eigen::Vector3d::Zero();
-    Eigen::Vector3d m_child = Eigen::Vector3d::Zero();
-    if (i + 1 < n) {
-      f_child = R[i + 1] * f;
-      m_child = R[i + 1] * m + p[i + 1].cross(f_child);
-    }
-    const RigidBody& b = bodies_[i];
-    f = F[i] + f_child;
-    m = N[i] + m_child + b.com.cross(F[i]);
-    tau[i] = joints_[i].is_revolute() ? m.dot(joints_[i].axis) : f.dot(joints_[i].axis);
-  }
+  thread_local ChainFrames frames;
+  place_frames(joints_, q, frames);
+  Eigen::VectorXd tau(joints_.size());
+  // The base accelerates up: gravity for every body.
+  newton_euler(joints_, bodies_, qd, qdd, -gravity_, frames, tau);
   return tau;
+}
+
+void InverseDynamics::path_torques(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                                   const Eigen::VectorXd& ddq, Eigen::Ref<Eigen::VectorXd> m,
+                                   Eigen::Ref<Eigen::VectorXd> c,
+                                   Eigen::Ref<Eigen::VectorXd> g) const {
+  thread_local ChainFrames frames;
+  thread_local Eigen::VectorXd zero;
+  place_frames(joints_, q, frames);
+  zero.setZero(q.size());
+  const Eigen::Vector3d none = Eigen::Vector3d::Zero();
+  newton_euler(joints_, bodies_, zero, zero, -gravity_, frames, g);
+  newton_euler(joints_, bodies_, zero, dq, none, frames, m);
+  newton_euler(joints_, bodies_, dq, ddq, none, frames, c);
 }
 
 Eigen::MatrixXd InverseDynamics::torques(const Eigen::MatrixXd& q, const Eigen::MatrixXd& qd,

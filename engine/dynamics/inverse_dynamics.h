@@ -32,6 +32,12 @@ class InverseDynamics {
   // Joint torques [N m] (forces [N] for prismatic joints). Allocation-free after the first call.
   Eigen::VectorXd torques(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                           const Eigen::VectorXd& qdd) const;
+  // Along a path q(s) at s, with dq = q'(s), ddq = q''(s): tau = m u + c x + g for the path
+  // acceleration u = s'' and x = s'^2 (m = M q', c = M q'' + C(q, q') q', g the gravity
+  // torques), from one placement of the frames. Allocation-free after the first call.
+  void path_torques(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
+                    Eigen::Ref<Eigen::VectorXd> m, Eigen::Ref<Eigen::VectorXd> c,
+                    Eigen::Ref<Eigen::VectorXd> g) const;
   // Torques along a sampled path: q, qd, qdd are T x dof.
   Eigen::MatrixXd torques(const Eigen::MatrixXd& q, const Eigen::MatrixXd& qd,
                           const Eigen::MatrixXd& qdd) const;

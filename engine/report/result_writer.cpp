@@ -97,6 +97,7 @@ void set_delivery(json& j, const Problem& problem, const DeliveredTrajectory& de
                    {"torque_ratio", std_vector(v.torque_ratio)},
                    {"executable", v.executable},
                    {"verdict", verdict_text(*problem.model, v)}};
+    if (v.jerk_ratio.size()) j["limits"]["jerk_ratio"] = std_vector(v.jerk_ratio);
   }
 }
 

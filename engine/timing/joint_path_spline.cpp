@@ -80,6 +80,15 @@ void JointPathSpline::evaluate(double s, Eigen::Ref<Eigen::VectorXd> q,
   }
 }
 
+void JointPathSpline::third_derivative(double s, Eigen::Ref<Eigen::VectorXd> dddq) const {
+  if (!moves() || s < motion_begin() || s > motion_end()) {
+    dddq.setZero();
+    return;
+  }
+  const int k = std::min(static_cast<int>(std::floor(s / h_)), end_ - 1);
+  dddq = (m_.row(k + 1) - m_.row(k)).transpose() / h_;
+}
+
 Eigen::VectorXd JointPathSpline::position(double s) const {
   Eigen::VectorXd q(dof()), dq(dof()), ddq(dof());
   evaluate(s, q, dq, ddq);

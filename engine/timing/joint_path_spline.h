@@ -32,6 +32,8 @@ class JointPathSpline {
   void evaluate(double s, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> dq,
                 Eigen::Ref<Eigen::VectorXd> ddq) const;
   Eigen::VectorXd position(double s) const;
+  // d3q/ds3 at s: constant on each piece (the piece s falls in; zero outside the motion).
+  void third_derivative(double s, Eigen::Ref<Eigen::VectorXd> dddq) const;
 
  private:
   Eigen::MatrixXd q_;  // the samples

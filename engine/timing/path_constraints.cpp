@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 namespace isoemp {
 namespace {
@@ -40,15 +39,19 @@ const char* limit_kind_name(LimitKind kind) {
       return "pace";
     case LimitKind::kRest:
       return "rest";
+    case LimitKind::kJerk:
+      return "jerk";
   }
   return "?";
 }
 
 PathGrid path_grid(const JointPathSpline& path, double begin, double end, int N,
-                   const Eigen::VectorXd& w, int refine) {
+                   const Eigen::VectorXd& w) {
   PathGrid g;
-  // The metric's running integral on a fine grid (trapezoids), inverted piecewise linearly.
-  const int fine = 8 * N;
+  // The metric's running integral (trapezoids) on the spline's pieces, each cut in four or
+  // more (as many as the grid has points per piece), inverted piecewise linearly.
+  const double pieces = std::max(std::round((end - begin) / path.step()), 1.0);
+  const int fine = static_cast<int>(pieces * std::max(4.0, std::ceil(N / pieces)));
   const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(fine + 1, begin, end);
   Eigen::VectorXd speed(fine + 1), measure(fine + 1);
   {
@@ -80,25 +83,18 @@ PathGrid path_grid(const JointPathSpline& path, double begin, double end, int N,
     (g.s.array() - knot).abs().minCoeff(&nearest);
     if (nearest > 0 && nearest < N) g.s[nearest] = knot;
   }
-  if (refine > 0 && N >= 2) {
-    std::vector<double> s(g.s.data(), g.s.data() + N + 1), head, tail;
-    for (int k = refine; k >= 1; --k) head.push_back(s[0] + (s[1] - s[0]) * std::ldexp(1.0, -k));
-    for (int k = 1; k <= refine; ++k)
-      tail.push_back(s[N] - (s[N] - s[N - 1]) * std::ldexp(1.0, -k));
-    s.insert(s.begin() + 1, head.begin(), head.end());
-    s.insert(s.end() - 1, tail.begin(), tail.end());
-    g.s = Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size()));
-    N = static_cast<int>(s.size()) - 1;
-  }
   g.q.resize(N + 1, path.dof());
   g.dq.resize(N + 1, path.dof());
   g.ddq.resize(N + 1, path.dof());
-  Eigen::VectorXd q(path.dof()), dq(path.dof()), ddq(path.dof());
+  g.dddq.resize(N + 1, path.dof());
+  Eigen::VectorXd q(path.dof()), dq(path.dof()), ddq(path.dof()), dddq(path.dof());
   for (int i = 0; i <= N; ++i) {
     path.evaluate(g.s[i], q, dq, ddq);
+    path.third_derivative(g.s[i], dddq);
     g.q.row(i) = q.transpose();
     g.dq.row(i) = dq.transpose();
     g.ddq.row(i) = ddq.transpose();
+    g.dddq.row(i) = dddq.transpose();
   }
   return g;
 }
@@ -126,14 +122,16 @@ void add_velocity_constraint(const PathGrid& grid, const Eigen::VectorXd& veloci
 
 void add_acceleration_constraint(const PathGrid& grid, const Eigen::VectorXd& acceleration,
                                  PathConstraints& c) {
+  const int count = static_cast<int>(acceleration.array().isFinite().count());
+  Eigen::Index r = add_rows(c, count);
   for (Eigen::Index j = 0; j < acceleration.size(); ++j) {
     if (!std::isfinite(acceleration[j])) continue;
-    const Eigen::Index r = add_rows(c, 1);
     c.a.col(r) = grid.dq.col(j);
     c.b.col(r) = grid.ddq.col(j);
     c.lo.col(r).setConstant(-acceleration[j]);
     c.hi.col(r).setConstant(acceleration[j]);
     c.rows.push_back({static_cast<int>(j), LimitKind::kAcceleration, acceleration[j]});
+    ++r;
   }
 }
 
@@ -141,15 +139,12 @@ void add_torque_constraint(const PathGrid& grid, const InverseDynamics& dynamics
                            const Eigen::VectorXd& effort, PathConstraints& c) {
   const int n = static_cast<int>(effort.size());
   const Eigen::Index r0 = add_rows(c, n);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  Eigen::VectorXd q(n), dq(n), ddq(n);
+  Eigen::VectorXd q(n), dq(n), ddq(n), m(n), cx(n), g(n);
   for (int i = 0; i < c.points(); ++i) {
     q = grid.q.row(i).transpose();
     dq = grid.dq.row(i).transpose();
     ddq = grid.ddq.row(i).transpose();
-    const Eigen::VectorXd g = dynamics.torques(q, zero, zero);
-    const Eigen::VectorXd m = dynamics.torques(q, zero, dq) - g;
-    const Eigen::VectorXd cx = dynamics.torques(q, dq, ddq) - g;
+    dynamics.path_torques(q, dq, ddq, m, cx, g);
     for (int j = 0; j < n; ++j) {
       c.a(i, r0 + j) = m[j];
       c.b(i, r0 + j) = cx[j];
@@ -169,6 +164,19 @@ void add_rest_constraint(const PathGrid& grid, const JointPathSpline& path, Path
       bound[i] = 0.0;
   }
   add_x_bound(bound, {-1, LimitKind::kRest, 0.0}, c);
+}
+
+void add_jerk_pace_constraint(const PathGrid& grid, const Eigen::VectorXd& jerk, double share,
+                              PathConstraints& c) {
+  for (Eigen::Index j = 0; j < jerk.size(); ++j) {
+    if (!std::isfinite(jerk[j])) continue;
+    Eigen::VectorXd bound(c.points());
+    for (int i = 0; i < c.points(); ++i) {
+      const double d = std::abs(grid.dddq(i, j));
+      bound[i] = d > 0.0 ? std::pow(share * jerk[j] / d, 2.0 / 3.0) : kInf;
+    }
+    add_x_bound(bound, {static_cast<int>(j), LimitKind::kJerk, jerk[j]}, c);
+  }
 }
 
 void add_pace_constraint(const Eigen::VectorXd& pace, PathConstraints& c) {

@@ -10,10 +10,11 @@
 
 namespace isoemp {
 
-// The path at the grid points s_0 < ... < s_N [s]: q(s_i), q'(s_i), q''(s_i), each (N+1) x dof.
+// The path at the grid points s_0 < ... < s_N [s]: q(s_i), q'(s_i), q''(s_i), q'''(s_i), each
+// (N+1) x dof.
 struct PathGrid {
   Eigen::VectorXd s;
-  Eigen::MatrixXd q, dq, ddq;
+  Eigen::MatrixXd q, dq, ddq, dddq;
 };
 
 // N intervals over [begin, end] of the spline, of equal length in the joint-space metric
@@ -21,13 +22,11 @@ struct PathGrid {
 // time at full speed) blended with 5 % of equal steps in s (rests keep a few points). In that
 // metric the path has no hooks: a spline that turns sharply within a sample gets no more
 // points there than its joint motion needs, and the grid's error stays even.
-// `refine` more points halve the first and the last interval again and again (a start and
-// stop as J t^3 / 6 under a jerk limit needs them).
 PathGrid path_grid(const JointPathSpline& path, double begin, double end, int N,
-                   const Eigen::VectorXd& w, int refine = 0);
+                   const Eigen::VectorXd& w);
 
 // What a bound limits, for the report of what binds and what cannot be met.
-enum class LimitKind { kVelocity, kAcceleration, kTorque, kPace, kRest };
+enum class LimitKind { kVelocity, kAcceleration, kTorque, kPace, kRest, kJerk };
 const char* limit_kind_name(LimitKind kind);  // "velocity", ...
 
 // The limits at the grid points as linear bounds on (u, x) = (s'', s'^2) (Pham & Pham,
@@ -65,6 +64,11 @@ void add_torque_constraint(const PathGrid& grid, const InverseDynamics& dynamics
 // s' = 0 where the motion leaves or comes back to rest (the spline's ends, grid points of
 // path_grid) with a slope: the robot starts and stops at rest (TOPP-RA's s'_0 = s'_N = 0).
 void add_rest_constraint(const PathGrid& grid, const JointPathSpline& path, PathConstraints& c);
+// The part of a joint's jerk q' s''' + 3 q'' s' s'' + q''' s'^3 that the path's own bends set
+// at a pace, |q'''_j| s'^3 <= share * jerk_j: x <= (share jerk_j / |q'''_j|)^(2/3). The
+// rest of the jerk is the averaging's (timing/moving_average.h).
+void add_jerk_pace_constraint(const PathGrid& grid, const Eigen::VectorXd& jerk, double share,
+                              PathConstraints& c);
 // s' <= pace_i: x <= pace_i^2 (the demonstrated pace in "follow", a cap in "fastest").
 void add_pace_constraint(const Eigen::VectorXd& pace, PathConstraints& c);
 

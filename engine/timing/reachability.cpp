@@ -63,15 +63,11 @@ void collect(const PathConstraints& c, int i, double ds, double next_lo, double 
   if (std::isfinite(next_lo)) u.lower(next_lo / (2.0 * ds), -1.0 / (2.0 * ds));
 }
 
-}  // namespace
-
-void stage_x_range(const PathConstraints& c, int i, double ds, double next_lo, double next_hi,
-                   double& lo, double& hi) {
-  UBounds u;
-  collect(c, i, ds, next_lo, next_hi, u);
+// Fourier-Motzkin: a u exists iff every lower bound is below every upper bound. Exact, and
+// quadratic in the bounds: the fallback where the supporting-pair search below cannot run.
+void eliminated_x_range(const UBounds& u, double& lo, double& hi) {
   lo = u.x_lo;
   hi = u.x_hi;
-  // Fourier-Motzkin: a u exists iff every lower bound is below every upper bound.
   for (int l = 0; l < u.los; ++l) {
     for (int k = 0; k < u.ups; ++k) {
       const double dq = u.lo_q[l] - u.up_q[k], dp = u.up_p[k] - u.lo_p[l];
@@ -85,6 +81,77 @@ void stage_x_range(const PathConstraints& c, int i, double ds, double next_lo, d
       }
     }
   }
+}
+
+// The gap at x between the highest lower bound on u and the lowest upper one, and that pair's
+// slope in x. The gap is convex in x (a maximum minus a minimum of lines), so the pair's line
+// is a minorant of it that touches at x.
+struct Gap {
+  double value, slope, scale;
+};
+Gap gap_at(const UBounds& u, double x) {
+  double L = -kInf, Lq = 0.0, U = kInf, Uq = 0.0;
+  for (int l = 0; l < u.los; ++l) {
+    const double v = u.lo_p[l] + u.lo_q[l] * x;
+    if (v > L) L = v, Lq = u.lo_q[l];
+  }
+  for (int k = 0; k < u.ups; ++k) {
+    const double v = u.up_p[k] + u.up_q[k] * x;
+    if (v < U) U = v, Uq = u.up_q[k];
+  }
+  return {L - U, Lq - Uq, std::max(std::abs(L), std::abs(U))};
+}
+
+// The end of {x : gap(x) <= 0} nearest `from` (inside [x_lo, x_hi]), walking towards the
+// other end `to`: each step goes to the root of the active pair's line, which the convexity
+// keeps on the near side of the set's end (Newton's method on a convex piecewise-linear
+// function: monotone, and exact after as many steps as pairs it meets, one to three on a
+// path). Returns false where it cannot tell (a stall in rounding); `x` is NaN if the set is
+// empty.
+bool nearest_feasible(const UBounds& u, double from, double to, double& x) {
+  const double direction = to >= from ? 1.0 : -1.0;
+  x = from;
+  for (int step = 0; step < 32; ++step) {
+    const Gap g = gap_at(u, x);
+    if (g.value <= 1e-12 * g.scale) return true;
+    // Moving towards `to` must close the gap.
+    if (!(direction * g.slope < 0.0)) {
+      x = std::numeric_limits<double>::quiet_NaN();
+      return true;
+    }
+    const double next = x - g.value / g.slope;
+    if (!(direction * (next - x) > 0.0)) return false;
+    if (direction * (next - to) > 0.0) {
+      x = std::numeric_limits<double>::quiet_NaN();
+      return true;
+    }
+    x = next;
+  }
+  return false;
+}
+
+}  // namespace
+
+void stage_x_range(const PathConstraints& c, int i, double ds, double next_lo, double next_hi,
+                   double& lo, double& hi) {
+  UBounds u;
+  collect(c, i, ds, next_lo, next_hi, u);
+  if (u.los == 0 || u.ups == 0 || u.x_lo > u.x_hi) {
+    lo = u.x_lo;
+    hi = u.x_hi;
+    return;
+  }
+  if (std::isfinite(u.x_hi) && std::isfinite(u.x_lo) && nearest_feasible(u, u.x_hi, u.x_lo, hi)) {
+    if (std::isnan(hi)) {
+      lo = 0.0, hi = -kInf;  // empty
+      return;
+    }
+    if (nearest_feasible(u, u.x_lo, hi, lo)) {
+      if (std::isnan(lo)) lo = hi;  // rounding: the set is the single point hi
+      return;
+    }
+  }
+  eliminated_x_range(u, lo, hi);
 }
 
 void stage_u_range(const PathConstraints& c, int i, double x, double ds, double next_lo,

@@ -12,6 +12,7 @@
 #include "dynamics/joint_rates.h"
 #include "dynamics/limits_verdict.h"
 #include "timing/joint_path_spline.h"
+#include "timing/moving_average.h"
 #include "timing/path_constraints.h"
 #include "timing/reachability.h"
 
@@ -21,6 +22,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // A limit binds at a grid point when the profile uses it to within this fraction.
 constexpr double kBindingTolerance = 1e-3;
+// Under a jerk limit, the share of it the path's own bends may take (q''' s'^3); the
+// averaging and the path's curvature take the rest.
+constexpr double kJerkPaceShare = 0.5;
 // Tries of the limits verdict on the delivered samples before they are handed back.
 constexpr int kAttempts = 8;
 
@@ -94,16 +98,24 @@ Eigen::VectorXd binding_fractions(const PathConstraints& c, const PathProfile& p
   return count / points;
 }
 
+// What the delivered samples are taken of: the path up to its end, at the rate, at most
+// max_samples of them.
+struct Delivery {
+  const JointPathSpline& path;
+  double end, rate, max_samples;
+};
+
 // The samples of the path at k / rate along the clock, stretched uniformly (by less than one
 // step) so that the last sample falls on the path's end: the motion ends on a tick, not
 // between two (which would be a step the robot cannot take at the limits).
-void sample(const JointPathSpline& path, const TimeParameterization& clock, double end, double rate,
-            Retiming& r) {
+void sample(const Delivery& d, const TimeParameterization& clock, Retiming& r) {
+  const JointPathSpline& path = d.path;
+  const double end = d.end, rate = d.rate;
   const double duration = clock.duration();
-  if (!(duration * rate < 1e8)) {
+  if (!(duration * rate < d.max_samples)) {
     throw Error("timing: the delivered path would take " + number_text(duration) + " s, " +
                 number_text(duration * rate) + " samples at " + number_text(rate) +
-                " Hz (at most 1e8)");
+                " Hz (at most " + number_text(d.max_samples) + ")");
   }
   const int K = static_cast<int>(std::ceil(duration * rate - 1e-9)) + 1;
   r.clock = K > 1 && duration > 0.0 ? clock.slowed((K - 1) / (duration * rate)) : clock;
@@ -117,52 +129,76 @@ void sample(const JointPathSpline& path, const TimeParameterization& clock, doub
   r.duration = (K - 1) / rate;
 }
 
-// s' smoothed over 2 w + 1 grid points: a running minimum, then a running mean. Each mean
-// is over minima of windows that all hold its own point, so the result never exceeds s'
-// there (no velocity or pace bound is broken), while s'' becomes continuous and s''' bounded.
-// The ends stay at rest; the minimum is over the inner points, so that no two points in a
-// row are at rest.
-Eigen::VectorXd smoothed_profile(const Eigen::VectorXd& x, int w) {
-  const Eigen::Index N = x.size() - 1;
-  if (N < 3 || w <= 0) return x;
-  const Eigen::VectorXd v = x.cwiseMax(0.0).cwiseSqrt();
-  Eigen::VectorXd m = v, out = v;
-  for (Eigen::Index i = 1; i < N; ++i) {
-    const Eigen::Index a = std::max<Eigen::Index>(1, i - w);
-    const Eigen::Index b = std::min<Eigen::Index>(N - 1, i + w);
-    m[i] = v.segment(a, b - a + 1).minCoeff();
-  }
-  for (Eigen::Index i = 1; i < N; ++i) {
-    const Eigen::Index a = std::max<Eigen::Index>(1, i - w);
-    const Eigen::Index b = std::min<Eigen::Index>(N - 1, i + w);
-    out[i] = m.segment(a, b - a + 1).mean();
-  }
-  return out.cwiseProduct(out);
-}
-
 double jerk_ratio(const Retiming& r, const JointLimits& limits) {
   return (joint_jerks(r.q, r.dt).cwiseAbs().colwise().maxCoeff().transpose().array() /
           limits.jerk.array())
       .maxCoeff();
 }
 
-// Where a delivered sample passes a velocity or acceleration limit (finite differences, as
-// the verdict), the pace over the grid points within two samples of it is capped below the
-// profile's by the excess (s' scales velocity, s'^2 acceleration), a little more for margin.
+// Under a jerk limit: the time-optimal clock's motion averaged over tau seconds
+// (timing/moving_average.h), tau from the accelerations it reaches, widened while that lowers
+// the jerk (its s''' term falls as 1 / tau). A jerk the path's own bends set where the
+// average runs faster than the optimum did is the guard's (lower_pace_where_passed); with
+// `slow_down`, the last resort, a uniform slow-down (the jerk falls as its cube). Returns tau.
+double keep_jerk(const Delivery& d, const TimeParameterization& optimal, const JointLimits& limits,
+                 bool slow_down, Retiming& r) {
+  const auto averaged = [&](double tau, double slower) {
+    TimeParameterization clock =
+        moving_average(optimal, d.path.motion_begin(), d.path.motion_end(), tau, 0.25 / d.rate);
+    if (slower > 1.0) clock = clock.slowed(slower);
+    sample(d, clock, r);
+    return jerk_ratio(r, limits);
+  };
+  const Eigen::MatrixXd qdd = joint_accelerations(r.q, r.dt);
+  double tau = std::max(
+      (qdd.cwiseAbs().colwise().maxCoeff().transpose().array() / limits.jerk.array()).maxCoeff(),
+      r.dt);
+  double ratio = averaged(tau, 1.0);
+  for (int k = 0; k < 20 && ratio > 1.0 && tau < optimal.duration(); ++k) {
+    const double wider = tau * std::min(ratio, 4.0) * 1.01;
+    const double next = averaged(wider, 1.0);
+    if (!(next < 0.9 * ratio)) {
+      averaged(tau, 1.0);
+      break;
+    }
+    tau = wider;
+    ratio = next;
+  }
+  for (double slower = 1.0; slow_down && ratio > 1.0 && slower < 1e4;) {
+    slower *= std::cbrt(std::min(ratio, 8.0)) * 1.002;
+    ratio = averaged(tau, slower);
+  }
+  return tau;
+}
+
+// Where a delivered sample passes a velocity, acceleration or jerk limit (finite differences,
+// as the verdict), the pace over the grid points within two samples of it, and within the
+// jerk's averaging window, is capped below the profile's by the excess (s' scales velocity,
+// s'^2 acceleration, about s'^3 the jerk), a little more for margin.
 void lower_pace_where_passed(const Eigen::VectorXd& grid, const TimeParameterization& profile,
-                             const Retiming& r, const JointLimits& limits, Eigen::VectorXd& pace) {
+                             const Retiming& r, const JointLimits& limits, double window,
+                             Eigen::VectorXd& pace) {
   const Eigen::MatrixXd qd = joint_velocities(r.q, r.dt), qdd = joint_accelerations(r.q, r.dt);
+  const bool jerk = limits.jerk.size() == r.q.cols();
+  const Eigen::MatrixXd qddd = jerk ? joint_jerks(r.q, r.dt) : Eigen::MatrixXd();
   const Eigen::Index K = r.q.rows();
+  const Eigen::Index reach = 2 + static_cast<Eigen::Index>(std::ceil(window / r.dt));
   for (Eigen::Index k = 0; k < K; ++k) {
-    const double over = std::max(
+    double over = std::max(
         (qd.row(k).cwiseAbs().transpose().array() / limits.velocity.array()).maxCoeff(),
         std::sqrt(
             (qdd.row(k).cwiseAbs().transpose().array() / limits.acceleration.array()).maxCoeff()));
+    if (jerk) {
+      over = std::max(
+          over,
+          std::cbrt((qddd.row(k).cwiseAbs().transpose().array() / limits.jerk.array()).maxCoeff()));
+    }
     if (!(over > 1.0)) continue;
-    const double s0 = r.s[std::max<Eigen::Index>(k - 2, 0)];
-    const double s1 = r.s[std::min<Eigen::Index>(k + 2, K - 1)];
-    for (Eigen::Index i = 0; i < grid.size(); ++i) {
-      if (grid[i] < s0 || grid[i] > s1) continue;
+    const double s0 = r.s[std::max<Eigen::Index>(k - reach, 0)];
+    const double s1 = r.s[std::min<Eigen::Index>(k + reach, K - 1)];
+    for (Eigen::Index i =
+             std::lower_bound(grid.data(), grid.data() + grid.size(), s0) - grid.data();
+         i < grid.size() && grid[i] <= s1; ++i) {
       const double at = std::sqrt(std::max(profile.x()[i], 0.0));
       pace[i] = std::min(pace[i], at / (over * 1.002));
     }
@@ -208,7 +244,7 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
       r.duration = r.demonstrated_duration;
       r.unchanged = true;
     } else {
-      sample(path, r.clock, path.length(), rate, r);
+      sample({path, path.length(), rate, settings.max_samples}, r.clock, r);
     }
     return finish();
   };
@@ -230,12 +266,10 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
   Eigen::VectorXd metric = limits.velocity.cwiseInverse();
   for (Eigen::Index j = 0; j < metric.size(); ++j)
     if (!std::isfinite(metric[j]) || !(metric[j] > 0.0)) metric[j] = 1.0;
-  // A jerk limit: the motion starts and ends with zero acceleration too, as s = J t^3 / 6,
-  // which the first and last steps resolve only when halved a dozen times.
   const bool jerk = limits.jerk.size() == n;
-  const PathGrid grid = path_grid(path, begin, end, N, metric, jerk ? 12 : 0);
-  const int G = static_cast<int>(grid.s.size()) - 1;  // N, or more with the refinement
-  const Eigen::VectorXd ds = grid.s.tail(G) - grid.s.head(G);
+  const Delivery delivery{path, end, rate, settings.max_samples};
+  const PathGrid grid = path_grid(path, begin, end, N, metric);
+  const Eigen::VectorXd ds = grid.s.tail(N) - grid.s.head(N);
   std::optional<InverseDynamics> dynamics;
   if (settings.torque) {
     try {
@@ -247,15 +281,16 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
   // The pace bound, lowered where the delivered samples' verdict finds a velocity or an
   // acceleration passed between the grid points (by the excess: s' scales velocity, s'^2
   // acceleration); a torque passed lowers that joint's effort for the grid.
-  Eigen::VectorXd pace = Eigen::VectorXd::Constant(G + 1, follow ? 1.0 : settings.max_pace);
+  Eigen::VectorXd pace = Eigen::VectorXd::Constant(N + 1, follow ? 1.0 : settings.max_pace);
   JointLimits kept = limits;
-  // Under a jerk limit the profile is smoothed until the delivered samples keep it.
+  // Under a jerk limit the optimal profile is averaged until the delivered samples keep it.
   for (int attempt = 0;; ++attempt) {
-    PathConstraints c(G + 1);
+    PathConstraints c(N + 1);
     add_velocity_constraint(grid, kept.velocity, c);
     add_acceleration_constraint(grid, kept.acceleration, c);
     add_rest_constraint(grid, path, c);
     if (dynamics) add_torque_constraint(grid, *dynamics, kept.effort, c);
+    if (jerk) add_jerk_pace_constraint(grid, limits.jerk, kJerkPaceShare, c);
     add_pace_constraint(pace, c);
     const PathProfile profile = reachability_profile(c, ds, kInf);
     if (!profile.feasible) throw Error(infeasible_text(model, c, grid.s, profile.failed_at));
@@ -263,40 +298,20 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
     r.binding = binding_fractions(c, profile, n, r.pace_binding);
     const TimeParameterization optimal(grid.s, profile.x);
     r.time_optimal_duration = optimal.duration();
-    sample(path, optimal, end, rate, r);
+    sample(delivery, optimal, r);
     r.unchanged = false;
-    // Wider smoothing until the jerk is kept; past the whole grid, a uniform slow-down
-    // (the jerk falls as its cube).
-    for (int w = 1; jerk && jerk_ratio(r, limits) > 1.0; w *= 2) {
-      Eigen::VectorXd x = smoothed_profile(profile.x, std::min(w, G));
-      // Leaving and coming back to rest as s = J t^3 / 6 (zero acceleration at the ends):
-      // s' <= (J / 2) (6 d / J)^(2/3) at a distance d from the end, J the jerk of s there.
-      const double J =
-          (limits.jerk.array() /
-           path.begin_slope().cwiseAbs().cwiseMax(path.end_slope().cwiseAbs()).array().max(1e-12))
-              .minCoeff();
-      for (int i = 0; i <= G; ++i) {
-        const double d = std::min(grid.s[i] - begin, end - grid.s[i]);
-        const double v = 0.5 * J * std::pow(6.0 * std::max(d, 0.0) / J, 2.0 / 3.0);
-        x[i] = std::min(x[i], v * v);
-      }
-      sample(path, TimeParameterization(grid.s, x), end, rate, r);
-      for (int k = 0; w > G && k < 60 && jerk_ratio(r, limits) > 1.0; ++k) {
-        x *= std::pow(std::min(jerk_ratio(r, limits), 8.0), -2.0 / 3.0);
-        sample(path, TimeParameterization(grid.s, x), end, rate, r);
-      }
-      if (w > G) break;
-    }
+    const bool last = attempt + 1 == kAttempts;
+    const double window = jerk ? keep_jerk(delivery, optimal, limits, last, r) : 0.0;
     const LimitsVerdict verdict = limits_verdict(model, limits, r.q, r.dt);
     // Within a thousandth (the verdict allows 1 %); a torque the grid did not constrain
     // cannot be helped by tightening it.
-    if (verdict.worst_ratio <= 1.001 || attempt + 1 == kAttempts) break;
+    if (verdict.worst_ratio <= 1.001 || last) break;
     if (verdict.worst_kind == "torque") {
       if (!dynamics) break;
       kept.effort[verdict.worst_joint] /= verdict.worst_ratio * (1.0 + 1e-3);
       continue;
     }
-    lower_pace_where_passed(grid.s, optimal, r, limits, pace);
+    lower_pace_where_passed(grid.s, optimal, r, limits, window, pace);
   }
   return finish();
 }

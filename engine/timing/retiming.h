@@ -29,6 +29,9 @@ struct TimingSettings {
   // "fastest" caps the path speed at this multiple of its own pace, so that a pause in the
   // path (no joint moving) takes a short time rather than none.
   double max_pace = 100.0;
+  // The most delivered samples; a timing that needs more is an Error (a path slowed to days
+  // at a high rate would not fit in memory).
+  double max_samples = 1e8;
 };
 
 // A joint path retimed (the path-velocity decomposition): the same path q(s), s on the

@@ -20,8 +20,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     double dt = 0.0;
     const Eigen::MatrixXd q = path.uniform(dt);
     isoemp::TimingSettings s;
+    // Bounded work per input (an instrumented RNE call takes about 0.1 ms): a coarse grid, a
+    // low rate and few delivered samples; more is the Error the harness expects.
     s.grid = 50;
-    s.rate = 100.0;
+    s.rate = 10.0;
+    s.max_samples = 300;
     for (isoemp::TimingMode mode : {isoemp::TimingMode::kFastest, isoemp::TimingMode::kFollow}) {
       s.mode = mode;
       isoemp::retime(q, dt, model, limits, s);

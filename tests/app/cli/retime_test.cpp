@@ -57,6 +57,28 @@ TEST(Timing, TheMainJobIsAnExecutableSwingOfAtMost4p5Seconds) {
               t["duration_s"].get<double>() + s["dt"].get<double>(), s["dt"].get<double>());
 }
 
+TEST(Timing, TheMainJobUnderAJerkLimitKeepsItAndStaysNearItsOptimum) {
+  // golf_lwr4 with "limits": {"jerk": 100}, its paths made absolute for the temporary copy.
+  json scene = json::parse(read_text_file(isoemp::test::asset("scenes/golf_lwr4.json")));
+  scene["robot"]["urdf"] = isoemp::test::asset("robots/lwr4.urdf");
+  scene["demonstration"]["file"] = isoemp::test::asset("demos/golf_swing.csv");
+  scene["limits"]["jerk"] = 100.0;
+  const std::string path = isoemp::test::write_temp_file("golf_lwr4_jerk.json", scene.dump());
+  const std::string dir = isoemp::test::temp_path("retime_jerk");
+  std::filesystem::remove_all(dir);
+  std::string err;
+  ASSERT_EQ(run_isoemp("run " + path + " --quiet --threads 2 --out " + dir, &err), 0) << err;
+  const json s = json::parse(read_text_file(dir + "/summary.json"));
+  ASSERT_TRUE(s["limits"].contains("jerk_ratio")) << s["limits"].dump();
+  for (const json& ratio : s["limits"]["jerk_ratio"]) EXPECT_LE(ratio.get<double>(), 1.01);
+  EXPECT_TRUE(s["limits"]["executable"].get<bool>()) << s["limits"].dump();
+  // 4.67 s when written, against the main job's 4.39 s without the jerk limit (a smoothing
+  // by a running minimum and mean took 14 s): pinned within 10 % of it.
+  const json free = json::parse(read_text_file(main_job() + "/summary.json"));
+  EXPECT_LE(s["timing"]["duration_s"].get<double>(),
+            1.10 * free["timing"]["duration_s"].get<double>());
+}
+
 TEST(Timing, BulletTracksTheDeliveredSwingWithin1Centimetre) {
   std::string err, out;
   ASSERT_EQ(
@@ -92,7 +114,8 @@ TEST(Timing, RetimeAResultsFolderFastestIsNoSlowerThanFollow) {
 
 TEST(Timing, RetimeAJointCsvFromAnywhere) {
   const std::string csv = isoemp::test::write_temp_file(
-      "retime_joints.csv", "t,joint_1,joint_2,joint_3\n0,0,0,0\n0.1,0.2,0.1,0\n0.2,0.6,0.2,0.1\n0.3,1,0.3,0.1\n");
+      "retime_joints.csv",
+      "t,joint_1,joint_2,joint_3\n0,0,0,0\n0.1,0.2,0.1,0\n0.2,0.6,0.2,0.1\n0.3,1,0.3,0.1\n");
   const std::string out = isoemp::test::temp_path("retime_joints_out.csv");
   std::string err, text;
   ASSERT_EQ(run_isoemp("retime --joints " + csv + " --urdf " +

@@ -132,7 +132,7 @@ TEST(Retiming, TheDeliveredRateIsTheOneAsked) {
   EXPECT_DOUBLE_EQ(fixed.duration, 0.59);
 }
 
-TEST(Retiming, AJerkLimitIsKeptByASmoothedProfile) {
+TEST(Retiming, AJerkLimitIsKeptByTheSCurveWithin1Percent) {
   const RobotModel model = RobotModel::from_urdf_string(test::one_joint_urdf(1.0), "<one>");
   JointLimits limits = one_joint_limits(1.0, 2.0);
   limits.jerk = Eigen::VectorXd::Constant(1, 10.0);
@@ -141,11 +141,32 @@ TEST(Retiming, AJerkLimitIsKeptByASmoothedProfile) {
   ASSERT_EQ(verdict.jerk_ratio.size(), 1);
   EXPECT_LE(verdict.jerk_ratio[0], 1.0);
   EXPECT_TRUE(verdict.executable);
-  // Bang-coast-bang takes 2.5 s; a jerk-limited S-curve about 2.7 s. The smoothing keeps the
-  // limit but lands far from that (21.2 s when written): pinned so that it gets no worse.
+  // Bang-coast-bang takes d / v + v / a = 2.5 s; the jerk-limited S-curve (every limit
+  // reached: v >= a^2 / j, d >= v^2 / a + v a / j) d / v + v / a + a / j = 2.7 s.
   EXPECT_NEAR(r.time_optimal_duration, 2.5, 0.025);
+  EXPECT_NEAR(r.duration, 2.7, 0.027);
+  EXPECT_GT(verdict.jerk_ratio[0], 0.95);  // the jerk is used, not avoided by a slow-down
+  EXPECT_NEAR(r.q(r.q.rows() - 1, 0), 2.0, 1e-12);
+}
+
+TEST(Retiming, AJerkLimitOnAFollowedPathWithRestsKeepsTheRests) {
+  // The cosine move at a pace the acceleration limit cannot keep, with rests before and
+  // after: the motion is averaged, the rests stay still and keep their time.
+  const RobotModel model = RobotModel::from_urdf_string(test::one_joint_urdf(1.0), "<one>");
+  JointLimits limits = one_joint_limits(2.0, 2.0);
+  limits.jerk = Eigen::VectorXd::Constant(1, 20.0);
+  const Eigen::MatrixXd move = cosine_move(1.0, 0.5, 0.01);
+  Eigen::MatrixXd q(move.rows() + 40, 1);
+  q << Eigen::MatrixXd::Zero(20, 1), move, Eigen::MatrixXd::Constant(20, 1, 1.0);
+  const Retiming r = retime(q, 0.01, model, limits, TimingSettings{});
+  const LimitsVerdict verdict = limits_verdict(model, limits, r.q, r.dt);
+  EXPECT_TRUE(verdict.executable) << verdict.worst_kind << " " << verdict.worst_ratio;
+  EXPECT_LE(verdict.jerk_ratio[0], 1.0);
+  // At rest for the first 0.19 s and the last, as the path was (to a sample).
+  for (Eigen::Index k = 0; r.s[k] < 0.19; ++k) EXPECT_EQ(r.q(k, 0), 0.0);
+  EXPECT_NEAR(r.s[19], 0.19, 0.011);
+  EXPECT_EQ(r.q(r.q.rows() - 1, 0), 1.0);
   EXPECT_GT(r.duration, r.time_optimal_duration);
-  EXPECT_LT(r.duration, 22.0);
 }
 
 TEST(Retiming, AGravityTorqueAboveTheEffortAtRestNamesJointLimitAndTime) {
