@@ -121,15 +121,16 @@ void add_velocity_constraint(const PathGrid& grid, const Eigen::VectorXd& veloci
 }
 
 void add_acceleration_constraint(const PathGrid& grid, const Eigen::VectorXd& acceleration,
-                                 PathConstraints& c) {
+                                 PathConstraints& c, const Eigen::MatrixXd& share) {
   const int count = static_cast<int>(acceleration.array().isFinite().count());
   Eigen::Index r = add_rows(c, count);
   for (Eigen::Index j = 0; j < acceleration.size(); ++j) {
     if (!std::isfinite(acceleration[j])) continue;
     c.a.col(r) = grid.dq.col(j);
     c.b.col(r) = grid.ddq.col(j);
-    c.lo.col(r).setConstant(-acceleration[j]);
     c.hi.col(r).setConstant(acceleration[j]);
+    if (share.size()) c.hi.col(r) = c.hi.col(r).cwiseProduct(share.col(j));
+    c.lo.col(r) = -c.hi.col(r);
     c.rows.push_back({static_cast<int>(j), LimitKind::kAcceleration, acceleration[j]});
     ++r;
   }

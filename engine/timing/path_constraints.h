@@ -55,8 +55,10 @@ struct PathConstraints {
 void add_velocity_constraint(const PathGrid& grid, const Eigen::VectorXd& velocity,
                              PathConstraints& c);
 // |q'_j u + q''_j x| <= a_j; infinite limits add no row.
+// `share` ((N+1) x dof, or empty for all ones) scales each point's limit.
 void add_acceleration_constraint(const PathGrid& grid, const Eigen::VectorXd& acceleration,
-                                 PathConstraints& c);
+                                 PathConstraints& c,
+                                 const Eigen::MatrixXd& share = Eigen::MatrixXd());
 // |tau_j| <= effort_j with tau = m(s) u + c(s) x + g(s), m = M q', c = M q'' + C(q, q') q'
 // and g the gravity torques, each from a recursive Newton-Euler call at every point.
 void add_torque_constraint(const PathGrid& grid, const InverseDynamics& dynamics,

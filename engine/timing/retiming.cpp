@@ -138,7 +138,7 @@ double jerk_ratio(const Retiming& r, const JointLimits& limits) {
 // Under a jerk limit: the time-optimal clock's motion averaged over tau seconds
 // (timing/moving_average.h), tau from the accelerations it reaches, widened while that lowers
 // the jerk (its s''' term falls as 1 / tau). A jerk the path's own bends set where the
-// average runs faster than the optimum did is the guard's (lower_pace_where_passed); with
+// average runs faster than the optimum did is the guard's (tighten_where_passed); with
 // `slow_down`, the last resort, a uniform slow-down (the jerk falls as its cube). Returns tau.
 double keep_jerk(const Delivery& d, const TimeParameterization& optimal, const JointLimits& limits,
                  bool slow_down, Retiming& r) {
@@ -171,38 +171,52 @@ double keep_jerk(const Delivery& d, const TimeParameterization& optimal, const J
   return tau;
 }
 
-// Where a delivered sample passes a velocity, acceleration or jerk limit (finite differences,
-// as the verdict), the pace over the grid points within two samples of it, and within the
-// jerk's averaging window, is capped below the profile's by the excess (s' scales velocity,
-// s'^2 acceleration, about s'^3 the jerk), a little more for margin.
-void lower_pace_where_passed(const Eigen::VectorXd& grid, const TimeParameterization& profile,
-                             const Retiming& r, const JointLimits& limits, double window,
-                             Eigen::VectorXd& pace) {
+// Where a delivered sample passes a limit between the grid points (finite differences, as the
+// verdict), the grid points within two samples of it (and within the jerk's averaging window)
+// and the nearest on either side are tightened by the excess, a little more for margin: a velocity
+// or jerk lowers the pace below the profile's there (s' scales velocity, about s'^3 the jerk), an
+// acceleration that joint's share of its limit (the bound on s'' and s'^2 together: a pace cap
+// alone cannot lower the s'' a stop there needs).
+void tighten_where_passed(const Eigen::VectorXd& grid, const TimeParameterization& profile,
+                          const Retiming& r, const JointLimits& limits, double window,
+                          Eigen::VectorXd& pace, Eigen::MatrixXd& acceleration_share) {
   const Eigen::MatrixXd qd = joint_velocities(r.q, r.dt), qdd = joint_accelerations(r.q, r.dt);
   const bool jerk = limits.jerk.size() == r.q.cols();
   const Eigen::MatrixXd qddd = jerk ? joint_jerks(r.q, r.dt) : Eigen::MatrixXd();
   const Eigen::Index K = r.q.rows();
   const Eigen::Index reach = 2 + static_cast<Eigen::Index>(std::ceil(window / r.dt));
+  // Per grid point and joint, the largest acceleration excess of the samples near it.
+  Eigen::MatrixXd worst = Eigen::MatrixXd::Ones(grid.size(), r.q.cols());
   for (Eigen::Index k = 0; k < K; ++k) {
-    double over = std::max(
-        (qd.row(k).cwiseAbs().transpose().array() / limits.velocity.array()).maxCoeff(),
-        std::sqrt(
-            (qdd.row(k).cwiseAbs().transpose().array() / limits.acceleration.array()).maxCoeff()));
+    double over = (qd.row(k).cwiseAbs().transpose().array() / limits.velocity.array()).maxCoeff();
     if (jerk) {
       over = std::max(
           over,
           std::cbrt((qddd.row(k).cwiseAbs().transpose().array() / limits.jerk.array()).maxCoeff()));
     }
-    if (!(over > 1.0)) continue;
+    const Eigen::ArrayXd acceleration_over =
+        qdd.row(k).cwiseAbs().transpose().array() / limits.acceleration.array();
+    if (!(over > 1.0) && !(acceleration_over.maxCoeff() > 1.0)) continue;
     const double s0 = r.s[std::max<Eigen::Index>(k - reach, 0)];
     const double s1 = r.s[std::min<Eigen::Index>(k + reach, K - 1)];
-    for (Eigen::Index i =
-             std::lower_bound(grid.data(), grid.data() + grid.size(), s0) - grid.data();
-         i < grid.size() && grid[i] <= s1; ++i) {
-      const double at = std::sqrt(std::max(profile.x()[i], 0.0));
-      pace[i] = std::min(pace[i], at / (over * 1.002));
+    // The grid points in [s0, s1] and the two around it (a sparse stretch of the grid may
+    // have none inside).
+    const Eigen::Index first = std::max<Eigen::Index>(
+        std::upper_bound(grid.data(), grid.data() + grid.size(), s0) - grid.data() - 1, 0);
+    const Eigen::Index last = std::min<Eigen::Index>(
+        std::lower_bound(grid.data(), grid.data() + grid.size(), s1) - grid.data(),
+        grid.size() - 1);
+    for (Eigen::Index i = first; i <= last; ++i) {
+      if (over > 1.0) {
+        pace[i] = std::min(pace[i], std::sqrt(std::max(profile.x()[i], 0.0)) / (over * 1.002));
+      }
+      worst.row(i) = worst.row(i).cwiseMax(acceleration_over.matrix().transpose());
     }
   }
+  // Below the share the grid kept (the excess is between its points), once per point.
+  for (Eigen::Index i = 0; i < worst.rows(); ++i)
+    for (Eigen::Index j = 0; j < worst.cols(); ++j)
+      if (worst(i, j) > 1.0) acceleration_share(i, j) /= worst(i, j) * 1.002;
 }
 
 }  // namespace
@@ -278,16 +292,17 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
       // No inertials: velocity and acceleration only, as the verdict judges it.
     }
   }
-  // The pace bound, lowered where the delivered samples' verdict finds a velocity or an
-  // acceleration passed between the grid points (by the excess: s' scales velocity, s'^2
-  // acceleration); a torque passed lowers that joint's effort for the grid.
+  // The pace bound and the acceleration limits' shares, tightened where the delivered
+  // samples' verdict finds a limit passed between the grid points (tighten_where_passed); a
+  // torque passed lowers that joint's effort for the grid.
   Eigen::VectorXd pace = Eigen::VectorXd::Constant(N + 1, follow ? 1.0 : settings.max_pace);
   JointLimits kept = limits;
+  Eigen::MatrixXd acceleration_share = Eigen::MatrixXd::Ones(N + 1, n);
   // Under a jerk limit the optimal profile is averaged until the delivered samples keep it.
   for (int attempt = 0;; ++attempt) {
     PathConstraints c(N + 1);
     add_velocity_constraint(grid, kept.velocity, c);
-    add_acceleration_constraint(grid, kept.acceleration, c);
+    add_acceleration_constraint(grid, kept.acceleration, c, acceleration_share);
     add_rest_constraint(grid, path, c);
     if (dynamics) add_torque_constraint(grid, *dynamics, kept.effort, c);
     if (jerk) add_jerk_pace_constraint(grid, limits.jerk, kJerkPaceShare, c);
@@ -311,7 +326,7 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
       kept.effort[verdict.worst_joint] /= verdict.worst_ratio * (1.0 + 1e-3);
       continue;
     }
-    lower_pace_where_passed(grid.s, optimal, r, limits, window, pace);
+    tighten_where_passed(grid.s, optimal, r, limits, window, pace, acceleration_share);
   }
   return finish();
 }

@@ -76,7 +76,7 @@ double TimeParameterization::pace(double t) const {
   const Eigen::Index i = std::min<Eigen::Index>(
       std::upper_bound(t_.data(), t_.data() + N + 1, t) - t_.data() - 1, N - 1);
   const double u = (x_[i + 1] - x_[i]) / (2.0 * (s_[i + 1] - s_[i]));
-  return std::sqrt(std::max(x_[i], 0.0)) + u * (t - t_[i]);
+  return std::max(std::sqrt(std::max(x_[i], 0.0)) + u * (t - t_[i]), 0.0);  // >= 0 in rounding
 }
 
 }  // namespace isoemp

@@ -54,8 +54,7 @@ TEST(CheckCommand, ReplaysAResultAndWritesDynamicsCsv) {
             "t,q_sim_joint_1,q_sim_joint_2,q_sim_joint_3,tau_joint_1,tau_joint_2,tau_joint_3,x,y,"
             "z,distance");
   // The delivered samples (summary.json samples, dt) at 1 kHz and at 100 Hz.
-  const auto delivered =
-      nlohmann::json::parse(isoemp::test::read_text_file(out + "/summary.json"));
+  const auto delivered = nlohmann::json::parse(isoemp::test::read_text_file(out + "/summary.json"));
   const double duration = (delivered["samples"].get<int>() - 1) * delivered["dt"].get<double>();
   EXPECT_NEAR(std::count(csv.begin(), csv.end(), '\n'), 1 + duration * 1000.0, 2.0);
   const std::string other = isoemp::test::temp_path("check_100hz.csv");
@@ -117,13 +116,16 @@ TEST(CheckCommand, BadInputIsOneLineNamingTheFieldAndStatus2) {
 }
 
 TEST(RunCommand, WarnsOnceWhenTheResultExceedsTheLimits) {
-  // A hundredth of the URDF speeds: no letter can be written that slowly in 2 s.
+  // A hundredth of the URDF speeds on the demonstration's own clock ("fixed": the timing
+  // would slow it until it keeps them): no letter can be written that slowly in 2 s.
   std::string err;
   const std::string out = isoemp::test::temp_path("warn_out");
-  ASSERT_EQ(isoemp::test::run_isoemp(
-                "run " + planar_scene("slow_limits", ", \"limits\": {\"velocity_scale\": 0.01}") +
-                    " --quiet --out " + out,
-                &err),
+  ASSERT_EQ(isoemp::test::run_isoemp("run " +
+                                         planar_scene("slow_limits",
+                                                      ", \"limits\": {\"velocity_scale\": 0.01}, "
+                                                      "\"timing\": {\"mode\": \"fixed\"}") +
+                                         " --quiet --out " + out,
+                                     &err),
             0)
       << err;
   EXPECT_NE(err.find("warning: the result exceeds limits: joint_"), std::string::npos) << err;
