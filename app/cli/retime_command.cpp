@@ -49,15 +49,16 @@ void add_retime_command(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("result", opt->dir, "results folder of isoemp run");
-  cmd->add_option("--joints", opt->joints,
-                  "a joint path CSV instead: t, then one column per joint of --urdf (default: none)");
+  cmd->add_option(
+      "--joints", opt->joints,
+      "a joint path CSV instead: t, then one column per joint of --urdf (default: none)");
   cmd->add_option("--urdf", opt->urdf, "the robot of --joints (default: none)");
   cmd->add_option("--base", opt->base, "base link of --urdf's chain (default: its root)");
   cmd->add_option("--tip", opt->tip, "tip link of --urdf's chain (default: the longest chain's)");
   cmd->add_option("--mode", opt->mode,
                   "follow (its own pace, slowed where a limit binds), fastest or fixed "
                   "(default: the scene's timing.mode; follow for --joints)");
-  cmd->add_option("--grid", opt->grid, "grid intervals (default: max(500, 2 (T - 1)))")
+  cmd->add_option("--grid", opt->grid, "grid intervals (default: max(1000, 2 (T - 1)))")
       ->check(CLI::Range(10, 1000000));
   cmd->add_option("--rate", opt->rate, "delivered sample rate in Hz (default: the path's own)")
       ->check(CLI::PositiveNumber);

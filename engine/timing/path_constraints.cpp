@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace isoemp {
 namespace {
@@ -48,6 +49,15 @@ const char* limit_kind_name(LimitKind kind) {
 PathGrid path_grid(const JointPathSpline& path, double begin, double end, int N,
                    const Eigen::VectorXd& w) {
   PathGrid g;
+  // The knots inside the motion (q'' is linear between them: its peaks are there), when the
+  // grid has room for them twice over.
+  std::vector<double> knots;
+  const double h = path.step();
+  const double from = std::max(begin, path.motion_begin()), to = std::min(end, path.motion_end());
+  for (long k = std::lround(std::ceil(from / h - 1e-9)); k * h <= to; ++k)
+    if (k * h > begin && k * h < end) knots.push_back(k * h);
+  if (static_cast<double>(N) < 2.0 * knots.size()) knots.clear();
+  N -= static_cast<int>(knots.size());
   // The metric's running integral (trapezoids) on the spline's pieces, each cut in four or
   // more (as many as the grid has points per piece), inverted piecewise linearly.
   const double pieces = std::max(std::round((end - begin) / path.step()), 1.0);
@@ -83,12 +93,29 @@ PathGrid path_grid(const JointPathSpline& path, double begin, double end, int N,
     (g.s.array() - knot).abs().minCoeff(&nearest);
     if (nearest > 0 && nearest < N) g.s[nearest] = knot;
   }
+  if (!knots.empty()) {
+    std::vector<double> s(g.s.data(), g.s.data() + N + 1);
+    s.insert(s.end(), knots.begin(), knots.end());
+    std::sort(s.begin(), s.end());
+    // A metric point on a knot (a motion end snapped there) once.
+    s.erase(std::unique(s.begin(), s.end(), [&](double a, double b) { return b - a <= 1e-9 * h; }),
+            s.end());
+    g.s = Eigen::Map<const Eigen::VectorXd>(s.data(), static_cast<Eigen::Index>(s.size()));
+    N = static_cast<int>(s.size()) - 1;
+  }
+  return grid_at(path, std::move(g.s));
+}
+
+PathGrid grid_at(const JointPathSpline& path, Eigen::VectorXd s) {
+  PathGrid g;
+  g.s = std::move(s);
+  const Eigen::Index N = g.s.size() - 1;
   g.q.resize(N + 1, path.dof());
   g.dq.resize(N + 1, path.dof());
   g.ddq.resize(N + 1, path.dof());
   g.dddq.resize(N + 1, path.dof());
   Eigen::VectorXd q(path.dof()), dq(path.dof()), ddq(path.dof()), dddq(path.dof());
-  for (int i = 0; i <= N; ++i) {
+  for (Eigen::Index i = 0; i <= N; ++i) {
     path.evaluate(g.s[i], q, dq, ddq);
     path.third_derivative(g.s[i], dddq);
     g.q.row(i) = q.transpose();

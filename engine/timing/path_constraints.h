@@ -17,13 +17,16 @@ struct PathGrid {
   Eigen::MatrixXd q, dq, ddq, dddq;
 };
 
-// N intervals over [begin, end] of the spline, of equal length in the joint-space metric
-// sum_j w_j |q'_j| ds (w: 1 / the velocity limits, so that each interval takes about the same
-// time at full speed) blended with 5 % of equal steps in s (rests keep a few points). In that
-// metric the path has no hooks: a spline that turns sharply within a sample gets no more
-// points there than its joint motion needs, and the grid's error stays even.
+// About N intervals over [begin, end] of the spline: its knots inside the motion (where q'',
+// linear between them, peaks; when N is at least twice their count), and the rest of equal
+// length in the joint-space metric sum_j w_j |q'_j| ds (w: 1 / the velocity limits, so that
+// each interval takes about the same time at full speed) blended with 5 % of equal steps in
+// s (rests keep a few points). In that metric the path has no hooks: a spline that turns
+// sharply within a sample gets no more points there than its joint motion needs.
 PathGrid path_grid(const JointPathSpline& path, double begin, double end, int N,
                    const Eigen::VectorXd& w);
+// The path at the grid points s (increasing).
+PathGrid grid_at(const JointPathSpline& path, Eigen::VectorXd s);
 
 // What a bound limits, for the report of what binds and what cannot be met.
 enum class LimitKind { kVelocity, kAcceleration, kTorque, kPace, kRest, kJerk };

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "common/error.h"
 #include "dynamics/inverse_dynamics.h"
@@ -178,8 +179,9 @@ double keep_jerk(const Delivery& d, const TimeParameterization& optimal, const J
 // acceleration that joint's share of its limit (the bound on s'' and s'^2 together: a pace cap
 // alone cannot lower the s'' a stop there needs).
 void tighten_where_passed(const Eigen::VectorXd& grid, const TimeParameterization& profile,
-                          const Retiming& r, const JointLimits& limits, double window,
-                          Eigen::VectorXd& pace, Eigen::MatrixXd& acceleration_share) {
+                          const Retiming& r, const JointLimits& limits, double window, bool refine,
+                          Eigen::VectorXd& pace, Eigen::MatrixXd& acceleration_share,
+                          std::vector<double>& midpoints) {
   const Eigen::MatrixXd qd = joint_velocities(r.q, r.dt), qdd = joint_accelerations(r.q, r.dt);
   const bool jerk = limits.jerk.size() == r.q.cols();
   const Eigen::MatrixXd qddd = jerk ? joint_jerks(r.q, r.dt) : Eigen::MatrixXd();
@@ -196,6 +198,8 @@ void tighten_where_passed(const Eigen::VectorXd& grid, const TimeParameterizatio
     }
     const Eigen::ArrayXd acceleration_over =
         qdd.row(k).cwiseAbs().transpose().array() / limits.acceleration.array();
+    const double velocity_over =
+        (qd.row(k).cwiseAbs().transpose().array() / limits.velocity.array()).maxCoeff();
     if (!(over > 1.0) && !(acceleration_over.maxCoeff() > 1.0)) continue;
     const double s0 = r.s[std::max<Eigen::Index>(k - reach, 0)];
     const double s1 = r.s[std::min<Eigen::Index>(k + reach, K - 1)];
@@ -206,6 +210,14 @@ void tighten_where_passed(const Eigen::VectorXd& grid, const TimeParameterizatio
     const Eigen::Index last = std::min<Eigen::Index>(
         std::lower_bound(grid.data(), grid.data() + grid.size(), s1) - grid.data(),
         grid.size() - 1);
+    // A velocity or an acceleration passed between the grid points: first the grid is made
+    // finer there (each of those intervals halved); where that has not helped, the limits.
+    // (Not under a jerk limit: there the average, not the grid, runs past them.)
+    if (refine && (velocity_over > 1.0 || acceleration_over.maxCoeff() > 1.0)) {
+      for (Eigen::Index i = first; i < last; ++i)
+        midpoints.push_back(0.5 * (grid[i] + grid[i + 1]));
+      if (!(over > velocity_over)) continue;  // a jerk passed too: the pace below
+    }
     for (Eigen::Index i = first; i <= last; ++i) {
       if (over > 1.0) {
         pace[i] = std::min(pace[i], std::sqrt(std::max(profile.x()[i], 0.0)) / (over * 1.002));
@@ -213,10 +225,37 @@ void tighten_where_passed(const Eigen::VectorXd& grid, const TimeParameterizatio
       worst.row(i) = worst.row(i).cwiseMax(acceleration_over.matrix().transpose());
     }
   }
+  std::sort(midpoints.begin(), midpoints.end());
+  midpoints.erase(std::unique(midpoints.begin(), midpoints.end()), midpoints.end());
   // Below the share the grid kept (the excess is between its points), once per point.
   for (Eigen::Index i = 0; i < worst.rows(); ++i)
     for (Eigen::Index j = 0; j < worst.cols(); ++j)
       if (worst(i, j) > 1.0) acceleration_share(i, j) /= worst(i, j) * 1.002;
+}
+
+// The grid with the midpoints added (path_grid's points stay); a new point's pace is the mean
+// of its neighbours' (a rest's 0 beside it would stall the path), its shares the lower.
+void refine_grid(const JointPathSpline& path, const std::vector<double>& midpoints, PathGrid& grid,
+                 Eigen::VectorXd& pace, Eigen::MatrixXd& acceleration_share) {
+  const Eigen::Index old = grid.s.size(), points = old + midpoints.size();
+  Eigen::VectorXd s(points), new_pace(points);
+  Eigen::MatrixXd new_share(points, acceleration_share.cols());
+  Eigen::Index i = 0, m = 0;
+  for (Eigen::Index k = 0; k < points; ++k) {
+    if (m < static_cast<Eigen::Index>(midpoints.size()) && (i == old || midpoints[m] < grid.s[i])) {
+      // Between grid points i - 1 and i.
+      s[k] = midpoints[m++];
+      new_pace[k] = 0.5 * (pace[i - 1] + pace[i]);
+      new_share.row(k) = acceleration_share.row(i - 1).cwiseMin(acceleration_share.row(i));
+    } else {
+      s[k] = grid.s[i];
+      new_pace[k] = pace[i];
+      new_share.row(k) = acceleration_share.row(i++);
+    }
+  }
+  grid = grid_at(path, std::move(s));
+  pace = std::move(new_pace);
+  acceleration_share = std::move(new_share);
 }
 
 }  // namespace
@@ -282,8 +321,7 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
     if (!std::isfinite(metric[j]) || !(metric[j] > 0.0)) metric[j] = 1.0;
   const bool jerk = limits.jerk.size() == n;
   const Delivery delivery{path, end, rate, settings.max_samples};
-  const PathGrid grid = path_grid(path, begin, end, N, metric);
-  const Eigen::VectorXd ds = grid.s.tail(N) - grid.s.head(N);
+  PathGrid grid = path_grid(path, begin, end, N, metric);
   std::optional<InverseDynamics> dynamics;
   if (settings.torque) {
     try {
@@ -295,12 +333,15 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
   // The pace bound and the acceleration limits' shares, tightened where the delivered
   // samples' verdict finds a limit passed between the grid points (tighten_where_passed); a
   // torque passed lowers that joint's effort for the grid.
-  Eigen::VectorXd pace = Eigen::VectorXd::Constant(N + 1, follow ? 1.0 : settings.max_pace);
+  const Eigen::Index points = grid.s.size();  // about N + 1 (path_grid)
+  Eigen::VectorXd pace = Eigen::VectorXd::Constant(points, follow ? 1.0 : settings.max_pace);
   JointLimits kept = limits;
-  Eigen::MatrixXd acceleration_share = Eigen::MatrixXd::Ones(N + 1, n);
+  Eigen::MatrixXd acceleration_share = Eigen::MatrixXd::Ones(points, n);
   // Under a jerk limit the optimal profile is averaged until the delivered samples keep it.
   for (int attempt = 0;; ++attempt) {
-    PathConstraints c(N + 1);
+    const int G = static_cast<int>(grid.s.size()) - 1;
+    const Eigen::VectorXd ds = grid.s.tail(G) - grid.s.head(G);
+    PathConstraints c(G + 1);
     add_velocity_constraint(grid, kept.velocity, c);
     add_acceleration_constraint(grid, kept.acceleration, c, acceleration_share);
     add_rest_constraint(grid, path, c);
@@ -326,7 +367,10 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
       kept.effort[verdict.worst_joint] /= verdict.worst_ratio * (1.0 + 1e-3);
       continue;
     }
-    tighten_where_passed(grid.s, optimal, r, limits, window, pace, acceleration_share);
+    std::vector<double> midpoints;
+    tighten_where_passed(grid.s, optimal, r, limits, window, !jerk && attempt < kAttempts / 2, pace,
+                         acceleration_share, midpoints);
+    if (!midpoints.empty()) refine_grid(path, midpoints, grid, pace, acceleration_share);
   }
   return finish();
 }

@@ -24,7 +24,7 @@ const char* timing_mode_name(TimingMode mode);  // "follow", "fastest", "fixed"
 struct TimingSettings {
   TimingMode mode = TimingMode::kFollow;
   double rate = 0.0;   // [Hz] of the delivered samples; <= 0: the path's own (1 / dt)
-  int grid = 0;        // grid intervals; <= 0: max(500, 2 (T - 1))
+  int grid = 0;        // grid intervals; <= 0: max(1000, 2 (T - 1))
   bool torque = true;  // torque constraints, where the URDF has inertials
   // "fastest" caps the path speed at this multiple of its own pace, so that a pause in the
   // path (no joint moving) takes a short time rather than none.
