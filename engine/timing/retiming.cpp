@@ -173,11 +173,12 @@ double keep_jerk(const Delivery& d, const TimeParameterization& optimal, const J
 }
 
 // Where a delivered sample passes a limit between the grid points (finite differences, as the
-// verdict), the grid points within two samples of it (and within the jerk's averaging window)
-// and the nearest on either side are tightened by the excess, a little more for margin: a velocity
-// or jerk lowers the pace below the profile's there (s' scales velocity, about s'^3 the jerk), an
-// acceleration that joint's share of its limit (the bound on s'' and s'^2 together: a pace cap
-// alone cannot lower the s'' a stop there needs).
+// verdict): with `refine`, the grid intervals within two samples of it are halved (midpoints);
+// otherwise, and for a jerk, the grid points there (within the jerk's averaging window too)
+// and the nearest on either side are tightened by the excess, a little more for margin. A
+// velocity or jerk lowers the pace below the profile's (s' scales velocity, about s'^3 the
+// jerk), an acceleration that joint's share of its limit (the bound on s'' and s'^2 together:
+// a pace cap alone cannot lower the s'' a stop there needs).
 void tighten_where_passed(const Eigen::VectorXd& grid, const TimeParameterization& profile,
                           const Retiming& r, const JointLimits& limits, double window, bool refine,
                           Eigen::VectorXd& pace, Eigen::MatrixXd& acceleration_share,
@@ -190,7 +191,9 @@ void tighten_where_passed(const Eigen::VectorXd& grid, const TimeParameterizatio
   // Per grid point and joint, the largest acceleration excess of the samples near it.
   Eigen::MatrixXd worst = Eigen::MatrixXd::Ones(grid.size(), r.q.cols());
   for (Eigen::Index k = 0; k < K; ++k) {
-    double over = (qd.row(k).cwiseAbs().transpose().array() / limits.velocity.array()).maxCoeff();
+    const double velocity_over =
+        (qd.row(k).cwiseAbs().transpose().array() / limits.velocity.array()).maxCoeff();
+    double over = velocity_over;  // of the pace
     if (jerk) {
       over = std::max(
           over,
@@ -198,8 +201,6 @@ void tighten_where_passed(const Eigen::VectorXd& grid, const TimeParameterizatio
     }
     const Eigen::ArrayXd acceleration_over =
         qdd.row(k).cwiseAbs().transpose().array() / limits.acceleration.array();
-    const double velocity_over =
-        (qd.row(k).cwiseAbs().transpose().array() / limits.velocity.array()).maxCoeff();
     if (!(over > 1.0) && !(acceleration_over.maxCoeff() > 1.0)) continue;
     const double s0 = r.s[std::max<Eigen::Index>(k - reach, 0)];
     const double s1 = r.s[std::min<Eigen::Index>(k + reach, K - 1)];
@@ -337,23 +338,35 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
   Eigen::VectorXd pace = Eigen::VectorXd::Constant(points, follow ? 1.0 : settings.max_pace);
   JointLimits kept = limits;
   Eigen::MatrixXd acceleration_share = Eigen::MatrixXd::Ones(points, n);
-  // Under a jerk limit the optimal profile is averaged until the delivered samples keep it.
-  for (int attempt = 0;; ++attempt) {
-    const int G = static_cast<int>(grid.s.size()) - 1;
-    const Eigen::VectorXd ds = grid.s.tail(G) - grid.s.head(G);
-    PathConstraints c(G + 1);
+  const auto constraints = [&](bool jerk_pace) {
+    PathConstraints c(static_cast<int>(grid.s.size()));
     add_velocity_constraint(grid, kept.velocity, c);
     add_acceleration_constraint(grid, kept.acceleration, c, acceleration_share);
     add_rest_constraint(grid, path, c);
     if (dynamics) add_torque_constraint(grid, *dynamics, kept.effort, c);
-    if (jerk) add_jerk_pace_constraint(grid, limits.jerk, kJerkPaceShare, c);
+    if (jerk_pace) add_jerk_pace_constraint(grid, limits.jerk, kJerkPaceShare, c);
     add_pace_constraint(pace, c);
-    const PathProfile profile = reachability_profile(c, ds, kInf);
+    return c;
+  };
+  const auto steps = [&] {
+    const Eigen::Index G = grid.s.size() - 1;
+    return Eigen::VectorXd(grid.s.tail(G) - grid.s.head(G));
+  };
+  // Under a jerk limit, what the time-optimal timing without it takes, for the report.
+  double jerk_free = 0.0;
+  if (jerk) {
+    const PathProfile free = reachability_profile(constraints(false), steps(), kInf);
+    if (free.feasible) jerk_free = TimeParameterization(grid.s, free.x).duration();
+  }
+  // Under a jerk limit the optimal profile is averaged until the delivered samples keep it.
+  for (int attempt = 0;; ++attempt) {
+    const PathConstraints c = constraints(jerk);
+    const PathProfile profile = reachability_profile(c, steps(), kInf);
     if (!profile.feasible) throw Error(infeasible_text(model, c, grid.s, profile.failed_at));
     r.grid = N;
     r.binding = binding_fractions(c, profile, n, r.pace_binding);
     const TimeParameterization optimal(grid.s, profile.x);
-    r.time_optimal_duration = optimal.duration();
+    r.time_optimal_duration = jerk && jerk_free > 0.0 ? jerk_free : optimal.duration();
     sample(delivery, optimal, r);
     r.unchanged = false;
     const bool last = attempt + 1 == kAttempts;

@@ -44,9 +44,9 @@ struct Retiming {
   TimeParameterization clock;
   double duration = 0.0;               // of the motion [s] (the last sample holds its end)
   double demonstrated_duration = 0.0;  // the path's own [s]
-  // Of the time-optimal profile before a jerk limit smoothed it (= duration without one).
+  // Of the time-optimal timing without the jerk limit (without one: before the samples).
   double time_optimal_duration = 0.0;
-  int grid = 0;  // grid intervals used (0: not retimed)
+  int grid = 0;  // grid intervals asked (0: not retimed); the knots and refinements add more
   double solve_seconds = 0.0;
   // Per joint, the fraction of the grid where one of its limits binds; and of the pace bound.
   Eigen::VectorXd binding;

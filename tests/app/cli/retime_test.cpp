@@ -72,11 +72,14 @@ TEST(Timing, TheMainJobUnderAJerkLimitKeepsItAndStaysNearItsOptimum) {
   ASSERT_TRUE(s["limits"].contains("jerk_ratio")) << s["limits"].dump();
   for (const json& ratio : s["limits"]["jerk_ratio"]) EXPECT_LE(ratio.get<double>(), 1.01);
   EXPECT_TRUE(s["limits"]["executable"].get<bool>()) << s["limits"].dump();
-  // 4.67 s when written, against the main job's 4.33 s without the jerk limit (a smoothing
+  // 4.66 s when written, against the main job's 4.33 s without the jerk limit (a smoothing
   // by a running minimum and mean took 14 s): pinned within 10 % of it.
   const json free = json::parse(read_text_file(main_job() + "/summary.json"));
   EXPECT_LE(s["timing"]["duration_s"].get<double>(),
             1.10 * free["timing"]["duration_s"].get<double>());
+  // time_optimal_s is that optimum without the jerk limit.
+  EXPECT_NEAR(s["timing"]["time_optimal_s"].get<double>(),
+              free["timing"]["duration_s"].get<double>(), 0.01);
 }
 
 TEST(Timing, BulletTracksTheDeliveredSwingWithin1Centimetre) {

@@ -47,6 +47,24 @@ TEST_P(InverseDynamicsVsKdl, AgreesOnRandomStatesTo1e6) {
 INSTANTIATE_TEST_SUITE_P(ShippedRobots, InverseDynamicsVsKdl,
                          ::testing::Values("lwr4", "irb140", "scara", "planar3r"));
 
+TEST(InverseDynamics, PathTorquesAreTheTorqueAlongThePathAtAnyPace) {
+  // tau(q, q' s', q'' s'^2 + q' s'') = m s'' + c s'^2 + g for every s' and s''.
+  const RobotModel model = RobotModel::from_urdf_file(test::asset("robots/lwr4.urdf"));
+  const InverseDynamics dynamics(model);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const int n = model.dof();
+  Eigen::VectorXd q(n), dq(n), ddq(n), m(n), c(n), g(n);
+  for (int trial = 0; trial < 50; ++trial) {
+    for (int i = 0; i < n; ++i) q[i] = 2.0 * unit(rng), dq[i] = unit(rng), ddq[i] = 5.0 * unit(rng);
+    dynamics.path_torques(q, dq, ddq, m, c, g);
+    const double pace = 2.0 * unit(rng), u = 10.0 * unit(rng);
+    const Eigen::VectorXd direct = dynamics.torques(q, dq * pace, ddq * pace * pace + dq * u);
+    EXPECT_LT((m * u + c * pace * pace + g - direct).cwiseAbs().maxCoeff(),
+              1e-9 * (1.0 + direct.cwiseAbs().maxCoeff()));
+  }
+}
+
 TEST(InverseDynamics, StaticTorqueOfAPendulumIsMassTimesLeverTimesG) {
   // One revolute joint about y, a 2 kg point-like link 0.5 m along x: tau = -m g x (about +y).
   const std::string urdf = R"(<robot name="p"><link name="b"/>
