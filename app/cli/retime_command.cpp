@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "number_list.h"
 #include "common/error.h"
 #include "report/atomic_file.h"
 #include "report/delivered_trajectory.h"
@@ -44,7 +45,7 @@ void add_retime_command(CLI::App& app) {
   struct Options {
     std::string dir, joints, urdf, base, tip, out, mode, acceleration;
     int grid = 0;
-    double rate = 0.0, velocity_scale = 0.0;
+    double rate = 0.0, velocity_scale = 0.0, jerk = 0.0;
     bool no_torque = false;
   };
   auto opt = std::make_shared<Options>();
@@ -68,6 +69,10 @@ void add_retime_command(CLI::App& app) {
   cmd->add_option("--acceleration", opt->acceleration,
                   "for --joints: an acceleration limit in rad/s^2 for every joint, or none "
                   "(default: 5 x the velocity limit)");
+  cmd->add_option("--jerk", opt->jerk,
+                  "a jerk limit in rad/s^3 for every joint (default: the scene's limits.jerk, "
+                  "or none)")
+      ->check(CLI::PositiveNumber & finite_number());
   cmd->add_flag("--no-torque", opt->no_torque,
                 "leave the torque constraints out (default: the scene's timing.torque, or in)");
   cmd->add_option("--out", opt->out,
@@ -84,6 +89,7 @@ void add_retime_command(CLI::App& app) {
       const RobotModel model = RobotModel::from_urdf_file(opt->urdf, opt->base, opt->tip);
       LimitSettings settings;
       if (opt->velocity_scale > 0.0) settings.velocity_scale = opt->velocity_scale;
+      if (opt->jerk > 0.0) settings.jerk = {opt->jerk};
       if (opt->acceleration == "none") {
         settings.acceleration_none = true;
       } else if (!opt->acceleration.empty()) {
@@ -127,6 +133,7 @@ void add_retime_command(CLI::App& app) {
     if (opt->rate > 0.0) scene.timing.rate = opt->rate;
     if (opt->no_torque) scene.timing.torque = false;
     if (opt->velocity_scale > 0.0) scene.limits.velocity_scale = opt->velocity_scale;
+    if (opt->jerk > 0.0) scene.limits.jerk = {opt->jerk};
     const std::string summary = file_text(base + "summary.json");
     const auto problem = build_problem(scene);
     const Snapshot result = read_results(opt->dir, *problem);

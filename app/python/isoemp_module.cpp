@@ -184,7 +184,7 @@ py::dict ik(const std::string& urdf, const Eigen::Vector3d& position,
 py::tuple retime_path(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, const std::string& urdf,
                       const std::string& mode, const std::string& base, const std::string& tip,
                       double rate, int grid, bool torque, double velocity_scale,
-                      std::optional<double> acceleration) {
+                      std::optional<double> acceleration, std::optional<double> jerk) {
   const RobotModel model = robot(urdf, base, tip);
   if (q.cols() != model.dof()) {
     throw Error("retime: q: expected " + std::to_string(model.dof()) +
@@ -202,6 +202,11 @@ py::tuple retime_path(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, const 
   }
   LimitSettings limits;
   limits.velocity_scale = velocity_scale;
+  if (jerk) {
+    if (!(*jerk > 0.0) || !std::isfinite(*jerk))
+      throw Error("retime: jerk: expected a number > 0, got " + std::to_string(*jerk));
+    limits.jerk = {*jerk};
+  }
   if (acceleration) {
     if (*acceleration <= 0.0)
       limits.acceleration_none = true;
@@ -321,7 +326,8 @@ PYBIND11_MODULE(_isoemp, m) {
         "says), threads <= 0: one per core, out: also write the results folder there (\"\": "
         "none). on_update(k, cost) is called with the GIL after each update; False stops the "
         "search. Returns a dict of numpy arrays (t, q, X_W, X_D, X_H, e, T_WD), the costs and "
-        "summary.json's text, as isoemp.Result reads it (t, q: the delivered timing; path_t, path_q: the search's path).");
+        "summary.json's text, as isoemp.Result reads it (t, q: the delivered timing; path_t, "
+        "path_q: the search's path).");
   m.def("fk", &fk, py::arg("urdf"), py::arg("q"), py::arg("many"), py::arg("base"), py::arg("tip"),
         "Forward kinematics of the URDF's chain (base, tip: \"\" for the defaults): the tip frame "
         "in the base frame as a 4 x 4 matrix for one configuration q (many False), else one per "
@@ -337,8 +343,9 @@ PYBIND11_MODULE(_isoemp, m) {
         "options would be: (t [s, from 0], X [m, T x 3, z up]).");
   m.def("retime", &retime_path, py::arg("t"), py::arg("q"), py::arg("urdf"), py::arg("mode"),
         py::arg("base"), py::arg("tip"), py::arg("rate"), py::arg("grid"), py::arg("torque"),
-        py::arg("velocity_scale"), py::arg("acceleration"),
+        py::arg("velocity_scale"), py::arg("acceleration"), py::arg("jerk"),
         "A joint path (t [s], q: T x n) timed within the URDF chain's limits as `isoemp retime "
         "--joints` does: mode follow, fastest or fixed; rate [Hz] (0: the path's own), grid "
-        "(0: the default), acceleration (None: 5 x velocity; <= 0: none). Returns (t, q).");
+        "(0: the default), acceleration (None: 5 x velocity; <= 0: none), jerk (None: none). "
+        "Returns (t, q).");
 }

@@ -182,6 +182,16 @@ def test_retime_times_a_joint_path_within_the_limits(tmp_path):
         "--out", str(tmp_path / "out.csv"))
     _, cli_q = read_csv(tmp_path / "out.csv")
     np.testing.assert_allclose(cli_q[:, 1:], q2, rtol=0, atol=1e-12)
+    # A jerk limit, from Python and the CLI alike: the third differences keep it.
+    t3, q3 = isoemp.retime(t, q, PLANAR, mode="fastest", rate=200, jerk=50.0)
+    jerk = np.diff(q3, n=3, axis=0) / (t3[1] - t3[0]) ** 3
+    assert np.abs(jerk).max() <= 50.0 * 1.01 and t3[-1] > t2[-1]
+    cli("retime", "--joints", str(csv), "--urdf", PLANAR, "--mode", "fastest", "--rate", "200",
+        "--jerk", "50", "--out", str(tmp_path / "jerk.csv"))
+    _, cli_q3 = read_csv(tmp_path / "jerk.csv")
+    np.testing.assert_allclose(cli_q3[:, 1:], q3, rtol=0, atol=1e-12)
+    with pytest.raises(isoemp.Error, match="jerk"):
+        isoemp.retime(t, q, PLANAR, jerk=-1.0)
     with pytest.raises(isoemp.Error, match="increasing"):
         isoemp.retime(t[::-1], q, PLANAR)
     with pytest.raises(isoemp.Error, match="columns"):

@@ -198,12 +198,13 @@ def load_demonstration(path, **options):
 
 
 def retime(t, q, urdf, mode="follow", tip=None, base=None, rate=0.0, grid=0, torque=True,
-           velocity_scale=1.0, acceleration=None):
+           velocity_scale=1.0, acceleration=None, jerk=None):
     """A joint path timed within the robot's limits, like `isoemp retime --joints`: t (T,)
     seconds, q (T, n) in the chain's joint order; returns (t, q) sampled evenly at `rate` Hz
     (0: the path's own). mode: "follow" (its own pace, slowed where a limit binds),
     "fastest" (time-optimal) or "fixed". acceleration: a limit for every joint [rad/s^2],
-    "none", or None for the 5 x velocity rule."""
+    "none", or None for the 5 x velocity rule. jerk: a limit for every joint [rad/s^3], or
+    None for none."""
     t = np.asarray(t, dtype=float).reshape(-1)
     q = np.asarray(q, dtype=float)
     if q.ndim != 2:
@@ -214,4 +215,5 @@ def retime(t, q, urdf, mode="follow", tip=None, base=None, rate=0.0, grid=0, tor
         acceleration = 0.0
     return _isoemp.retime(t, q, os.fspath(_shipped_or_given(urdf)), mode, base or "", tip or "",
                           float(rate), int(grid), bool(torque), float(velocity_scale),
-                          None if acceleration is None else float(acceleration))
+                          None if acceleration is None else float(acceleration),
+                          None if jerk is None else float(jerk))
