@@ -163,7 +163,8 @@ target_compile_definitions(batch_command_test PRIVATE
 target_link_libraries(batch_command_test PRIVATE libisoemp_render)
 target_compile_definitions(bad_input_test PRIVATE
   ISOEMP_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
-target_sources(edit_test PRIVATE support/golden_image.cpp app/cli/edit_script_test.cpp)
+target_sources(edit_test PRIVATE support/golden_image.cpp app/cli/edit_script_test.cpp
+  app/editor/capture_files.cpp engine/demonstration/c3d_writer.cpp)
 target_sources(robot_gallery_test PRIVATE support/golden_image.cpp)
 target_link_libraries(robot_gallery_test PRIVATE libisoemp_render)
 target_compile_definitions(robot_gallery_test PRIVATE ISOEMP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/editor/capture_files.h"
 #include "render/png_image.h"
 #include "support/cli_runner.h"
 #include "support/test_paths.h"
@@ -18,33 +19,8 @@ using isoemp::test::asset;
 using isoemp::test::run_isoemp;
 using isoemp::test::temp_path;
 
-const char* kBvh = R"(HIERARCHY
-ROOT Hips
-{
-  OFFSET 0 0 0
-  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-  JOINT RightHand
-  {
-    OFFSET 20 0 0
-    CHANNELS 3 Zrotation Xrotation Yrotation
-    End Site
-    {
-      OFFSET 5 0 0
-    }
-  }
-}
-MOTION
-Frames: 40
-Frame Time: 0.025
-)";
-
-std::string bvh_file() {
-  std::string text = kBvh;
-  for (int f = 0; f < 40; ++f)
-    text += std::to_string(0.5 * f) + " 0 " + std::to_string(0.2 * f) + " 0 0 0 " +
-            std::to_string(2 * f) + " 0 0\n";
-  return isoemp::test::write_temp_file("script_swing.bvh", text);
-}
+// The BVH the scripts drop: 40 frames at 40 Hz, the hand turning 2 degrees a frame.
+std::string bvh_file() { return isoemp::test::right_hand_bvh(40, 0.025, 2.0); }
 
 int run_script(const std::string& scene, const std::string& name, const std::string& text,
                std::string* err) {
@@ -109,7 +85,7 @@ TEST(EditScript, PastesAnAbsolutePathIntoTheDialog) {
                            bvh +
                            "\"\n"
                            "key enter\n"
-                           "expect-status \"script_swing.bvh placed at frame D\"\n"
+                           "expect-status \"right_hand.bvh placed at frame D\"\n"
                            "pick demonstration.joint RightHand\n",
                        &err),
             0)

@@ -31,7 +31,7 @@ std::string wrist_markers_c3d() {
   return path;
 }
 
-std::string right_hand_bvh() {
+std::string right_hand_bvh(int frames, double frame_time, double turn) {
   std::string text = R"(HIERARCHY
 ROOT Hips
 {
@@ -48,11 +48,12 @@ ROOT Hips
   }
 }
 MOTION
-Frames: 30
-Frame Time: 0.02
 )";
-  for (int f = 0; f < 30; ++f)
-    text += std::to_string(0.5 * f) + " 0 " + std::to_string(0.2 * f) + " 0 0 0 0 0 0\n";
+  text +=
+      "Frames: " + std::to_string(frames) + "\nFrame Time: " + std::to_string(frame_time) + "\n";
+  for (int f = 0; f < frames; ++f)
+    text += std::to_string(0.5 * f) + " 0 " + std::to_string(0.2 * f) + " 0 0 0 " +
+            std::to_string(turn * f) + " 0 0\n";
   return write_temp_file("right_hand.bvh", text);
 }
 

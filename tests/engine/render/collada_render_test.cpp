@@ -5,6 +5,7 @@
 #include "render/gl_context.h"
 #include "render/renderer.h"
 #include "support/golden_image.h"
+#include "support/offscreen_render_suite.h"
 #include "support/robot_gallery.h"
 #include "support/test_paths.h"
 
@@ -14,24 +15,7 @@ namespace {
 constexpr int kWidth = 480;
 constexpr int kHeight = 360;
 
-class ColladaRender : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    context_ = make_offscreen_context(kWidth, kHeight).release();
-    renderer_ = new Renderer;
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete context_;
-  }
-  static Image render(const RenderFrame& frame, const OrbitCamera& camera) {
-    return renderer_->render_image(frame, camera, kWidth, kHeight);
-  }
-  static GlContext* context_;
-  static Renderer* renderer_;
-};
-GlContext* ColladaRender::context_ = nullptr;
-Renderer* ColladaRender::renderer_ = nullptr;
+class ColladaRender : public test::OffscreenRenderSuite<kWidth, kHeight> {};
 
 OrbitCamera gallery_camera() {
   OrbitCamera c;

@@ -13,6 +13,7 @@
 #include "render/headless_picture.h"
 #include "scene/problem_builder.h"
 #include "support/golden_image.h"
+#include "support/offscreen_render_suite.h"
 #include "support/test_paths.h"
 
 namespace isoemp {
@@ -21,24 +22,7 @@ namespace {
 constexpr int kWidth = 480;
 constexpr int kHeight = 360;
 
-class RendererGolden : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    context_ = make_offscreen_context(kWidth, kHeight).release();
-    renderer_ = new Renderer;
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete context_;
-  }
-  static Image render(const RenderFrame& frame, const OrbitCamera& camera) {
-    return renderer_->render_image(frame, camera, kWidth, kHeight);
-  }
-  static GlContext* context_;
-  static Renderer* renderer_;
-};
-GlContext* RendererGolden::context_ = nullptr;
-Renderer* RendererGolden::renderer_ = nullptr;
+class RendererGolden : public test::OffscreenRenderSuite<kWidth, kHeight> {};
 
 Snapshot initial_snapshot(const Problem& problem) {
   RolloutWorkspace workspace(problem);
