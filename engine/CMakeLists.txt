@@ -3,6 +3,7 @@ find_package(assimp REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 
 add_library(libisoemp
+  common/text_file.cpp
   kinematics/robot_model.cpp
   kinematics/forward_kinematics.cpp
   kinematics/geometric_jacobian.cpp

@@ -14,7 +14,7 @@ function(isoemp_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-isoemp_test(common_test engine/common/random_stream_test.cpp)
+isoemp_test(common_test engine/common/random_stream_test.cpp engine/common/text_file_test.cpp)
 isoemp_test(kinematics_test
   engine/kinematics/robot_model_test.cpp
   engine/kinematics/forward_kinematics_test.cpp

@@ -3,12 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "commands.h"
-#include "number_list.h"
 #include "common/error.h"
+#include "common/text_file.h"
+#include "number_list.h"
 #include "report/atomic_file.h"
 #include "report/delivered_trajectory.h"
 #include "report/joint_path_csv.h"
@@ -30,11 +29,7 @@ TimingMode parse_mode(const std::string& mode) {
 }
 
 std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open (not a results folder of isoemp run?)");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_file_text(path, "(not a results folder of isoemp run?)");
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include "batch/file_hash.h"
 #include "common/error.h"
+#include "common/text_file.h"
 #include "scene/scene.h"
 
 namespace isoemp {
@@ -23,14 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 using ordered_json = nlohmann::ordered_json;
-
-std::string read_text(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open " + what);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // JSON text, its errors as the scene's are (line, column and, for a number overflow such as
 // 1e999, the JSON path of the value: found by fuzzing, it ended as an uncaught exception).
@@ -198,7 +191,7 @@ std::vector<int> shard_jobs(int job_count, int shard, int shards) {
 BatchManifest load_batch_manifest(const std::string& path, const BatchOverrides& overrides) {
   BatchManifest m;
   m.path = path;
-  const ordered_json root = parse_json<ordered_json>(read_text(path, "batch manifest"), path);
+  const ordered_json root = parse_json<ordered_json>(read_file_text(path, "batch manifest"), path);
   if (!root.is_object())
     throw Error(path + ": expected a JSON object {\"scene\": ..., \"vary\": ...}");
   for (const auto& [key, value] : root.items()) {
@@ -375,7 +368,7 @@ BatchManifest load_batch_manifest(const std::string& path, const BatchOverrides&
     if (it == scenes.end()) {
       std::ifstream probe(file);
       if (!probe) throw Error(where + ": cannot open scene file " + file);
-      json parsed = parse_json<json>(read_text(file, "scene file"), file);
+      json parsed = parse_json<json>(read_file_text(file, "scene file"), file);
       if (!parsed.is_object()) throw Error(file + ": expected a JSON object");
       it = scenes.emplace(file, std::make_pair(file, std::move(parsed))).first;
     }

@@ -4,16 +4,15 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <regex>
-#include <sstream>
 #include <thread>
 
 #include "batch/job_record.h"
 #include "batch/scene_run.h"
 #include "common/error.h"
+#include "common/text_file.h"
 #include "report/atomic_file.h"
 
 namespace isoemp {
@@ -149,10 +148,7 @@ BatchTotals collect_batch(const BatchManifest& m) {
   std::sort(shard_files.begin(), shard_files.end());
   std::map<std::string, std::string> shard_status;  // folder -> status
   for (const auto& [time, file] : shard_files) {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    const auto rows = parse_csv(text.str(), file);
+    const auto rows = parse_csv(read_file_text_if_present(file).value_or(""), file);
     if (rows.empty()) continue;
     const auto& head = rows[0];
     const auto column = [&](const char* name) {

@@ -6,13 +6,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "batch/job_record.h"
 #include "common/error.h"
+#include "common/text_file.h"
 
 namespace isoemp {
 namespace {
@@ -178,11 +178,9 @@ BatchRow job_row(const std::string& out, const BatchJob& job, const std::string&
   const std::string folder = out + "/" + job.name;
   const std::optional<JobRecord> record = read_job_record(folder);
   BatchRow r = job_row_without_result(job, status, "", record ? record->seconds : 0.0);
-  std::ifstream in(folder + "/summary.json");
-  std::stringstream text;
-  text << in.rdbuf();
-  const json s = json::parse(text.str(), nullptr, false);
-  if (!in || s.is_discarded() || !s.is_object()) {
+  const std::optional<std::string> text = read_file_text_if_present(folder + "/summary.json");
+  const json s = text ? json::parse(*text, nullptr, false) : json();
+  if (!text || s.is_discarded() || !s.is_object()) {
     r.status = "failed";
     r.error = folder + "/summary.json: missing or not readable";
     return r;

@@ -1,11 +1,10 @@
 #include "batch/job_record.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "common/text_file.h"
 #include "report/atomic_file.h"
 
 namespace isoemp {
@@ -13,11 +12,9 @@ namespace isoemp {
 using json = nlohmann::json;
 
 std::optional<JobRecord> read_job_record(const std::string& folder) {
-  std::ifstream in(folder + "/" + kJobRecordFile);
-  if (!in) return std::nullopt;
-  std::stringstream text;
-  text << in.rdbuf();
-  const json j = json::parse(text.str(), nullptr, false);
+  const std::optional<std::string> text = read_file_text_if_present(folder + "/" + kJobRecordFile);
+  if (!text) return std::nullopt;
+  const json j = json::parse(*text, nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("status") || !j["status"].is_string() ||
       !j.contains("inputs")) {
     return std::nullopt;

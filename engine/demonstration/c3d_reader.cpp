@@ -5,12 +5,11 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "common/error.h"
+#include "common/text_file.h"
 #include "demonstration/marker_selection.h"
 
 namespace isoemp {
@@ -162,14 +161,6 @@ struct C3d {
            static_cast<size_t>(point) * 4 * word();
   }
 };
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open C3D file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string join(const std::vector<std::string>& items, const std::string& separator) {
   std::string out;
@@ -592,7 +583,7 @@ const char* processor_name(Processor p) {
 }  // namespace
 
 CaptureInfo read_c3d_info(const std::string& path) {
-  Bytes bytes(read_all(path), path);
+  Bytes bytes(read_file_text(path, "C3D file"), path);
   const C3d c = parse(bytes);
   CaptureInfo info;
   info.source = path;
@@ -617,7 +608,7 @@ CaptureInfo read_c3d_info(const std::string& path) {
 }
 
 CaptureTrack read_c3d_track(const std::string& path, const std::vector<std::string>& markers) {
-  Bytes b(read_all(path), path);
+  Bytes b(read_file_text(path, "C3D file"), path);
   const C3d c = parse(b);
   const std::vector<int> chosen = select_markers(c.labels, markers, path);
   const int T = static_cast<int>(c.frames);

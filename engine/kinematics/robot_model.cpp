@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
@@ -16,6 +15,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "common/error.h"
+#include "common/text_file.h"
 
 namespace isoemp {
 namespace {
@@ -343,11 +343,7 @@ void read_shapes(const urdf::Link& link, const std::string& source, const Materi
 
 RobotModel RobotModel::from_urdf_file(const std::string& path, const std::string& base_link,
                                       const std::string& tip_link) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open URDF file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return from_urdf_string(text.str(), path, base_link, tip_link);
+  return from_urdf_string(read_file_text(path, "URDF file"), path, base_link, tip_link);
 }
 
 RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& source,

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "common/error.h"
+#include "common/text_file.h"
 
 namespace isoemp {
 namespace {
@@ -112,11 +112,7 @@ TimedJointPath parse_joint_path_csv(const std::string& text, const std::string& 
 }
 
 TimedJointPath read_joint_path_csv(const std::string& path, const RobotModel& model) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_joint_path_csv(text.str(), path, model);
+  return parse_joint_path_csv(read_file_text(path), path, model);
 }
 
 Eigen::MatrixXd TimedJointPath::uniform(double& dt) const {

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -10,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/text_file.h"
 #include "demonstration/demonstration_loader.h"
 #include "ik/ik_solver.h"
 #include "policy/location_transform.h"
@@ -356,11 +356,7 @@ Scene scene_from_json(const json& root, const std::string& path, const std::stri
 }  // namespace
 
 Scene load_scene(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw Error(file + ": cannot open scene file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scene(text.str(), file);
+  return parse_scene(read_file_text(file, "scene file"), file);
 }
 
 Scene parse_scene(const std::string& content, const std::string& path, const std::string& label) {
