@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -154,15 +155,20 @@ std::string summary_text(const RunRecord& run, const DeliveredTrajectory& delive
 }
 
 // `t` (or `s`) and one column per joint.
+// A clock column, one column per joint and the `extra` columns (T x their names), one row per
+// sample of step dt.
 std::string joints_text(const RobotModel& model, const char* clock, const Eigen::MatrixXd& q,
-                        double dt) {
+                        double dt, const std::vector<const char*>& extra_names = {},
+                        const Eigen::MatrixXd& extra = Eigen::MatrixXd()) {
   std::ostringstream out;
   out << clock;
   for (const Joint& j : model.joints()) out << "," << j.name;
+  for (const char* name : extra_names) out << "," << name;
   out << "\n";
   for (Eigen::Index t = 0; t < q.rows(); ++t) {
     out << number(t * dt);
     for (Eigen::Index i = 0; i < q.cols(); ++i) out << "," << number(q(t, i));
+    for (Eigen::Index i = 0; i < extra.cols(); ++i) out << "," << number(extra(t, i));
     out << "\n";
   }
   return out.str();
@@ -184,17 +190,9 @@ std::string folder(const std::string& dir) {
 // The search's path on the demonstration's clock, with X_W and e: what `isoemp retime` and
 // `isoemp render --result` read back.
 std::string path_text(const Problem& p, const Snapshot& result) {
-  std::ostringstream path;
-  path << "s";
-  for (const Joint& j : p.model->joints()) path << "," << j.name;
-  path << ",x,y,z,e\n";
-  for (Eigen::Index t = 0; t < result.q.rows(); ++t) {
-    path << number(t * p.dt);
-    for (Eigen::Index i = 0; i < result.q.cols(); ++i) path << "," << number(result.q(t, i));
-    path << "," << number(result.X_W(t, 0)) << "," << number(result.X_W(t, 1)) << ","
-         << number(result.X_W(t, 2)) << "," << number(result.e[t]) << "\n";
-  }
-  return path.str();
+  Eigen::MatrixXd where(result.q.rows(), 4);
+  where << result.X_W.leftCols(3), result.e;
+  return joints_text(*p.model, "s", result.q, p.dt, {"x", "y", "z", "e"}, where);
 }
 
 // Per delivered sample: times, the demonstration in W, X_W, the FK path, e and the clearance.
