@@ -42,18 +42,30 @@ bool clickable(bool pressed, const std::string& label, const std::string& shown)
   return pressed;
 }
 
-bool clickable_menu(const char* label, const std::string& path) {
-  const bool open = ImGui::BeginMenu(label);
+namespace {
+
+// A widget that opens a popup (a menu, a combo), noted as `path`.
+bool clickable_opener(bool open, const std::string& path) {
   if (!open) {
     clickable(false, path);
   } else {
-    // Inside the menu's popup now: its header is the item the popup was begun after, in
-    // the window below it.
+    // Inside the popup now: its header is the item the popup was begun after, in the window
+    // below it.
     const ImGuiContext& g = *GImGui;
     note(g.CurrentWindowStack[g.CurrentWindowStack.Size - 2].Window,
          g.CurrentWindowStack.back().ParentLastItemDataBackup, false, true, path, "");
   }
   return open;
+}
+
+}  // namespace
+
+bool clickable_menu(const char* label, const std::string& path) {
+  return clickable_opener(ImGui::BeginMenu(label), path);
+}
+
+bool clickable_combo(const char* label, const char* preview, const std::string& path) {
+  return clickable_opener(ImGui::BeginCombo(label, preview), path);
 }
 
 void begin_click_frame() { recording.clear(); }

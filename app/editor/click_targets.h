@@ -26,6 +26,8 @@ struct ClickTarget {
 bool clickable(bool pressed, const std::string& label, const std::string& shown = "");
 // ImGui::BeginMenu, noted as "LABEL/" (or "PARENT/LABEL/" inside an open menu "PARENT/").
 bool clickable_menu(const char* label, const std::string& path);
+// ImGui::BeginCombo, noted as `path` ("LABEL/"); its items are then "LABEL/ITEM".
+bool clickable_combo(const char* label, const char* preview, const std::string& path);
 
 // The frames' records: build_ui starts a frame's with begin_click_frame() and ends them with
 // end_click_frame(); that frame's list is then the one scripts read, until the next ends.

@@ -4,8 +4,10 @@
 #include <map>
 
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <imgui_stdlib.h>
 
+#include "click_targets.h"
 #include "editor_document.h"
 
 namespace isoemp::editor {
@@ -24,12 +26,17 @@ void help_tooltip(const char* text) {
 PropertyEditor::PropertyEditor(EditorDocument& document)
     : document_(document), scene_(document.scene()) {}
 
+PropertyEditor::~PropertyEditor() {
+  if (!changed_label_.empty()) document_.edit(scene_, "edit " + changed_label_, merge_key_);
+  if (drag_ended_) document_.end_drag();
+}
+
 bool PropertyEditor::done(bool changed, const char* label) {
   if (changed) {
-    document_.edit(scene_, std::string("edit ") + label,
-                   std::to_string(ImGui::GetID(label)) + label);
+    changed_label_ = label;
+    merge_key_ = std::to_string(ImGui::GetID(label)) + label;
   }
-  if (ImGui::IsItemDeactivatedAfterEdit()) document_.end_drag();
+  if (ImGui::IsItemDeactivatedAfterEdit()) drag_ended_ = true;
   return changed;
 }
 
@@ -74,7 +81,17 @@ bool PropertyEditor::check(const char* label, bool& value, const char* tooltip) 
 
 bool PropertyEditor::choice(const char* label, int& index, const char* const items[], int count,
                             const char* tooltip) {
-  const bool changed = ImGui::Combo(label, &index, items, count);
+  const std::string path = std::string(label, ImGui::FindRenderedTextEnd(label)) + "/";
+  bool changed = false;
+  if (clickable_combo(label, index >= 0 && index < count ? items[index] : "", path)) {
+    for (int i = 0; i < count; ++i) {
+      if (clickable(ImGui::Selectable(items[i], i == index), path + items[i]) && i != index) {
+        index = i;
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
   help_tooltip(tooltip);
   return done(changed, label);
 }
@@ -90,7 +107,7 @@ bool PropertyEditor::text(const char* label, std::string& value, const char* too
   const bool changed = ImGui::IsItemDeactivatedAfterEdit() && it->second != value;
   if (changed) value = it->second;
   if (!ImGui::IsItemActive()) typing.erase(id);
-  if (changed) document_.edit(scene_, std::string("edit ") + label);
+  if (changed) changed_label_ = label, merge_key_.clear();
   return changed;
 }
 

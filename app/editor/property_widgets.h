@@ -11,11 +11,15 @@ namespace isoemp::editor {
 class EditorDocument;
 
 // ImGui fields over a working copy of the document's scene. Each returns whether the user
-// changed the value; the copy then becomes one undo step (a drag or typing in one field
-// merges into one step until the field is let go).
+// changed the value; the copy becomes one undo step when the editor goes out of scope, after
+// the caller has applied what the field returned (a choice's index, a list typed as text; a
+// drag or typing in one field merges into one step until the field is let go).
 class PropertyEditor {
  public:
   explicit PropertyEditor(EditorDocument& document);
+  ~PropertyEditor();
+  PropertyEditor(const PropertyEditor&) = delete;
+  PropertyEditor& operator=(const PropertyEditor&) = delete;
   // The working copy; structural edits (add, delete) go through the document instead, after
   // the fields of a frame.
   isoemp::Scene& scene() { return scene_; }
@@ -28,6 +32,7 @@ class PropertyEditor {
   // Angles stored in radians, shown in degrees.
   bool angles3(const char* label, Eigen::Vector3d& radians, const char* tooltip);
   bool check(const char* label, bool& value, const char* tooltip);
+  // A drop-down list; scripts click "LABEL/" to open it and "LABEL/ITEM" to choose.
   bool choice(const char* label, int& index, const char* const items[], int count,
               const char* tooltip);
   bool text(const char* label, std::string& value, const char* tooltip);
@@ -37,6 +42,8 @@ class PropertyEditor {
 
   EditorDocument& document_;
   isoemp::Scene scene_;
+  std::string changed_label_, merge_key_;  // the field changed this frame, if one was
+  bool drag_ended_ = false;
 };
 
 // A "(?)" marker whose hover shows the text, and the same text on the last item's hover.

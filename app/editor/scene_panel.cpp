@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include <imgui.h>
 
@@ -302,9 +303,15 @@ void search_tab(PropertyEditor& p) {
              "Via-points: distance (and speed, orientation) at their times.");
     p.number("joint accel.", s.weights.joint_acceleration, 0.001, 0.0, 1e9, "%.4g",
              "Squared joint accelerations: smoother robot motion.");
-    p.number("v4 (limits)", s.weights.v4, 1.0, 0.0, 1e9, "%.4g",
-             "The robot's limits: the fraction by which |qd| and |qdd| exceed them, summed over "
-             "steps and joints.");
+    // What the search charges: unless the scene sets v4, 0 where the timing keeps the limits.
+    double v4 = s.v4_given || s.timing.mode == TimingMode::kFixed ? s.weights.v4 : 0.0;
+    if (p.number("v4 (limits)", v4, 1.0, 0.0, 1e9, "%.4g",
+                 "The robot's limits: the fraction by which |qd| and |qdd| exceed them, summed "
+                 "over steps and joints. Off (0) under follow and fastest timing, which keep "
+                 "the limits, unless set here; 100 under fixed.")) {
+      s.weights.v4 = v4;
+      s.v4_given = true;
+    }
   }
   if (ImGui::CollapsingHeader("Limits", ImGuiTreeNodeFlags_DefaultOpen)) {
     p.check("enabled", s.limits.enabled,
@@ -317,6 +324,33 @@ void search_tab(PropertyEditor& p) {
     p.number("charge from", s.limits.charge_from, 0.01, 0.5, 1.0, "%.2f",
              "The v4 term charges a joint rate from this fraction of its limit on, so that the "
              "search aims just inside the limit the verdict checks.");
+    p.check("no acceleration limit", s.limits.acceleration_none,
+            "Drop the 5 x velocity acceleration rule (ours, not a manufacturer's); velocity "
+            "and torque still hold.");
+    if (s.limits.jerk.size() <= 1) {
+      double jerk = s.limits.jerk.empty() ? 0.0 : s.limits.jerk[0];
+      if (p.number("jerk", jerk, 1.0, 0.0, 1e9, jerk > 0.0 ? "%.4g /s^3" : "none",
+                   "A jerk limit for every joint [rad/s^3]; 0: none. The timing then averages "
+                   "the time-optimal motion until the delivered samples keep it."))
+        s.limits.jerk = jerk > 0.0 ? std::vector<double>{jerk} : std::vector<double>{};
+    } else {
+      ImGui::TextDisabled("jerk: one per joint (from the scene file)");
+    }
+  }
+  if (ImGui::CollapsingHeader("Timing", ImGuiTreeNodeFlags_DefaultOpen)) {
+    TimingSettings& t = s.timing;
+    static const char* modes[] = {"follow", "fastest", "fixed"};
+    int mode = static_cast<int>(t.mode);
+    if (p.choice("timing mode", mode, modes, 3,
+                 "follow: the demonstrated pace, slowed only where a limit binds. fastest: "
+                 "time-optimal along the path. fixed: the demonstrated clock as is (the v4 term "
+                 "then keeps the limits)."))
+      t.mode = static_cast<TimingMode>(mode);
+    p.number("rate", t.rate, 1.0, 0.0, 1e5, t.rate > 0.0 ? "%.4g Hz" : "the demonstration's",
+             "Sample rate of the delivered trajectory [Hz]; 0: the demonstration's.");
+    p.integer("grid", t.grid, 0, 1000000, "Grid intervals of the timing; 0: max(1000, 2 (T - 1)).");
+    p.check("torque limits", t.torque,
+            "Keep the URDF efforts through inverse dynamics (where the URDF has inertials).");
   }
   if (ImGui::CollapsingHeader("Collision", ImGuiTreeNodeFlags_DefaultOpen)) {
     static const char* modes[] = {"path", "arm"};

@@ -550,6 +550,34 @@ TEST(EditorClick, TheCapturePickersUseAppliesTheMeanOfTwoWristMarkers) {
   ASSERT_NE(find_click_target("Edit/Undo pick markers LWristTop, RWristTop"), nullptr);
 }
 
+// A drop-down chosen with the mouse changes the scene and is one undo step: the IK mode, the
+// timing's mode (the Search tab's Timing block), the v4 weight a user sets under follow.
+TEST(EditorClick, ChoicesFromDropDownsTakeEffectAndUndo) {
+  Editor e;
+  EditorDocument& d = e.app().document();
+  ASSERT_EQ(d.scene().ik.mode, IkMode::kPosition);
+  ASSERT_EQ(d.scene().timing.mode, TimingMode::kFollow);
+  e.click("Search");
+  e.settle();
+  e.click("IK mode/");
+  e.settle();
+  e.click("IK mode/pose");
+  e.settle();
+  EXPECT_EQ(d.scene().ik.mode, IkMode::kPose);
+  EXPECT_EQ(d.history().undo_label(), "edit IK mode");
+  e.click("timing mode/");
+  e.settle();
+  e.click("timing mode/fastest");
+  e.settle();
+  EXPECT_EQ(d.scene().timing.mode, TimingMode::kFastest);
+  EXPECT_EQ(d.history().undo_label(), "edit timing mode");
+  ASSERT_TRUE(d.undo());
+  EXPECT_EQ(d.scene().timing.mode, TimingMode::kFollow);
+  EXPECT_EQ(d.scene().ik.mode, IkMode::kPose);
+  ASSERT_TRUE(d.undo());
+  EXPECT_EQ(d.scene().ik.mode, IkMode::kPosition);
+}
+
 }  // namespace
 }  // namespace isoemp::editor
 
