@@ -207,19 +207,22 @@ void draw_run_panel(OptimizationSession& session, const SessionView& view, Playb
   if (ImGui::CollapsingHeader("Joint velocity / limit", ImGuiTreeNodeFlags_DefaultOpen)) {
     std::vector<PlotSeries> series;
     if (latest && view.problem && !view.problem->cost.joint_limits().empty()) {
-      const Eigen::MatrixXd qd = joint_velocities(latest->q, view.problem->dt);
+      // On the delivered timing of the result, as the verdict above judges it.
+      const Retiming& r =
+          playback.timing.of(view.problem, view.result ? view.result : view.history.back()).timing;
+      const Eigen::MatrixXd qd = joint_velocities(r.q, r.dt);
       const Eigen::VectorXd& limit = view.problem->cost.joint_limits().velocity;
       const auto& joints = view.problem->model->joints();
       for (Eigen::Index j = 0; j < qd.cols(); ++j) {
         PlotSeries p{joints[j].name, kJointColors[j % 8], {}, {}};
         for (Eigen::Index t = 0; t < qd.rows(); ++t) {
-          p.x.push_back(t * view.problem->dt);
+          p.x.push_back(t * r.dt);
           p.y.push_back(std::abs(qd(t, j)) / limit[j]);
         }
         series.push_back(std::move(p));
       }
       PlotSeries line{"limit", IM_COL32(255, 255, 255, 160), {}, {}};
-      line.x = {0.0, (qd.rows() - 1) * view.problem->dt};
+      line.x = {0.0, (qd.rows() - 1) * r.dt};
       line.y = {1.0, 1.0};
       series.push_back(std::move(line));
     }
