@@ -151,9 +151,10 @@ double keep_jerk(const Delivery& d, const TimeParameterization& optimal, const J
     return jerk_ratio(r, limits);
   };
   const Eigen::MatrixXd qdd = joint_accelerations(r.q, r.dt);
-  double tau = std::max(
+  // No wider than the motion: a window past it only delays the motion.
+  double tau = std::clamp(
       (qdd.cwiseAbs().colwise().maxCoeff().transpose().array() / limits.jerk.array()).maxCoeff(),
-      r.dt);
+      r.dt, std::max(optimal.duration(), r.dt));
   double ratio = averaged(tau, 1.0);
   for (int k = 0; k < 20 && ratio > 1.0 && tau < optimal.duration(); ++k) {
     const double wider = tau * std::min(ratio, 4.0) * 1.01;
