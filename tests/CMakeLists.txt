@@ -8,10 +8,15 @@ target_include_directories(isoemp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(isoemp_test_support PUBLIC libisoemp kdl_parser_peer GTest::gtest)
 target_compile_definitions(isoemp_test_support PUBLIC ISOEMP_ASSETS_DIR="${ISOEMP_ASSETS_DIR}")
 
+# ${name}_PROPERTIES, where set, are given to each of its tests.
 function(isoemp_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE isoemp_test_support GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(DEFINED ${name}_PROPERTIES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${${name}_PROPERTIES})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 isoemp_test(common_test engine/common/random_stream_test.cpp engine/common/text_file_test.cpp)
@@ -146,6 +151,14 @@ if(ISOEMP_SANITIZE MATCHES "address")
     "ASAN_OPTIONS=halt_on_error=1:detect_leaks=0:allocator_may_return_null=1:strict_string_checks=1")
 endif()
 
+# The README's main job, run once for the Timing tests, which read its folder.
+set(ISOEMP_MAIN_JOB_RESULTS ${CMAKE_CURRENT_BINARY_DIR}/main_job_results)
+add_test(NAME Timing.MainJobResults
+         COMMAND isoemp run ${CMAKE_SOURCE_DIR}/assets/scenes/golf_lwr4.json --quiet --threads 2
+                 --out ${ISOEMP_MAIN_JOB_RESULTS})
+set_tests_properties(Timing.MainJobResults PROPERTIES FIXTURES_SETUP main_job_results)
+set(retime_test_PROPERTIES FIXTURES_REQUIRED main_job_results
+    ENVIRONMENT ISOEMP_MAIN_JOB_RESULTS=${ISOEMP_MAIN_JOB_RESULTS})
 foreach(name cli_test run_test import_test experiment_test edit_test batch_command_test check_test
              robot_gallery_test bad_input_test concurrent_run_test degenerate_input_test
              export_test retime_test)

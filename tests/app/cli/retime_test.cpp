@@ -1,6 +1,7 @@
 // The delivered timing end to end: isoemp run's timing block on the main job, isoemp retime of
 // a results folder and of a joint CSV, its bad input, and the Bullet replay at the new speed.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,9 +18,14 @@ using isoemp::test::read_text_file;
 using isoemp::test::run_isoemp;
 using json = nlohmann::json;
 
-// The README's main job, once for every test here.
+// The README's main job, once for every test here: under ctest once for all of them
+// (Timing.MainJobResults writes the folder $ISOEMP_MAIN_JOB_RESULTS names); a test run
+// alone runs it itself. The tests only read that folder.
 const std::string& main_job() {
   static const std::string out = [] {
+    const char* shared = std::getenv("ISOEMP_MAIN_JOB_RESULTS");
+    if (shared && std::filesystem::exists(std::string(shared) + "/summary.json"))
+      return std::string(shared);
     const std::string dir = isoemp::test::temp_path("retime_main_job");
     std::filesystem::remove_all(dir);
     std::string err;
@@ -58,16 +64,11 @@ TEST(Timing, TheMainJobIsAnExecutableSwingOfAtMost4p5Seconds) {
 }
 
 TEST(Timing, TheMainJobUnderAJerkLimitKeepsItAndStaysNearItsOptimum) {
-  // golf_lwr4 with "limits": {"jerk": 100}, its paths made absolute for the temporary copy.
-  json scene = json::parse(read_text_file(isoemp::test::asset("scenes/golf_lwr4.json")));
-  scene["robot"]["urdf"] = isoemp::test::asset("robots/lwr4.urdf");
-  scene["demonstration"]["file"] = isoemp::test::asset("demos/golf_swing.csv");
-  scene["limits"]["jerk"] = 100.0;
-  const std::string path = isoemp::test::write_temp_file("golf_lwr4_jerk.json", scene.dump());
+  // The main job's path retimed with "limits": {"jerk": 100} (isoemp retime --jerk).
   const std::string dir = isoemp::test::temp_path("retime_jerk");
   std::filesystem::remove_all(dir);
   std::string err;
-  ASSERT_EQ(run_isoemp("run " + path + " --quiet --threads 2 --out " + dir, &err), 0) << err;
+  ASSERT_EQ(run_isoemp("retime " + main_job() + " --jerk 100 --out " + dir, &err), 0) << err;
   const json s = json::parse(read_text_file(dir + "/summary.json"));
   ASSERT_TRUE(s["limits"].contains("jerk_ratio")) << s["limits"].dump();
   for (const json& ratio : s["limits"]["jerk_ratio"]) EXPECT_LE(ratio.get<double>(), 1.01);
@@ -84,8 +85,9 @@ TEST(Timing, TheMainJobUnderAJerkLimitKeepsItAndStaysNearItsOptimum) {
 
 TEST(Timing, BulletTracksTheDeliveredSwingWithin1Centimetre) {
   std::string err, out;
-  ASSERT_EQ(
-      run_isoemp("check " + main_job() + " --out " + main_job() + "/dynamics.csv", &err, &out), 0)
+  ASSERT_EQ(run_isoemp("check " + main_job() + " --out " + isoemp::test::temp_path("dynamics.csv"),
+                       &err, &out),
+            0)
       << err;
   const size_t at = out.find("tracking error ");
   ASSERT_NE(at, std::string::npos) << out;

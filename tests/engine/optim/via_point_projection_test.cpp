@@ -1,5 +1,7 @@
 #include "optim/via_point_projection.h"
 
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "cost/via_point_outcome.h"
@@ -98,7 +100,12 @@ TEST(ViaPointProjection, TwoPointsAtOneStepGetTheirMiddle) {
 // passed 12 to 15 cm from the ball at these seeds.
 TEST(ViaPointProjection, MainJobHitsTheBallAtSeveralSeeds) {
   Scene scene = load_scene(test::asset("scenes/golf_lwr4.json"));
-  for (std::uint64_t seed : {1, 4, 7}) {
+#ifdef ISOEMP_TEST_UNDER_SANITIZER
+  const std::vector<std::uint64_t> seeds = {4};  // the same code; seed 1 is the Timing tests'
+#else
+  const std::vector<std::uint64_t> seeds = {1, 4, 7};
+#endif
+  for (std::uint64_t seed : seeds) {
     scene.optimizer.seed = seed;
     const auto problem = build_problem(scene);
     IsoempOptimizer optimizer(problem);
