@@ -381,9 +381,11 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
       kept.effort[verdict.worst_joint] /= verdict.worst_ratio * (1.0 + 1e-3);
       continue;
     }
+    // The grid is refined in the first half of the tries, to four times its points at most.
+    const bool refine = !jerk && attempt < kAttempts / 2 && grid.s.size() < 4 * points;
     std::vector<double> midpoints;
-    tighten_where_passed(grid.s, optimal, r, limits, window, !jerk && attempt < kAttempts / 2, pace,
-                         acceleration_share, midpoints);
+    tighten_where_passed(grid.s, optimal, r, limits, window, refine, pace, acceleration_share,
+                         midpoints);
     if (!midpoints.empty()) refine_grid(path, midpoints, grid, pace, acceleration_share);
   }
   return finish();
