@@ -10,8 +10,10 @@ namespace isoemp {
 // (TOPP-RA, Pham & Pham 2018): a backward pass computes the controllable sets K_i = [lo_i, hi_i] of
 // x, from which the end can be reached within the constraints (x_N within the last point's bounds);
 // a forward pass then takes, from x_0, the largest u_i that keeps x_i+1 = x_i + 2 ds_i u_i in
-// K_i+1. Each stage is a two-variable linear program in (u, x), solved in closed form by
-// eliminating u (every pair of a lower and an upper bound on u gives a bound on x).
+// K_i+1. Each stage is a two-variable linear program in (u, x) whose ends in x are found in
+// closed form: the gap between the highest lower and the lowest upper bound on u is convex in
+// x, and Newton steps to the root of the active pair's line reach each end exactly (Fourier-
+// Motzkin elimination of every pair where rounding stalls them).
 struct PathProfile {
   bool feasible = false;
   int failed_at = -1;  // the first grid point whose controllable set is empty (backward)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -43,6 +44,57 @@ TEST(Reachability, StageRangeIsTheLinearProgramsOptimum) {
   EXPECT_NEAR(uhi, 0.0, 1e-15);
   stage_x_range(c, 0, 0.1, 5.0, kInf, lo, hi);  // x >= 5 - 0.4 > x_max: empty
   EXPECT_GT(lo, hi);
+}
+
+// On random stages (rows of both points, as acceleration and torque rows are), the range of x
+// is the LP's: at its ends some u keeps every bound, a little past them none does.
+TEST(Reachability, StageRangeEndsAreFeasibleAndNothingPastThemIs) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int nonempty = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const int rows = 1 + trial % 9;
+    PathConstraints c(2);
+    c.x_max.setConstant(5.0 + 4.0 * unit(rng));
+    for (Eigen::MatrixXd* m : {&c.a, &c.b, &c.lo, &c.hi}) m->resize(2, rows);
+    for (int r = 0; r < rows; ++r) {
+      for (int i = 0; i < 2; ++i) {
+        c.a(i, r) = unit(rng);
+        c.b(i, r) = unit(rng);
+        const double width = 0.5 + 2.0 * (unit(rng) + 1.0);
+        c.lo(i, r) = -width + 0.3 * unit(rng);
+        c.hi(i, r) = width + 0.3 * unit(rng);
+      }
+      c.rows.push_back({r, LimitKind::kTorque, 1.0});
+    }
+    const double ds = 0.01 + 0.05 * (unit(rng) + 1.0);
+    const double next_lo = 0.5 * (unit(rng) + 1.0), next_hi = next_lo + 3.0 * (unit(rng) + 1.0);
+    double lo = 0.0, hi = 0.0;
+    stage_x_range(c, 0, ds, next_lo, next_hi, lo, hi);
+    // Some u keeps every bound at x, to within `slack` of the bounds on u.
+    const auto feasible = [&](double x, double slack) {
+      double u_lo = 0.0, u_hi = 0.0;
+      stage_u_range(c, 0, x, ds, next_lo, next_hi, u_lo, u_hi);
+      return x >= 0.0 && x <= c.x_max[0] && u_lo <= u_hi + slack * (1.0 + std::abs(u_hi));
+    };
+    const double slack = 1e-9;
+    if (!(lo <= hi)) {
+      for (double x = 0.0; x <= c.x_max[0]; x += c.x_max[0] / 200.0)
+        EXPECT_FALSE(feasible(x, -1e-6))
+            << "trial " << trial << ": x = " << x << " is feasible in an empty range";
+      continue;
+    }
+    ++nonempty;
+    const double eps = 1e-6 * (1.0 + hi);
+    EXPECT_TRUE(feasible(lo, slack)) << "trial " << trial << ": lo " << lo;
+    EXPECT_TRUE(feasible(hi, slack)) << "trial " << trial << ": hi " << hi;
+    EXPECT_TRUE(feasible(0.5 * (lo + hi), slack)) << "trial " << trial;
+    EXPECT_FALSE(feasible(hi + eps, slack)) << "trial " << trial << ": past hi " << hi;
+    if (lo > eps) {
+      EXPECT_FALSE(feasible(lo - eps, slack)) << "trial " << trial << ": below lo " << lo;
+    }
+  }
+  EXPECT_GT(nonempty, 100);
 }
 
 TEST(Reachability, BangBangOnAStraightPathReachesThePeakSpeed) {
