@@ -59,11 +59,11 @@ struct Retiming {
 };
 
 // Retimes q (T x dof, step dt) within the limits (with limits.jerk, the time-optimal motion
-// averaged over a moving window until the delivered samples keep it: timing/moving_average.h). "follow" bounds s' by 1 (the path's own
-// pace), "fastest" by settings.max_pace; "fixed" hands the samples back. The delivered
-// samples pass the limits verdict (dynamics/limits_verdict.h). Throws Error naming the joint,
-// the limit and the path time where no timing keeps a limit (a gravity torque above the
-// effort even at rest).
+// averaged over a moving window until the delivered samples keep it: timing/moving_average.h).
+// "follow" bounds s' by 1 (the path's own pace), "fastest" by settings.max_pace; "fixed" hands the
+// samples back. The delivered samples pass the limits verdict (dynamics/limits_verdict.h). Throws
+// Error naming the joint, the limit and the path time where no timing keeps a limit (a gravity
+// torque above the effort even at rest).
 Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
                 const JointLimits& limits, const TimingSettings& settings);
 
