@@ -19,6 +19,22 @@ void add_x_bound(const Eigen::VectorXd& bound, const PathConstraints::Row& info,
   c.x_max = c.x_max.cwiseMin(bound);
 }
 
+// Per joint j with a finite limit, x <= bound(limit_j, |derivative_ij|) at each point where
+// that derivative of the path is not zero (none where it is).
+template <class Bound>
+void add_joint_x_bounds(const Eigen::MatrixXd& derivative, const Eigen::VectorXd& limit,
+                        LimitKind kind, Bound&& bound, PathConstraints& c) {
+  for (Eigen::Index j = 0; j < limit.size(); ++j) {
+    if (!std::isfinite(limit[j])) continue;
+    Eigen::VectorXd x(c.points());
+    for (int i = 0; i < c.points(); ++i) {
+      const double d = std::abs(derivative(i, j));
+      x[i] = d > 0.0 ? bound(limit[j], d) : kInf;
+    }
+    add_x_bound(x, {static_cast<int>(j), kind, limit[j]}, c);
+  }
+}
+
 Eigen::Index add_rows(PathConstraints& c, int count) {
   const Eigen::Index k = c.a.cols();
   for (Eigen::MatrixXd* m : {&c.a, &c.b, &c.lo, &c.hi})
@@ -136,15 +152,9 @@ PathConstraints::PathConstraints(int points)
 
 void add_velocity_constraint(const PathGrid& grid, const Eigen::VectorXd& velocity,
                              PathConstraints& c) {
-  for (Eigen::Index j = 0; j < velocity.size(); ++j) {
-    if (!std::isfinite(velocity[j])) continue;
-    Eigen::VectorXd bound(c.points());
-    for (int i = 0; i < c.points(); ++i) {
-      const double d = std::abs(grid.dq(i, j));
-      bound[i] = d > 0.0 ? (velocity[j] / d) * (velocity[j] / d) : kInf;
-    }
-    add_x_bound(bound, {static_cast<int>(j), LimitKind::kVelocity, velocity[j]}, c);
-  }
+  add_joint_x_bounds(
+      grid.dq, velocity, LimitKind::kVelocity,
+      [](double limit, double d) { return (limit / d) * (limit / d); }, c);
 }
 
 void add_acceleration_constraint(const PathGrid& grid, const Eigen::VectorXd& acceleration,
@@ -196,15 +206,9 @@ void add_rest_constraint(const PathGrid& grid, const JointPathSpline& path, Path
 
 void add_jerk_pace_constraint(const PathGrid& grid, const Eigen::VectorXd& jerk, double share,
                               PathConstraints& c) {
-  for (Eigen::Index j = 0; j < jerk.size(); ++j) {
-    if (!std::isfinite(jerk[j])) continue;
-    Eigen::VectorXd bound(c.points());
-    for (int i = 0; i < c.points(); ++i) {
-      const double d = std::abs(grid.dddq(i, j));
-      bound[i] = d > 0.0 ? std::pow(share * jerk[j] / d, 2.0 / 3.0) : kInf;
-    }
-    add_x_bound(bound, {static_cast<int>(j), LimitKind::kJerk, jerk[j]}, c);
-  }
+  add_joint_x_bounds(
+      grid.dddq, jerk, LimitKind::kJerk,
+      [share](double limit, double d) { return std::pow(share * limit / d, 2.0 / 3.0); }, c);
 }
 
 void add_pace_constraint(const Eigen::VectorXd& pace, PathConstraints& c) {

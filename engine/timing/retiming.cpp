@@ -339,30 +339,26 @@ Retiming retime(const Eigen::MatrixXd& q, double dt, const RobotModel& model,
   Eigen::VectorXd pace = Eigen::VectorXd::Constant(points, follow ? 1.0 : settings.max_pace);
   JointLimits kept = limits;
   Eigen::MatrixXd acceleration_share = Eigen::MatrixXd::Ones(points, n);
-  const auto constraints = [&](bool jerk_pace) {
-    PathConstraints c(static_cast<int>(grid.s.size()));
+  // Under a jerk limit, what the time-optimal timing without it takes, for the report.
+  double jerk_free = 0.0;
+  // Under a jerk limit the optimal profile is averaged until the delivered samples keep it.
+  for (int attempt = 0;; ++attempt) {
+    const int G = static_cast<int>(grid.s.size()) - 1;
+    const Eigen::VectorXd ds = grid.s.tail(G) - grid.s.head(G);
+    PathConstraints c(G + 1);
     add_velocity_constraint(grid, kept.velocity, c);
     add_acceleration_constraint(grid, kept.acceleration, c, acceleration_share);
     add_rest_constraint(grid, path, c);
     if (dynamics) add_torque_constraint(grid, *dynamics, kept.effort, c);
-    if (jerk_pace) add_jerk_pace_constraint(grid, limits.jerk, kJerkPaceShare, c);
     add_pace_constraint(pace, c);
-    return c;
-  };
-  const auto steps = [&] {
-    const Eigen::Index G = grid.s.size() - 1;
-    return Eigen::VectorXd(grid.s.tail(G) - grid.s.head(G));
-  };
-  // Under a jerk limit, what the time-optimal timing without it takes, for the report.
-  double jerk_free = 0.0;
-  if (jerk) {
-    const PathProfile free = reachability_profile(constraints(false), steps(), kInf);
-    if (free.feasible) jerk_free = TimeParameterization(grid.s, free.x).duration();
-  }
-  // Under a jerk limit the optimal profile is averaged until the delivered samples keep it.
-  for (int attempt = 0;; ++attempt) {
-    const PathConstraints c = constraints(jerk);
-    const PathProfile profile = reachability_profile(c, steps(), kInf);
+    if (jerk) {
+      if (attempt == 0) {
+        const PathProfile free = reachability_profile(c, ds, kInf);
+        if (free.feasible) jerk_free = TimeParameterization(grid.s, free.x).duration();
+      }
+      add_jerk_pace_constraint(grid, limits.jerk, kJerkPaceShare, c);
+    }
+    const PathProfile profile = reachability_profile(c, ds, kInf);
     if (!profile.feasible) throw Error(infeasible_text(model, c, grid.s, profile.failed_at));
     r.grid = N;
     r.binding = binding_fractions(c, profile, n, r.pace_binding);
