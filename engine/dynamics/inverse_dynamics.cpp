@@ -12,7 +12,8 @@ Eigen::Matrix3d skew_square(const Eigen::Vector3d& d) {
   return d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose();
 }
 
-// Per joint, in its child frame: R (child in parent) and p (child origin in parent).
+// Per joint, in its child frame: R (child in parent) and p (child origin in parent), placed
+// once per q; and a pass's w, dw, a (newton_euler) and the body's force and moment F, N.
 struct ChainFrames {
   std::vector<Eigen::Matrix3d> R;
   std::vector<Eigen::Vector3d> p, w, dw, a, F, N;
